@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.18)
+project(hexsmooth VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(HexsmoothFlags)
+
+option(HEXSMOOTH_BUILD_TESTS "Build the test suite" ON)
+option(HEXSMOOTH_BUILD_BENCH "Build the benchmarks" ON)
+set(HEXSMOOTH_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
+    "Folder of the shared real meshes used by tests and benchmarks")
+
+find_package(CLI11 REQUIRED)
+
+add_library(hexsmooth_core STATIC
+  host/mesh/hex_mesh.cpp
+  host/mesh/checksum.cpp
+  host/quality/quality.cpp
+  host/io/vtk_legacy_reader.cpp
+  host/io/mesh_io.cpp
+  host/smooth/smooth_options.cpp
+  host/smooth/colouring.cpp
+  host/smooth/reference_backend.cpp
+  host/smooth/smoother.cpp)
+target_include_directories(hexsmooth_core PUBLIC host kernels)
+hexsmooth_set_flags(hexsmooth_core)
+
+add_executable(hexsmooth host/cli/main.cpp host/cli/commands.cpp host/cli/progress.cpp)
+target_link_libraries(hexsmooth PRIVATE hexsmooth_core CLI11::CLI11)
+hexsmooth_set_flags(hexsmooth)
+set_target_properties(hexsmooth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(HEXSMOOTH_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HEXSMOOTH_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,96 @@
+#include "cli/commands.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+
+#include "cli/progress.hpp"
+#include "io/mesh_io.hpp"
+#include "mesh/checksum.hpp"
+#include "quality/quality.hpp"
+#include "smooth/smoother.hpp"
+#include "util/errors.hpp"
+
+namespace hexsmooth {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void write_text_atomically(const std::string& path, const std::string& text) {
+  const std::string temp = path + ".tmp";
+  {
+    std::ofstream f(temp, std::ios::binary);
+    if (!(f << text) || !f.flush()) {
+      std::remove(temp.c_str());
+      throw InputError(path + ": cannot write the histogram picture");
+    }
+  }
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    std::remove(temp.c_str());
+    throw InputError(path + ": cannot write the histogram picture");
+  }
+}
+
+std::string base_name(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? path : path.substr(slash + 1);
+}
+
+}  // namespace
+
+int run_quality(const QualityArgs& a) {
+  const HexMesh mesh = read_mesh(a.mesh);
+  const QualitySummary q = summarize(mesh, hex_scaled_jacobians(mesh), a.threshold);
+  if (a.json) std::printf("%s\n", quality_json(q).c_str());
+  else std::printf("%s: %s", a.mesh.c_str(), format_quality_table(q).c_str());
+  if (!a.histogram_svg.empty())
+    write_text_atomically(a.histogram_svg, histogram_svg(base_name(a.mesh), q, nullptr));
+  return 0;
+}
+
+int run_smooth(SmoothArgs a) {
+  if (!parse_method(a.method, a.options.method))
+    throw InputError("--method " + a.method + ": unknown method (use guarded or paper)");
+  check_output_path(a.output);  // fail before the work, not after it
+  const SmoothOptions o = a.options.resolved();
+
+  auto t0 = std::chrono::steady_clock::now();
+  HexMesh mesh = read_mesh(a.input);
+  const double read_s = seconds_since(t0);
+  const QualitySummary before = summarize(mesh, hex_scaled_jacobians(mesh), o.threshold);
+
+  Progress progress(!a.quiet);
+  std::string phase;
+  const SmoothReport rep = smooth_mesh(mesh, o, [&](const std::string& line) {
+    const std::string p = line.substr(0, line.find(' '));
+    if (p != phase) progress.finish();
+    phase = p;
+    progress.update(line);
+  });
+  progress.finish();
+
+  const std::vector<double> js = hex_scaled_jacobians(mesh);
+  const QualitySummary after = summarize(mesh, js, o.threshold);
+  t0 = std::chrono::steady_clock::now();
+  write_mesh(a.output, mesh, js);
+  const double write_s = seconds_since(t0);
+
+  std::printf("%s -> %s  (method %s, %d colours, %lld fixed of %lld nodes)\n", a.input.c_str(),
+              a.output.c_str(), method_name(o.method), rep.colours,
+              [&] { long long f = 0; for (auto v : mesh.fixed) f += v; return f; }(),
+              (long long)mesh.num_nodes());
+  std::printf("%s", format_before_after(before, after).c_str());
+  std::printf("phase       passes     moves   seconds\n");
+  std::printf("%-10s %7s %9s %9.4f\n", "read", "", "", read_s);
+  for (const PhaseReport& p : rep.phases)
+    std::printf("%-10s %7d %9lld %9.4f\n", p.name.c_str(), p.passes, (long long)p.moves, p.seconds);
+  std::printf("%-10s %7s %9s %9.4f\n", "write", "", "", write_s);
+  if (a.checksum) std::printf("checksum %s\n", checksum_hex(coordinate_checksum(mesh)).c_str());
+  if (!a.histogram_svg.empty())
+    write_text_atomically(a.histogram_svg, histogram_svg(base_name(a.input), before, &after));
+  return 0;
+}
+
+}  // namespace hexsmooth

@@ -1,0 +1,98 @@
+// hexsmooth: all-hex mesh quality and parallel-consistent smoothing.
+//
+// Sample runs (each also a smoke test in tests/):
+//   hexsmooth quality mesh.vtk                     table of scaled-Jacobian quality
+//   hexsmooth quality mesh.vtk --json              the same for scripts
+//   hexsmooth smooth in.vtk -o out.vtu --checksum  smooth, write ParaView XML, print the hash
+//   hexsmooth smooth in.vtk -o out.vtk --method paper   the paper's schedule as written
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "cli/commands.hpp"
+#include "util/errors.hpp"
+
+using namespace hexsmooth;
+
+namespace {
+
+const char* kExamples =
+    "\nExamples:\n"
+    "  hexsmooth quality mesh.vtk --json\n"
+    "  hexsmooth smooth in.vtk -o out.vtu --checksum\n"
+    "  hexsmooth smooth in.vtk -o out.vtk --method paper --opt-iters 5\n"
+    "Exit codes: 0 success, 2 bad input (file, value or option), 1 failure.\n";
+
+void add_quality(CLI::App& app, QualityArgs& a) {
+  auto* cmd = app.add_subcommand("quality", "Report the scaled Jacobian quality of a hex mesh");
+  cmd->add_option("mesh", a.mesh, "Mesh file (.vtk)")->required();
+  cmd->add_flag("--json", a.json, "Print JSON instead of a table");
+  cmd->add_option("--threshold", a.threshold, "Count hexes with Js below this")
+      ->capture_default_str()->check(CLI::Range(-1.0, 1.0));
+  cmd->add_option("--histogram-svg", a.histogram_svg, "Also draw the histogram to this SVG file");
+}
+
+void add_smooth(CLI::App& app, SmoothArgs& a) {
+  auto* cmd = app.add_subcommand("smooth", "Smooth a hex mesh (fixed nodes stay where they are)");
+  SmoothOptions& o = a.options;
+  cmd->add_option("input", a.input, "Input mesh (.vtk)")->required();
+  cmd->add_option("-o,--output", a.output, "Output mesh (.vtk legacy or .vtu XML)")->required();
+  cmd->add_option("--method", a.method,
+                  "guarded (default: colour sub-passes, smart Laplacian, all moved corners) or "
+                  "paper (the paper's schedule as written)")
+      ->capture_default_str();
+  cmd->add_option("--laplace-iters", o.laplace_iters,
+                  "Laplacian passes (paper: 2; guarded: up to 200, until converged)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--opt-iters", o.opt_iters, "Optimization passes (paper: 3; guarded: up to 100)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threshold", o.threshold,
+                  "Optimize around hexes with Js at or below this (paper: 0.2; guarded: 0.6)")
+      ->check(CLI::Range(-1.0, 1.0));
+  cmd->add_option("--line-search-steps", o.line_search_steps, "Binary-chop trials per node")
+      ->capture_default_str()->check(CLI::Range(1, 60));
+  cmd->add_option("--target-size", o.target_size,
+                  "Target edge size S_t of the size factor (default: each node's mean edge)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--size-factor", o.size_factor,
+                  "1: size factor S_f in the objective, 0: not (paper: 1; guarded: 0)")
+      ->check(CLI::Range(0, 1));
+  cmd->add_flag("--checksum", a.checksum, "Print a hash of the output coordinates (global-id order)");
+  cmd->add_flag("-q,--quiet", a.quiet, "No progress lines");
+  cmd->add_option("--histogram-svg", a.histogram_svg, "Draw the before/after histogram to this SVG");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hexsmooth: all-hex mesh quality and parallel-consistent Jacobi smoothing"};
+  app.footer(kExamples);
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "hexsmooth 0.1.0");
+  QualityArgs qa;
+  SmoothArgs sa;
+  add_quality(app, qa);
+  add_smooth(app, sa);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "hexsmooth: %s (see hexsmooth --help)\n", e.what());
+    return 2;
+  }
+  try {
+    if (app.got_subcommand("quality")) return run_quality(qa);
+    return run_smooth(sa);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "hexsmooth: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hexsmooth: failed: %s\n", e.what());
+    return 1;
+  }
+}

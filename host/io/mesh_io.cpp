@@ -1,0 +1,172 @@
+// Legacy VTK (ASCII) and VTK XML (.vtu, ASCII) writers. Coordinates are written with the shortest
+// decimal form that reads back to the same double, so a written mesh round-trips bit for bit.
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "io/mesh_io.hpp"
+#include "util/errors.hpp"
+
+namespace hexsmooth {
+namespace {
+
+// Buffered writer to a FILE*, with shortest round-trip number formatting.
+class Out {
+ public:
+  explicit Out(FILE* f) : f_(f) { buf_.reserve(1 << 16); }
+  ~Out() { flush(); }
+  Out& operator<<(const char* s) { buf_ += s; return spill(); }
+  Out& operator<<(const std::string& s) { buf_ += s; return spill(); }
+  Out& operator<<(char c) { buf_ += c; return spill(); }
+  template <typename T>
+  Out& num(T v) {
+    char tmp[32];
+    auto [end, ec] = std::to_chars(tmp, tmp + sizeof tmp, v);
+    buf_.append(tmp, end);
+    return spill();
+  }
+  void flush() {
+    if (!buf_.empty() && std::fwrite(buf_.data(), 1, buf_.size(), f_) != buf_.size()) ok_ = false;
+    buf_.clear();
+  }
+  bool ok() const { return ok_; }
+
+ private:
+  Out& spill() {
+    if (buf_.size() > (1 << 16)) flush();
+    return *this;
+  }
+  FILE* f_;
+  std::string buf_;
+  bool ok_ = true;
+};
+
+void write_legacy(Out& o, const HexMesh& m, const std::vector<double>& js) {
+  o << "# vtk DataFile Version 3.0\nhexsmooth\nASCII\nDATASET UNSTRUCTURED_GRID\n";
+  o << "POINTS " << std::to_string(m.num_nodes()) << " double\n";
+  for (int32_t i = 0; i < m.num_nodes(); ++i)
+    o.num(m.x[i]) << ' ', o.num(m.y[i]) << ' ', o.num(m.z[i]) << '\n';
+  o << "CELLS " << std::to_string(m.num_hexes()) << ' ' << std::to_string(9 * size_t(m.num_hexes()))
+    << '\n';
+  for (int32_t h = 0; h < m.num_hexes(); ++h) {
+    o << '8';
+    for (int a = 0; a < 8; ++a) o << ' ', o.num(m.hex_nodes[8 * size_t(h) + a]);
+    o << '\n';
+  }
+  o << "CELL_TYPES " << std::to_string(m.num_hexes()) << '\n';
+  for (int32_t h = 0; h < m.num_hexes(); ++h) o << "12\n";
+  o << "POINT_DATA " << std::to_string(m.num_nodes()) << "\nSCALARS fixed int 1\nLOOKUP_TABLE default\n";
+  for (uint8_t f : m.fixed) o << (f ? "1\n" : "0\n");
+  o << "SCALARS GLOBAL_ID long 1\nLOOKUP_TABLE default\n";
+  for (int64_t g : m.node_gid) o.num(g) << '\n';
+  o << "CELL_DATA " << std::to_string(m.num_hexes()) << '\n';
+  if (!js.empty()) {
+    o << "SCALARS scaled_jacobian double 1\nLOOKUP_TABLE default\n";
+    for (double q : js) o.num(q) << '\n';
+  }
+  o << "SCALARS GLOBAL_ID long 1\nLOOKUP_TABLE default\n";
+  for (int64_t g : m.hex_gid) o.num(g) << '\n';
+}
+
+template <typename T, typename F>
+void xml_array(Out& o, const char* type, const char* name, int comps, size_t n, F value) {
+  o << "        <DataArray type=\"" << type << "\" Name=\"" << name
+    << "\" NumberOfComponents=\"" << std::to_string(comps) << "\" format=\"ascii\">\n";
+  for (size_t i = 0; i < n; ++i) o.num(static_cast<T>(value(i))) << ((i + 1) % 12 ? ' ' : '\n');
+  o << "\n        </DataArray>\n";
+}
+
+void write_vtu(Out& o, const HexMesh& m, const std::vector<double>& js) {
+  const size_t nn = m.num_nodes(), nh = m.num_hexes();
+  o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" "
+       "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n"
+    << "    <Piece NumberOfPoints=\"" << std::to_string(nn) << "\" NumberOfCells=\""
+    << std::to_string(nh) << "\">\n      <Points>\n";
+  xml_array<double>(o, "Float64", "Points", 3, 3 * nn, [&](size_t i) {
+    return i % 3 == 0 ? m.x[i / 3] : i % 3 == 1 ? m.y[i / 3] : m.z[i / 3];
+  });
+  o << "      </Points>\n      <Cells>\n";
+  xml_array<int64_t>(o, "Int64", "connectivity", 1, 8 * nh, [&](size_t i) { return m.hex_nodes[i]; });
+  xml_array<int64_t>(o, "Int64", "offsets", 1, nh, [&](size_t i) { return 8 * (i + 1); });
+  xml_array<int>(o, "UInt8", "types", 1, nh, [&](size_t) { return 12; });
+  o << "      </Cells>\n      <PointData>\n";
+  xml_array<int>(o, "Int32", "fixed", 1, nn, [&](size_t i) { return m.fixed[i]; });
+  xml_array<int64_t>(o, "Int64", "GLOBAL_ID", 1, nn, [&](size_t i) { return m.node_gid[i]; });
+  o << "      </PointData>\n      <CellData Scalars=\"scaled_jacobian\">\n";
+  if (!js.empty()) xml_array<double>(o, "Float64", "scaled_jacobian", 1, nh, [&](size_t i) { return js[i]; });
+  xml_array<int64_t>(o, "Int64", "GLOBAL_ID", 1, nh, [&](size_t i) { return m.hex_gid[i]; });
+  o << "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+}
+
+std::string extension(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  return path.substr(dot);
+}
+
+std::string folder_of(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : path.substr(0, slash + 1);
+}
+
+// A temporary file beside the target; the caller renames it into place or removes it.
+FILE* open_temp(const std::string& path, std::string& temp_path) {
+  temp_path = path + ".tmp-XXXXXX";
+  const int fd = mkstemp(temp_path.data());
+  if (fd < 0)
+    throw InputError(path + ": cannot write here (" + std::strerror(errno) + " in " +
+                     folder_of(path) + ")");
+  const mode_t mask = umask(0);  // mkstemp makes 0600; give the result the usual permissions
+  umask(mask);
+  fchmod(fd, 0666 & ~mask);
+  return fdopen(fd, "wb");
+}
+
+}  // namespace
+
+void check_output_path(const std::string& path) {
+  const std::string ext = extension(path);
+  if (ext != ".vtk" && ext != ".vtu")
+    throw InputError(path + ": unknown output format '" + ext + "' (use .vtk or .vtu)");
+  std::string temp;
+  FILE* f = open_temp(path, temp);
+  std::fclose(f);
+  std::remove(temp.c_str());
+}
+
+void write_mesh(const std::string& path, const HexMesh& mesh, const std::vector<double>& hex_js) {
+  check_output_path(path);
+  std::string temp;
+  FILE* f = open_temp(path, temp);
+  bool ok;
+  {
+    Out o(f);
+    if (extension(path) == ".vtu") write_vtu(o, mesh, hex_js);
+    else write_legacy(o, mesh, hex_js);
+    o.flush();
+    ok = o.ok();
+  }
+  ok = (std::fclose(f) == 0) && ok;
+  if (!ok || std::rename(temp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(temp.c_str());
+    throw InputError(path + ": write failed (" + why + ")");
+  }
+}
+
+HexMesh read_mesh(const std::string& path) {
+  const std::string ext = extension(path);
+  if (ext == ".vtk") {
+    HexMesh mesh = read_vtk_legacy(path);
+    if (!mesh.has_fixed_array) mesh.fixed = boundary_nodes(mesh);  // no fixed array: boundary fixed
+    return mesh;
+  }
+  throw InputError(path + ": unknown input format '" + ext + "' (hexsmooth reads legacy .vtk)");
+}
+
+}  // namespace hexsmooth

@@ -1,0 +1,148 @@
+#include "mesh/hex_mesh.hpp"
+
+#include <algorithm>
+#include <array>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+
+extern "C" {
+#include "common/hex_topology.h"
+}
+
+namespace hexsmooth {
+
+void HexMesh::hex_coords(int32_t h, double c[24]) const {
+  for (int a = 0; a < 8; ++a) {
+    const int32_t n = hex_nodes[8 * static_cast<size_t>(h) + a];
+    c[3 * a + 0] = x[n];
+    c[3 * a + 1] = y[n];
+    c[3 * a + 2] = z[n];
+  }
+}
+
+namespace {
+
+// Sorts each CSR list with `less`.
+template <typename Less>
+void sort_lists(const std::vector<int32_t>& offsets, std::vector<int32_t>& list, Less less) {
+  for (size_t i = 0; i + 1 < offsets.size(); ++i)
+    std::sort(list.begin() + offsets[i], list.begin() + offsets[i + 1], less);
+}
+
+}  // namespace
+
+MeshAdjacency MeshAdjacency::build(const HexMesh& mesh) {
+  const int32_t nn = mesh.num_nodes(), nh = mesh.num_hexes();
+  MeshAdjacency adj;
+
+  adj.nh_offsets.assign(nn + 1, 0);
+  for (int32_t n : mesh.hex_nodes) ++adj.nh_offsets[n + 1];
+  std::partial_sum(adj.nh_offsets.begin(), adj.nh_offsets.end(), adj.nh_offsets.begin());
+  adj.nh_hexes.resize(mesh.hex_nodes.size());
+  {
+    std::vector<int32_t> fill(adj.nh_offsets.begin(), adj.nh_offsets.end() - 1);
+    for (int32_t h = 0; h < nh; ++h)
+      for (int a = 0; a < 8; ++a) adj.nh_hexes[fill[mesh.hex_nodes[8 * size_t(h) + a]]++] = h;
+  }
+  sort_lists(adj.nh_offsets, adj.nh_hexes,
+             [&](int32_t a, int32_t b) { return mesh.hex_gid[a] < mesh.hex_gid[b]; });
+  adj.nh_corner.resize(adj.nh_hexes.size());
+  for (int32_t n = 0; n < nn; ++n) {
+    for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i) {
+      const int32_t* corners = &mesh.hex_nodes[8 * size_t(adj.nh_hexes[i])];
+      const int k = static_cast<int>(std::find(corners, corners + 8, n) - corners);
+      adj.nh_corner[i] = static_cast<uint8_t>(k);
+    }
+  }
+
+  // Edge neighbours: union over the hexes around the node of the corner's three edge neighbours.
+  adj.nn_offsets.assign(nn + 1, 0);
+  std::vector<int32_t> scratch;
+  for (int32_t n = 0; n < nn; ++n) {
+    scratch.clear();
+    for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i) {
+      const int32_t* corners = &mesh.hex_nodes[8 * size_t(adj.nh_hexes[i])];
+      for (int j = 0; j < 3; ++j) scratch.push_back(corners[hs_hex_corner_edges[adj.nh_corner[i]][j]]);
+    }
+    std::sort(scratch.begin(), scratch.end(),
+              [&](int32_t a, int32_t b) { return mesh.node_gid[a] < mesh.node_gid[b]; });
+    scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
+    adj.nn_nodes.insert(adj.nn_nodes.end(), scratch.begin(), scratch.end());
+    adj.nn_offsets[n + 1] = static_cast<int32_t>(adj.nn_nodes.size());
+  }
+  return adj;
+}
+
+std::vector<uint8_t> boundary_nodes(const HexMesh& mesh) {
+  struct QuadHash {
+    size_t operator()(const std::array<int32_t, 4>& q) const {
+      size_t h = 1469598103934665603ull;
+      for (int32_t v : q) h = (h ^ static_cast<uint32_t>(v)) * 1099511628211ull;
+      return h;
+    }
+  };
+  std::unordered_map<std::array<int32_t, 4>, int, QuadHash> count;
+  count.reserve(mesh.hex_nodes.size());
+  for (int32_t h = 0; h < mesh.num_hexes(); ++h) {
+    for (const auto& face : hs_hex_faces) {
+      std::array<int32_t, 4> key;
+      for (int a = 0; a < 4; ++a) key[a] = mesh.hex_nodes[8 * size_t(h) + face[a]];
+      std::sort(key.begin(), key.end());
+      ++count[key];
+    }
+  }
+  std::vector<uint8_t> on_boundary(mesh.num_nodes(), 0);
+  for (const auto& [key, c] : count)
+    if (c == 1)
+      for (int32_t n : key) on_boundary[n] = 1;
+  return on_boundary;
+}
+
+namespace {
+void fill_or_check(std::vector<int64_t>& gid, size_t count, const char* what) {
+  if (gid.empty()) {
+    gid.resize(count);
+    std::iota(gid.begin(), gid.end(), int64_t{0});
+    return;
+  }
+  if (gid.size() != count)
+    throw std::runtime_error(std::string(what) + " global ids: " + std::to_string(gid.size()) +
+                             " given for " + std::to_string(count) + " entries");
+  std::vector<int64_t> sorted(gid);
+  std::sort(sorted.begin(), sorted.end());
+  auto dup = std::adjacent_find(sorted.begin(), sorted.end());
+  if (dup != sorted.end())
+    throw std::runtime_error(std::string(what) + " global id " + std::to_string(*dup) +
+                             " appears more than once");
+}
+}  // namespace
+
+void ensure_global_ids(HexMesh& mesh) {
+  fill_or_check(mesh.node_gid, mesh.x.size(), "node");
+  fill_or_check(mesh.hex_gid, mesh.hex_nodes.size() / 8, "hex");
+}
+
+HexMesh permuted(const HexMesh& mesh, const std::vector<int32_t>& node_order,
+                 const std::vector<int32_t>& hex_order) {
+  HexMesh out;
+  out.has_fixed_array = mesh.has_fixed_array;
+  std::vector<int32_t> new_index(node_order.size());
+  for (size_t i = 0; i < node_order.size(); ++i) {
+    const int32_t old = node_order[i];
+    new_index[old] = static_cast<int32_t>(i);
+    out.x.push_back(mesh.x[old]);
+    out.y.push_back(mesh.y[old]);
+    out.z.push_back(mesh.z[old]);
+    out.node_gid.push_back(mesh.node_gid[old]);
+    out.fixed.push_back(mesh.fixed[old]);
+  }
+  for (int32_t old : hex_order) {
+    for (int a = 0; a < 8; ++a) out.hex_nodes.push_back(new_index[mesh.hex_nodes[8 * size_t(old) + a]]);
+    out.hex_gid.push_back(mesh.hex_gid[old]);
+  }
+  return out;
+}
+
+}  // namespace hexsmooth

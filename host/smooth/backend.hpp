@@ -1,0 +1,65 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "mesh/hex_mesh.hpp"
+
+namespace hexsmooth {
+
+// What one (sub-)pass did: moves are counts and a maximum, safe to reduce in any order.
+struct PassResult {
+  int64_t moved = 0;
+  double max_rel_move = 0;  // largest move over the node's mean edge length
+};
+
+// Mesh-wide quality from the device: a minimum and a count, safe to reduce in any order.
+struct QualityStats {
+  double min_js = 1;
+  int64_t inverted = 0;  // hexes with Js <= 0
+};
+
+// Lexicographic: fewer inverted hexes first, then a higher minimum.
+inline bool worse_than(const QualityStats& a, const QualityStats& b) {
+  return a.inverted != b.inverted ? a.inverted > b.inverted : a.min_js < b.min_js;
+}
+
+// Settings of the per-node operations (kernels/common/node_ops.h), fixed for a whole smoothing run.
+struct NodeOpSettings {
+  int objective_mode = 1;   // HS_OBJECTIVE_NODE_CORNERS or HS_OBJECTIVE_AFFECTED_CORNERS
+  bool size_factor = true;  // S_f in the optimization objective
+  double target_size = 0;   // constant S_t, or 0 for each node's mean edge length
+  double eps_rel = 1e-6;
+  int line_search_steps = 6;
+};
+
+// Runs the passes of the schedule on one device. The node sets (colours) are given once; every
+// pass reads old positions and commits all its moves at its end.
+class SmoothBackend {
+ public:
+  virtual ~SmoothBackend() = default;
+  virtual const char* name() const = 0;
+  // Laplacian over every node of a set; smart = keep a move only where the nodal objective does
+  // not drop and no corner turns negative.
+  virtual PassResult laplace(int set, bool smart) = 0;
+  // Fixes alpha_max and S_t per node from the current positions (the optimization's start).
+  virtual void begin_optimization() = 0;
+  // Marks the free nodes of hexes with Js <= threshold plus one layer of hexes; returns their count.
+  virtual int64_t mark_targets(double threshold) = 0;
+  // One optimization step for the marked nodes of a set.
+  virtual PassResult optimize(int set) = 0;
+  virtual std::vector<double> hex_quality() = 0;
+  virtual QualityStats quality_stats() = 0;
+  // A copy of the coordinates to go back to when a pass made things worse.
+  virtual void save_positions() = 0;
+  virtual void restore_positions() = 0;
+  // Copies the current coordinates into the mesh.
+  virtual void download(HexMesh& mesh) = 0;
+};
+
+std::unique_ptr<SmoothBackend> make_reference_backend(const HexMesh& mesh, const MeshAdjacency& adj,
+                                                      std::vector<std::vector<int32_t>> sets,
+                                                      const NodeOpSettings& settings);
+
+}  // namespace hexsmooth

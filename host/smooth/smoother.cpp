@@ -1,0 +1,106 @@
+#include "smooth/smoother.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+#include "smooth/backend.hpp"
+#include "smooth/colouring.hpp"
+
+extern "C" {
+#include "common/node_ops.h"
+}
+
+namespace hexsmooth {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void report(const ProgressFn& progress, const char* phase, int pass, int of, int64_t moved,
+            const char* extra_name, double extra) {
+  if (!progress) return;
+  char line[160];
+  std::snprintf(line, sizeof line, "%s pass %d/%d: %lld nodes moved, %s %.3g", phase, pass, of,
+                (long long)moved, extra_name, extra);
+  progress(line);
+}
+
+}  // namespace
+
+SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const ProgressFn& progress) {
+  const SmoothOptions o = options.resolved();
+  const bool paper = o.method == Method::kPaper;
+  SmoothReport rep;
+
+  auto t0 = std::chrono::steady_clock::now();
+  const MeshAdjacency adj = MeshAdjacency::build(mesh);
+  auto sets = paper ? single_free_set(mesh) : colour_free_nodes(mesh, adj);
+  rep.colours = static_cast<int>(sets.size());
+  NodeOpSettings s;
+  s.objective_mode = paper ? HS_OBJECTIVE_NODE_CORNERS : HS_OBJECTIVE_AFFECTED_CORNERS;
+  s.size_factor = o.size_factor == 1;
+  s.target_size = o.target_size;
+  s.eps_rel = o.eps_rel;
+  s.line_search_steps = o.line_search_steps;
+  auto backend = make_reference_backend(mesh, adj, sets, s);
+  const int nsets = static_cast<int>(sets.size());
+  rep.phases.push_back({"setup", 0, 0, seconds_since(t0)});
+
+  // Laplacian phase. Paper: plain Jacobi passes. Guarded: plain passes while each keeps the
+  // mesh-wide (inverted, min Js) from getting worse; the first that does is undone and the rest
+  // are smart passes that keep only the moves that help locally. Both stop early once converged.
+  t0 = std::chrono::steady_clock::now();
+  PhaseReport lap{"laplace"};
+  bool plain = true;
+  QualityStats best = paper ? QualityStats{} : backend->quality_stats();
+  for (int it = 0; it < o.laplace_iters; ++it) {
+    if (plain && !paper) backend->save_positions();
+    PassResult pass;
+    for (int c = 0; c < nsets; ++c) {
+      const PassResult r = backend->laplace(c, !plain);
+      pass.moved += r.moved;
+      pass.max_rel_move = std::max(pass.max_rel_move, r.max_rel_move);
+    }
+    if (plain && !paper) {
+      const QualityStats now = backend->quality_stats();
+      if (worse_than(now, best)) {
+        backend->restore_positions();
+        plain = false;
+        --it;  // this pass again, as a smart one
+        continue;
+      }
+      best = now;
+    }
+    ++lap.passes;
+    lap.moves += pass.moved;
+    report(progress, plain ? "laplace" : "laplace(smart)", it + 1, o.laplace_iters, pass.moved,
+           "largest relative move", pass.max_rel_move);
+    if (!paper && (pass.moved == 0 || pass.max_rel_move < o.laplace_tol)) break;
+  }
+  lap.seconds = seconds_since(t0);
+  rep.phases.push_back(lap);
+
+  // Targeted optimization of the nodes near hexes at or below the threshold.
+  t0 = std::chrono::steady_clock::now();
+  PhaseReport opt{"optimize"};
+  backend->begin_optimization();
+  for (int it = 0; it < o.opt_iters; ++it) {
+    const int64_t targets = backend->mark_targets(o.threshold);
+    if (targets == 0) break;
+    int64_t moved = 0;
+    for (int c = 0; c < nsets; ++c) moved += backend->optimize(c).moved;
+    ++opt.passes;
+    opt.moves += moved;
+    report(progress, "optimize", it + 1, o.opt_iters, moved, "targeted nodes", double(targets));
+    if (moved == 0) break;
+  }
+  opt.seconds = seconds_since(t0);
+  rep.phases.push_back(opt);
+
+  backend->download(mesh);
+  return rep;
+}
+
+}  // namespace hexsmooth

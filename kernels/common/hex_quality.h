@@ -1,0 +1,60 @@
+/* Scaled Jacobian and the nodal objective of the paper, written once in plain C for host and device.
+ * Every function takes a flat array of 24 coordinates (x0 y0 z0 x1 ... z7) in VTK corner order. */
+#ifndef HEXSMOOTH_HEX_QUALITY_H
+#define HEXSMOOTH_HEX_QUALITY_H
+
+#include "hex_topology.h"
+
+/* Corner scaled Jacobian, paper eq. (1): det[E_i/|E_i|, E_j/|E_j|, E_k/|E_k|] of the three ordered
+ * edges leaving corner k. Range [-1, 1]; 1 for every corner of the unit cube. A zero-length edge
+ * gives -1, the worst value, never inf or NaN. Also returns the shortest of the three edge lengths
+ * (e_s of eq. 6) through min_edge. */
+HS_INLINE double hs_corner_scaled_jacobian(const double c[24], int k, double* min_edge) {
+  double e[3][3];
+  double len_min = 0.0;
+  int valid = 1;
+  for (int a = 0; a < 3; ++a) {
+    const int n = hs_hex_corner_edges[k][a];
+    const double dx = c[3 * n + 0] - c[3 * k + 0];
+    const double dy = c[3 * n + 1] - c[3 * k + 1];
+    const double dz = c[3 * n + 2] - c[3 * k + 2];
+    const double len = hs_sqrt(dx * dx + dy * dy + dz * dz);
+    if (!(len > 0.0)) valid = 0;
+    if (a == 0 || len < len_min) len_min = len;
+    e[a][0] = valid ? dx / len : 0.0;
+    e[a][1] = valid ? dy / len : 0.0;
+    e[a][2] = valid ? dz / len : 0.0;
+  }
+  *min_edge = len_min;
+  if (!valid) return -1.0;
+  return e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) +
+         e[0][1] * (e[1][2] * e[2][0] - e[1][0] * e[2][2]) +
+         e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+}
+
+/* Hex scaled Jacobian, paper eq. (2): minimum of the 8 corner values. Range [-1, 1]. */
+HS_INLINE double hs_hex_scaled_jacobian(const double c[24]) {
+  double worst = 1.0;
+  for (int k = 0; k < HS_HEX_CORNERS; ++k) {
+    double e_s;
+    const double q = hs_corner_scaled_jacobian(c, k, &e_s);
+    if (q < worst) worst = q;
+  }
+  return worst;
+}
+
+/* Size factor S_f of paper eq. (5) for the shortest corner edge e_s against the target size s_t:
+ * e_s / s_t below the target, s_t / e_s above it; 1 at the target, in (0, 1] otherwise. */
+HS_INLINE double hs_size_factor(double e_s, double s_t) {
+  return e_s <= s_t ? e_s / s_t : s_t / e_s;
+}
+
+/* Corner value of the nodal objective, paper eq. (4): S_f * det. s_t <= 0 means no size factor. */
+HS_INLINE double hs_corner_objective(const double c[24], int k, double s_t) {
+  double e_s;
+  const double det = hs_corner_scaled_jacobian(c, k, &e_s);
+  if (s_t > 0.0 && e_s > 0.0) return hs_size_factor(e_s, s_t) * det;
+  return det;
+}
+
+#endif

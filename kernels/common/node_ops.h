@@ -1,0 +1,151 @@
+/* Per-node smoothing operations shared verbatim by the reference backend and the OpenCL kernels:
+ * Laplacian target, nodal objective (paper eqs. 3-6), finite-difference gradient (eq. 7) and the
+ * binary-chop line search with the negative-Jacobian guard. Each reads the OLD coordinates only and
+ * returns a proposed position; the caller commits proposals after the whole (sub-)pass (Jacobi).
+ *
+ * Mesh arrays (CSR, every list in canonical global-id order so sums never depend on storage order):
+ *   x, y, z             node coordinates (structure of arrays)
+ *   hex_nodes           8 node indices per hex, VTK order
+ *   nh_offsets/nh_hexes the hexes around each node; nh_corner: the node's corner in that hex
+ *   nn_offsets/nn_nodes the edge neighbours of each node */
+#ifndef HEXSMOOTH_NODE_OPS_H
+#define HEXSMOOTH_NODE_OPS_H
+
+#include "hex_quality.h"
+
+#define HS_NODE_MESH_PARAMS                                                            \
+  HS_GLOBAL const double *x, HS_GLOBAL const double *y, HS_GLOBAL const double *z,     \
+      HS_GLOBAL const int *hex_nodes, HS_GLOBAL const int *nh_offsets,                 \
+      HS_GLOBAL const int *nh_hexes, HS_GLOBAL const unsigned char *nh_corner
+#define HS_NODE_MESH_ARGS x, y, z, hex_nodes, nh_offsets, nh_hexes, nh_corner
+
+/* Which corners form a node's objective. */
+#define HS_OBJECTIVE_NODE_CORNERS 0     /* paper eq. 3: the corner at the node in each hex */
+#define HS_OBJECTIVE_AFFECTED_CORNERS 1 /* also the 3 corners whose edges end at the node */
+
+/* Nodal objective at trial position p: the minimum corner objective (S_f * det, eq. 4) over the
+ * chosen corners of every hex around the node, with the node moved to p and all others at their old
+ * positions. Counts the negative corners among them into *negatives. */
+HS_INLINE double hs_node_objective(HS_NODE_MESH_PARAMS, int node, double px, double py, double pz,
+                                   double s_t, int mode, int *negatives) {
+  double worst = 2.0;
+  int neg = 0;
+  for (int i = nh_offsets[node]; i < nh_offsets[node + 1]; ++i) {
+    const int h = nh_hexes[i];
+    const int k = nh_corner[i];
+    double c[24];
+    for (int a = 0; a < HS_HEX_CORNERS; ++a) {
+      const int n = hex_nodes[HS_HEX_CORNERS * h + a];
+      c[3 * a + 0] = x[n];
+      c[3 * a + 1] = y[n];
+      c[3 * a + 2] = z[n];
+    }
+    c[3 * k + 0] = px;
+    c[3 * k + 1] = py;
+    c[3 * k + 2] = pz;
+    const int count = mode == HS_OBJECTIVE_AFFECTED_CORNERS ? 4 : 1;
+    for (int j = 0; j < count; ++j) {
+      const int corner = j == 0 ? k : hs_hex_corner_edges[k][j - 1];
+      const double q = hs_corner_objective(c, corner, s_t);
+      if (q < 0.0) ++neg;
+      if (q < worst) worst = q;
+    }
+  }
+  *negatives = neg;
+  return worst;
+}
+
+/* Mean length of the edges at a node, summed in canonical neighbour order: alpha_max of the line
+ * search and the scale of every epsilon, so a scaled mesh is smoothed to the scaled result. */
+HS_INLINE double hs_node_mean_edge(HS_GLOBAL const double *x, HS_GLOBAL const double *y,
+                                   HS_GLOBAL const double *z, HS_GLOBAL const int *nn_offsets,
+                                   HS_GLOBAL const int *nn_nodes, int node) {
+  double sum = 0.0;
+  const int begin = nn_offsets[node], end = nn_offsets[node + 1];
+  for (int i = begin; i < end; ++i) {
+    const int n = nn_nodes[i];
+    const double dx = x[n] - x[node], dy = y[n] - y[node], dz = z[n] - z[node];
+    sum += hs_sqrt(dx * dx + dy * dy + dz * dz);
+  }
+  return end > begin ? sum / (double)(end - begin) : 0.0;
+}
+
+/* Length of the move from the node's old position to p over its mean edge length: the
+ * scale-free convergence measure of the Laplacian passes. */
+HS_INLINE double hs_relative_move(HS_GLOBAL const double *x, HS_GLOBAL const double *y,
+                                  HS_GLOBAL const double *z, HS_GLOBAL const int *nn_offsets,
+                                  HS_GLOBAL const int *nn_nodes, int node, const double p[3]) {
+  const double dx = p[0] - x[node], dy = p[1] - y[node], dz = p[2] - z[node];
+  const double edge = hs_node_mean_edge(x, y, z, nn_offsets, nn_nodes, node);
+  return edge > 0.0 ? hs_sqrt(dx * dx + dy * dy + dz * dz) / edge : 0.0;
+}
+
+/* Laplacian target: the mean of the edge neighbours' old positions, summed in canonical order. */
+HS_INLINE void hs_laplace_target(HS_GLOBAL const double *x, HS_GLOBAL const double *y,
+                                 HS_GLOBAL const double *z, HS_GLOBAL const int *nn_offsets,
+                                 HS_GLOBAL const int *nn_nodes, int node, double p[3]) {
+  double sx = 0.0, sy = 0.0, sz = 0.0;
+  const int begin = nn_offsets[node], end = nn_offsets[node + 1];
+  for (int i = begin; i < end; ++i) {
+    const int n = nn_nodes[i];
+    sx += x[n];
+    sy += y[n];
+    sz += z[n];
+  }
+  const double count = (double)(end - begin);
+  p[0] = end > begin ? sx / count : x[node];
+  p[1] = end > begin ? sy / count : y[node];
+  p[2] = end > begin ? sz / count : z[node];
+}
+
+/* "Smart" acceptance of a Laplacian target: keep it where it turns corners positive, or where it
+ * keeps their count and does not lower the nodal objective. Returns 1 when the move is kept. */
+HS_INLINE int hs_laplace_accept(HS_NODE_MESH_PARAMS, int node, const double p[3], double s_t,
+                                int mode) {
+  int neg0, neg1;
+  const double f0 = hs_node_objective(HS_NODE_MESH_ARGS, node, x[node], y[node], z[node], s_t,
+                                      mode, &neg0);
+  const double f1 = hs_node_objective(HS_NODE_MESH_ARGS, node, p[0], p[1], p[2], s_t, mode, &neg1);
+  return neg1 < neg0 || (neg1 == neg0 && f1 >= f0);
+}
+
+/* One optimization step of a node (paper section 2): forward-difference gradient of the nodal
+ * objective with offset eps = eps_rel * alpha_max (eq. 7), then trial points x0 + alpha * g/|g| for
+ * alpha = alpha_max, alpha_max/2, ... (steps of them, a binary chop); the best trial that raises the
+ * objective without raising the count of negative corners wins. Returns 1 and writes p when the node
+ * moves. */
+HS_INLINE int hs_optimize_node(HS_NODE_MESH_PARAMS, int node, double s_t, double alpha_max,
+                               double eps_rel, int steps, int mode, double p[3]) {
+  const double x0 = x[node], y0 = y[node], z0 = z[node];
+  int neg0, neg;
+  const double f0 = hs_node_objective(HS_NODE_MESH_ARGS, node, x0, y0, z0, s_t, mode, &neg0);
+  const double eps = eps_rel * alpha_max;
+  if (!(eps > 0.0)) return 0;
+  const double gx =
+      (hs_node_objective(HS_NODE_MESH_ARGS, node, x0 + eps, y0, z0, s_t, mode, &neg) - f0) / eps;
+  const double gy =
+      (hs_node_objective(HS_NODE_MESH_ARGS, node, x0, y0 + eps, z0, s_t, mode, &neg) - f0) / eps;
+  const double gz =
+      (hs_node_objective(HS_NODE_MESH_ARGS, node, x0, y0, z0 + eps, s_t, mode, &neg) - f0) / eps;
+  const double gn = hs_sqrt(gx * gx + gy * gy + gz * gz);
+  if (!(gn > 0.0)) return 0;
+  const double dx = gx / gn, dy = gy / gn, dz = gz / gn;
+  double best = f0;
+  int moved = 0;
+  double alpha = alpha_max;
+  for (int s = 0; s < steps; ++s) {
+    const double px = x0 + alpha * dx, py = y0 + alpha * dy, pz = z0 + alpha * dz;
+    const double f = hs_node_objective(HS_NODE_MESH_ARGS, node, px, py, pz, s_t, mode, &neg);
+    if (neg <= neg0 && f > best) {
+      best = f;
+      p[0] = px;
+      p[1] = py;
+      p[2] = pz;
+      moved = 1;
+    }
+    alpha *= 0.5;
+  }
+  return moved;
+}
+
+#endif
