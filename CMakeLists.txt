@@ -20,6 +20,7 @@ find_package(CLI11 REQUIRED)
 add_library(hexsmooth_core STATIC
   host/mesh/hex_mesh.cpp
   host/mesh/checksum.cpp
+  host/mesh/structured_grid.cpp
   host/quality/quality.cpp
   host/io/vtk_legacy_reader.cpp
   host/io/mesh_io.cpp

@@ -1,1 +1,6 @@
-
+# hexsmooth-bench-meshes: smooths every shared mesh and prints one JSON line per case.
+add_executable(hexsmooth-bench-meshes smooth_meshes.cpp)
+target_link_libraries(hexsmooth-bench-meshes PRIVATE hexsmooth_core)
+target_compile_definitions(hexsmooth-bench-meshes PRIVATE HEXSMOOTH_DATA_DIR="${HEXSMOOTH_DATA_DIR}")
+hexsmooth_set_flags(hexsmooth-bench-meshes)
+set_target_properties(hexsmooth-bench-meshes PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

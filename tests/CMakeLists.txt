@@ -1,1 +1,21 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# One line per test program: hexsmooth_add_test(name source...)
+function(hexsmooth_add_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE hexsmooth_core GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    HEXSMOOTH_DATA_DIR="${HEXSMOOTH_DATA_DIR}"
+    HEXSMOOTH_EXE="$<TARGET_FILE:hexsmooth>")
+  hexsmooth_set_flags(${name})
+  add_dependencies(${name} hexsmooth)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+hexsmooth_add_test(test_quality quality/metric_test.cpp quality/summary_test.cpp)
+hexsmooth_add_test(test_mesh mesh/adjacency_test.cpp)
+hexsmooth_add_test(test_io io/vtk_reader_test.cpp io/writer_test.cpp)
+hexsmooth_add_test(test_smooth smooth/smooth_test.cpp smooth/colouring_test.cpp)
+hexsmooth_add_test(test_cli cli/cli_test.cpp)

@@ -7,6 +7,7 @@
 #include "cli/progress.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/checksum.hpp"
+#include "mesh/structured_grid.hpp"
 #include "quality/quality.hpp"
 #include "smooth/smoother.hpp"
 #include "util/errors.hpp"
@@ -43,8 +44,10 @@ std::string base_name(const std::string& path) {
 int run_quality(const QualityArgs& a) {
   const HexMesh mesh = read_mesh(a.mesh);
   const QualitySummary q = summarize(mesh, hex_scaled_jacobians(mesh), a.threshold);
-  if (a.json) std::printf("%s\n", quality_json(q).c_str());
-  else std::printf("%s: %s", a.mesh.c_str(), format_quality_table(q).c_str());
+  if (a.json)
+    std::printf("%s\n", quality_json(q).c_str());
+  else
+    std::printf("%s: %s", a.mesh.c_str(), format_quality_table(q).c_str());
   if (!a.histogram_svg.empty())
     write_text_atomically(a.histogram_svg, histogram_svg(base_name(a.mesh), q, nullptr));
   return 0;
@@ -53,11 +56,17 @@ int run_quality(const QualityArgs& a) {
 int run_smooth(SmoothArgs a) {
   if (!parse_method(a.method, a.options.method))
     throw InputError("--method " + a.method + ": unknown method (use guarded or paper)");
+  const bool demo = a.input.empty();
+  if (a.output.empty()) {
+    if (!demo) throw InputError("smooth " + a.input + ": no output given (-o OUT.vtk or OUT.vtu)");
+    a.output = "hexsmooth-demo.vtu";
+  }
   check_output_path(a.output);  // fail before the work, not after it
   const SmoothOptions o = a.options.resolved();
 
   auto t0 = std::chrono::steady_clock::now();
-  HexMesh mesh = read_mesh(a.input);
+  HexMesh mesh = demo ? make_perturbed_grid(12, 10, 8, 0.6, 2026) : read_mesh(a.input);
+  if (demo) a.input = "built-in demo block (12x10x8, interior tangled)";
   const double read_s = seconds_since(t0);
   const QualitySummary before = summarize(mesh, hex_scaled_jacobians(mesh), o.threshold);
 
@@ -77,10 +86,15 @@ int run_smooth(SmoothArgs a) {
   write_mesh(a.output, mesh, js);
   const double write_s = seconds_since(t0);
 
-  std::printf("%s -> %s  (method %s, %d colours, %lld fixed of %lld nodes)\n", a.input.c_str(),
-              a.output.c_str(), method_name(o.method), rep.colours,
-              [&] { long long f = 0; for (auto v : mesh.fixed) f += v; return f; }(),
-              (long long)mesh.num_nodes());
+  std::printf(
+      "%s -> %s  (method %s, %d colours, %lld fixed of %lld nodes)\n", a.input.c_str(),
+      a.output.c_str(), method_name(o.method), rep.colours,
+      [&] {
+        long long f = 0;
+        for (auto v : mesh.fixed) f += v;
+        return f;
+      }(),
+      (long long)mesh.num_nodes());
   std::printf("%s", format_before_after(before, after).c_str());
   std::printf("phase       passes     moves   seconds\n");
   std::printf("%-10s %7s %9s %9.4f\n", "read", "", "", read_s);
@@ -89,7 +103,8 @@ int run_smooth(SmoothArgs a) {
   std::printf("%-10s %7s %9s %9.4f\n", "write", "", "", write_s);
   if (a.checksum) std::printf("checksum %s\n", checksum_hex(coordinate_checksum(mesh)).c_str());
   if (!a.histogram_svg.empty())
-    write_text_atomically(a.histogram_svg, histogram_svg(base_name(a.input), before, &after));
+    write_text_atomically(a.histogram_svg,
+                          histogram_svg(demo ? "demo block" : base_name(a.input), before, &after));
   return 0;
 }
 

@@ -1,6 +1,7 @@
 // hexsmooth: all-hex mesh quality and parallel-consistent smoothing.
 //
 // Sample runs (each also a smoke test in tests/):
+//   hexsmooth smooth                               the built-in demo block -> hexsmooth-demo.vtu
 //   hexsmooth quality mesh.vtk                     table of scaled-Jacobian quality
 //   hexsmooth quality mesh.vtk --json              the same for scripts
 //   hexsmooth smooth in.vtk -o out.vtu --checksum  smooth, write ParaView XML, print the hash
@@ -18,6 +19,7 @@ namespace {
 
 const char* kExamples =
     "\nExamples:\n"
+    "  hexsmooth smooth            (built-in demo input, writes hexsmooth-demo.vtu)\n"
     "  hexsmooth quality mesh.vtk --json\n"
     "  hexsmooth smooth in.vtk -o out.vtu --checksum\n"
     "  hexsmooth smooth in.vtk -o out.vtk --method paper --opt-iters 5\n"
@@ -28,15 +30,19 @@ void add_quality(CLI::App& app, QualityArgs& a) {
   cmd->add_option("mesh", a.mesh, "Mesh file (.vtk)")->required();
   cmd->add_flag("--json", a.json, "Print JSON instead of a table");
   cmd->add_option("--threshold", a.threshold, "Count hexes with Js below this")
-      ->capture_default_str()->check(CLI::Range(-1.0, 1.0));
+      ->capture_default_str()
+      ->check(CLI::Range(-1.0, 1.0));
   cmd->add_option("--histogram-svg", a.histogram_svg, "Also draw the histogram to this SVG file");
 }
 
 void add_smooth(CLI::App& app, SmoothArgs& a) {
   auto* cmd = app.add_subcommand("smooth", "Smooth a hex mesh (fixed nodes stay where they are)");
   SmoothOptions& o = a.options;
-  cmd->add_option("input", a.input, "Input mesh (.vtk)")->required();
-  cmd->add_option("-o,--output", a.output, "Output mesh (.vtk legacy or .vtu XML)")->required();
+  cmd->add_option("input", a.input,
+                  "Input mesh (.vtk); none: a built-in tangled 12x10x8 demo block");
+  cmd->add_option(
+      "-o,--output", a.output,
+      "Output mesh (.vtk legacy or .vtu XML; default with no input: hexsmooth-demo.vtu)");
   cmd->add_option("--method", a.method,
                   "guarded (default: colour sub-passes, smart Laplacian, all moved corners) or "
                   "paper (the paper's schedule as written)")
@@ -50,16 +56,19 @@ void add_smooth(CLI::App& app, SmoothArgs& a) {
                   "Optimize around hexes with Js at or below this (paper: 0.2; guarded: 0.6)")
       ->check(CLI::Range(-1.0, 1.0));
   cmd->add_option("--line-search-steps", o.line_search_steps, "Binary-chop trials per node")
-      ->capture_default_str()->check(CLI::Range(1, 60));
+      ->capture_default_str()
+      ->check(CLI::Range(1, 60));
   cmd->add_option("--target-size", o.target_size,
                   "Target edge size S_t of the size factor (default: each node's mean edge)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--size-factor", o.size_factor,
                   "1: size factor S_f in the objective, 0: not (paper: 1; guarded: 0)")
       ->check(CLI::Range(0, 1));
-  cmd->add_flag("--checksum", a.checksum, "Print a hash of the output coordinates (global-id order)");
+  cmd->add_flag("--checksum", a.checksum,
+                "Print a hash of the output coordinates (global-id order)");
   cmd->add_flag("-q,--quiet", a.quiet, "No progress lines");
-  cmd->add_option("--histogram-svg", a.histogram_svg, "Draw the before/after histogram to this SVG");
+  cmd->add_option("--histogram-svg", a.histogram_svg,
+                  "Draw the before/after histogram to this SVG");
 }
 
 }  // namespace

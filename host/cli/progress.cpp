@@ -1,7 +1,8 @@
 #include "cli/progress.hpp"
 
-#include <cstdio>
 #include <unistd.h>
+
+#include <cstdio>
 
 namespace hexsmooth {
 
@@ -28,8 +29,10 @@ void Progress::update(const std::string& line) {
 
 void Progress::finish() {
   if (!enabled_ || last_.empty()) return;
-  if (tty_) std::fprintf(stderr, "\n");
-  else if (!last_printed_) std::fprintf(stderr, "%s\n", last_.c_str());
+  if (tty_)
+    std::fprintf(stderr, "\n");
+  else if (!last_printed_)
+    std::fprintf(stderr, "%s\n", last_.c_str());
   last_.clear();
   last_printed_ = true;
 }

@@ -1,5 +1,5 @@
-// host/cli: the hexsmooth command line: option parsing (CLI11), the commands, progress and exit codes
-// (0 success, 2 bad input, 1 failure).
+// host/cli: the hexsmooth command line: option parsing (CLI11), the commands, progress and exit
+// codes (0 success, 2 bad input, 1 failure).
 #pragma once
 
 #include <chrono>

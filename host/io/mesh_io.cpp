@@ -1,14 +1,16 @@
 // Legacy VTK (ASCII) and VTK XML (.vtu, ASCII) writers. Coordinates are written with the shortest
 // decimal form that reads back to the same double, so a written mesh round-trips bit for bit.
+#include "io/mesh_io.hpp"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <string>
-#include <sys/stat.h>
-#include <unistd.h>
 
-#include "io/mesh_io.hpp"
 #include "util/errors.hpp"
 
 namespace hexsmooth {
@@ -19,9 +21,18 @@ class Out {
  public:
   explicit Out(FILE* f) : f_(f) { buf_.reserve(1 << 16); }
   ~Out() { flush(); }
-  Out& operator<<(const char* s) { buf_ += s; return spill(); }
-  Out& operator<<(const std::string& s) { buf_ += s; return spill(); }
-  Out& operator<<(char c) { buf_ += c; return spill(); }
+  Out& operator<<(const char* s) {
+    buf_ += s;
+    return spill();
+  }
+  Out& operator<<(const std::string& s) {
+    buf_ += s;
+    return spill();
+  }
+  Out& operator<<(char c) {
+    buf_ += c;
+    return spill();
+  }
   template <typename T>
   Out& num(T v) {
     char tmp[32];
@@ -59,7 +70,8 @@ void write_legacy(Out& o, const HexMesh& m, const std::vector<double>& js) {
   }
   o << "CELL_TYPES " << std::to_string(m.num_hexes()) << '\n';
   for (int32_t h = 0; h < m.num_hexes(); ++h) o << "12\n";
-  o << "POINT_DATA " << std::to_string(m.num_nodes()) << "\nSCALARS fixed int 1\nLOOKUP_TABLE default\n";
+  o << "POINT_DATA " << std::to_string(m.num_nodes())
+    << "\nSCALARS fixed int 1\nLOOKUP_TABLE default\n";
   for (uint8_t f : m.fixed) o << (f ? "1\n" : "0\n");
   o << "SCALARS GLOBAL_ID long 1\nLOOKUP_TABLE default\n";
   for (int64_t g : m.node_gid) o.num(g) << '\n';
@@ -74,8 +86,8 @@ void write_legacy(Out& o, const HexMesh& m, const std::vector<double>& js) {
 
 template <typename T, typename F>
 void xml_array(Out& o, const char* type, const char* name, int comps, size_t n, F value) {
-  o << "        <DataArray type=\"" << type << "\" Name=\"" << name
-    << "\" NumberOfComponents=\"" << std::to_string(comps) << "\" format=\"ascii\">\n";
+  o << "        <DataArray type=\"" << type << "\" Name=\"" << name << "\" NumberOfComponents=\""
+    << std::to_string(comps) << "\" format=\"ascii\">\n";
   for (size_t i = 0; i < n; ++i) o.num(static_cast<T>(value(i))) << ((i + 1) % 12 ? ' ' : '\n');
   o << "\n        </DataArray>\n";
 }
@@ -90,14 +102,16 @@ void write_vtu(Out& o, const HexMesh& m, const std::vector<double>& js) {
     return i % 3 == 0 ? m.x[i / 3] : i % 3 == 1 ? m.y[i / 3] : m.z[i / 3];
   });
   o << "      </Points>\n      <Cells>\n";
-  xml_array<int64_t>(o, "Int64", "connectivity", 1, 8 * nh, [&](size_t i) { return m.hex_nodes[i]; });
+  xml_array<int64_t>(o, "Int64", "connectivity", 1, 8 * nh,
+                     [&](size_t i) { return m.hex_nodes[i]; });
   xml_array<int64_t>(o, "Int64", "offsets", 1, nh, [&](size_t i) { return 8 * (i + 1); });
   xml_array<int>(o, "UInt8", "types", 1, nh, [&](size_t) { return 12; });
   o << "      </Cells>\n      <PointData>\n";
   xml_array<int>(o, "Int32", "fixed", 1, nn, [&](size_t i) { return m.fixed[i]; });
   xml_array<int64_t>(o, "Int64", "GLOBAL_ID", 1, nn, [&](size_t i) { return m.node_gid[i]; });
   o << "      </PointData>\n      <CellData Scalars=\"scaled_jacobian\">\n";
-  if (!js.empty()) xml_array<double>(o, "Float64", "scaled_jacobian", 1, nh, [&](size_t i) { return js[i]; });
+  if (!js.empty())
+    xml_array<double>(o, "Float64", "scaled_jacobian", 1, nh, [&](size_t i) { return js[i]; });
   xml_array<int64_t>(o, "Int64", "GLOBAL_ID", 1, nh, [&](size_t i) { return m.hex_gid[i]; });
   o << "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
 }
@@ -146,8 +160,10 @@ void write_mesh(const std::string& path, const HexMesh& mesh, const std::vector<
   bool ok;
   {
     Out o(f);
-    if (extension(path) == ".vtu") write_vtu(o, mesh, hex_js);
-    else write_legacy(o, mesh, hex_js);
+    if (extension(path) == ".vtu")
+      write_vtu(o, mesh, hex_js);
+    else
+      write_legacy(o, mesh, hex_js);
     o.flush();
     ok = o.ok();
   }

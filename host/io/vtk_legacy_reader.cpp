@@ -18,19 +18,32 @@ constexpr int kVtkHexahedron = 12;
 
 const char* vtk_cell_name(int type) {
   switch (type) {
-    case 1: return "vertex";
-    case 3: return "line";
-    case 5: return "triangle";
-    case 7: return "polygon";
-    case 8: return "pixel";
-    case 9: return "quad";
-    case 10: return "tetra";
-    case 11: return "voxel";
-    case 12: return "hexahedron";
-    case 13: return "wedge";
-    case 14: return "pyramid";
-    case 25: return "quadratic hexahedron";
-    default: return "unknown";
+    case 1:
+      return "vertex";
+    case 3:
+      return "line";
+    case 5:
+      return "triangle";
+    case 7:
+      return "polygon";
+    case 8:
+      return "pixel";
+    case 9:
+      return "quad";
+    case 10:
+      return "tetra";
+    case 11:
+      return "voxel";
+    case 12:
+      return "hexahedron";
+    case 13:
+      return "wedge";
+    case 14:
+      return "pyramid";
+    case 25:
+      return "quadratic hexahedron";
+    default:
+      return "unknown";
   }
 }
 
@@ -153,8 +166,8 @@ class Cursor {
       std::memcpy(&f, &b32, 4);
       return f;
     }
-    const bool is_unsigned = type.rfind("unsigned", 0) == 0 || type == "vtktypeuint64" ||
-                             type == "vtktypeuint32";
+    const bool is_unsigned =
+        type.rfind("unsigned", 0) == 0 || type == "vtktypeuint64" || type == "vtktypeuint32";
     if (is_unsigned || size == 8) return static_cast<double>(static_cast<int64_t>(bits));
     const int shift = 64 - 8 * size;  // sign-extend
     return static_cast<double>(static_cast<int64_t>(bits << shift) >> shift);
@@ -186,10 +199,12 @@ void read_cells(Cursor& in, Sections& s, bool binary) {
     if (in.token("CONNECTIVITY") != "CONNECTIVITY") in.fail("expected CONNECTIVITY after OFFSETS");
     const std::string ctype(in.token("the CONNECTIVITY type"));
     s.cell_conn = in.values(size, ctype, binary, "CONNECTIVITY");
-    if (n == 0 || off.front() != 0 || off.back() != double(size)) in.fail("OFFSETS do not match CONNECTIVITY size");
+    if (n == 0 || off.front() != 0 || off.back() != double(size))
+      in.fail("OFFSETS do not match CONNECTIVITY size");
     s.cell_offsets.assign(off.begin(), off.end());
     for (size_t i = 1; i < s.cell_offsets.size(); ++i)
-      if (s.cell_offsets[i] < s.cell_offsets[i - 1]) in.fail("OFFSETS decrease at cell " + std::to_string(i));
+      if (s.cell_offsets[i] < s.cell_offsets[i - 1])
+        in.fail("OFFSETS decrease at cell " + std::to_string(i));
   } else {
     std::vector<double> raw = in.values(size, "int", binary, "CELLS");
     s.cell_offsets.assign(1, 0);
@@ -215,9 +230,12 @@ void read_cells(Cursor& in, Sections& s, bool binary) {
 
 // One attribute array (SCALARS, FIELD member, VECTORS...) of `tuples` tuples.
 void keep_array(Sections& s, bool point_data, std::string_view name, std::vector<double>&& v) {
-  if (point_data && name == "fixed") s.fixed = std::move(v);
-  else if (point_data && name == "GLOBAL_ID") s.point_gid = std::move(v);
-  else if (!point_data && name == "GLOBAL_ID") s.cell_gid = std::move(v);
+  if (point_data && name == "fixed")
+    s.fixed = std::move(v);
+  else if (point_data && name == "GLOBAL_ID")
+    s.point_gid = std::move(v);
+  else if (!point_data && name == "GLOBAL_ID")
+    s.cell_gid = std::move(v);
 }
 
 void read_attributes(Cursor& in, Sections& s, bool binary, bool point_data, int64_t tuples,
@@ -247,7 +265,8 @@ void read_attributes(Cursor& in, Sections& s, bool binary, bool point_data, int6
       const int64_t ncomp = in.integer("the field component count");
       const int64_t ntuples = in.integer("the field tuple count");
       const std::string type(in.token("the field array type"));
-      std::vector<double> v = in.values(ncomp * ntuples, type, binary, ("FIELD array " + name).c_str());
+      std::vector<double> v =
+          in.values(ncomp * ntuples, type, binary, ("FIELD array " + name).c_str());
       if (ncomp == 1 && ntuples == tuples) keep_array(s, point_data, name, std::move(v));
     }
   } else if (keyword == "LOOKUP_TABLE") {
@@ -317,12 +336,15 @@ HexMesh read_vtk_legacy(const std::string& path) {
   buf << file.rdbuf();
   Cursor in(path, buf.str());
   if (in.line_text().rfind("# vtk DataFile Version", 0) != 0)
-    in.fail("not a legacy VTK file (first line must start with '# vtk DataFile Version')");
+    throw InputError(
+        path + ":1: not a legacy VTK file (first line must start with '# vtk DataFile Version')");
   in.line_text();  // title
   const std::string mode = in.line_text();
   bool binary = false;
-  if (mode.rfind("BINARY", 0) == 0) binary = true;
-  else if (mode.rfind("ASCII", 0) != 0) in.fail("expected ASCII or BINARY, found '" + mode + "'");
+  if (mode.rfind("BINARY", 0) == 0)
+    binary = true;
+  else if (mode.rfind("ASCII", 0) != 0)
+    in.fail("expected ASCII or BINARY, found '" + mode + "'");
   if (in.token("DATASET") != "DATASET") in.fail("expected DATASET");
   const std::string_view dataset = in.token("the dataset type");
   if (dataset != "UNSTRUCTURED_GRID")
@@ -343,6 +365,9 @@ HexMesh read_vtk_legacy(const std::string& path) {
       read_cells(in, s, binary);
     } else if (keyword == "CELL_TYPES") {
       const int64_t n = in.integer("the number of cell types");
+      if (s.has_cells && size_t(n) != s.cell_offsets.size() - 1)
+        in.fail("CELL_TYPES " + std::to_string(n) + " does not match the " +
+                std::to_string(s.cell_offsets.size() - 1) + " cells");
       s.cell_types = in.values(n, "int", binary, "CELL_TYPES");
       s.has_types = true;
     } else if (keyword == "POINT_DATA" || keyword == "CELL_DATA") {

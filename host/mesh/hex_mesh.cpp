@@ -64,7 +64,8 @@ MeshAdjacency MeshAdjacency::build(const HexMesh& mesh) {
     scratch.clear();
     for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i) {
       const int32_t* corners = &mesh.hex_nodes[8 * size_t(adj.nh_hexes[i])];
-      for (int j = 0; j < 3; ++j) scratch.push_back(corners[hs_hex_corner_edges[adj.nh_corner[i]][j]]);
+      for (int j = 0; j < 3; ++j)
+        scratch.push_back(corners[hs_hex_corner_edges[adj.nh_corner[i]][j]]);
     }
     std::sort(scratch.begin(), scratch.end(),
               [&](int32_t a, int32_t b) { return mesh.node_gid[a] < mesh.node_gid[b]; });
@@ -139,7 +140,8 @@ HexMesh permuted(const HexMesh& mesh, const std::vector<int32_t>& node_order,
     out.fixed.push_back(mesh.fixed[old]);
   }
   for (int32_t old : hex_order) {
-    for (int a = 0; a < 8; ++a) out.hex_nodes.push_back(new_index[mesh.hex_nodes[8 * size_t(old) + a]]);
+    for (int a = 0; a < 8; ++a)
+      out.hex_nodes.push_back(new_index[mesh.hex_nodes[8 * size_t(old) + a]]);
     out.hex_gid.push_back(mesh.hex_gid[old]);
   }
   return out;

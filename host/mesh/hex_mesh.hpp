@@ -1,6 +1,6 @@
-// host/mesh: the hex mesh core. Owns the node and hex arrays (structure of arrays, VTK corner order),
-// global ids, fixed flags, and the CSR adjacency every backend reads. Nothing here knows about files,
-// quality or smoothing.
+// host/mesh: the hex mesh core. Owns the node and hex arrays (structure of arrays, VTK corner
+// order), global ids, fixed flags, and the CSR adjacency every backend reads. Nothing here knows
+// about files, quality or smoothing.
 #pragma once
 
 #include <cstdint>
@@ -9,12 +9,12 @@
 namespace hexsmooth {
 
 struct HexMesh {
-  std::vector<double> x, y, z;         // node coordinates
-  std::vector<int32_t> hex_nodes;      // 8 local node indices per hex, VTK/Exodus order
-  std::vector<int64_t> node_gid;       // global node ids (unique)
-  std::vector<int64_t> hex_gid;        // global hex ids (unique)
-  std::vector<uint8_t> fixed;          // 1 = the node never moves
-  bool has_fixed_array = false;        // the input said which nodes are fixed
+  std::vector<double> x, y, z;     // node coordinates
+  std::vector<int32_t> hex_nodes;  // 8 local node indices per hex, VTK/Exodus order
+  std::vector<int64_t> node_gid;   // global node ids (unique)
+  std::vector<int64_t> hex_gid;    // global hex ids (unique)
+  std::vector<uint8_t> fixed;      // 1 = the node never moves
+  bool has_fixed_array = false;    // the input said which nodes are fixed
 
   int32_t num_nodes() const { return static_cast<int32_t>(x.size()); }
   int32_t num_hexes() const { return static_cast<int32_t>(hex_nodes.size() / 8); }

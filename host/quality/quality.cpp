@@ -75,10 +75,11 @@ std::string format_quality_table(const QualitySummary& q) {
   std::snprintf(line, sizeof line,
                 "hexes %lld, nodes %lld\nscaled Jacobian  min %.4f  mean %.4f\n"
                 "inverted (Js <= 0): %lld   below %.2f: %lld\n",
-                (long long)q.hexes, (long long)q.nodes, q.min_js, q.mean_js,
-                (long long)q.inverted, q.threshold, (long long)q.below_threshold);
+                (long long)q.hexes, (long long)q.nodes, q.min_js, q.mean_js, (long long)q.inverted,
+                q.threshold, (long long)q.below_threshold);
   s += line;
-  const int64_t peak = std::max<int64_t>(1, *std::max_element(q.histogram.begin(), q.histogram.end()));
+  const int64_t peak =
+      std::max<int64_t>(1, *std::max_element(q.histogram.begin(), q.histogram.end()));
   for (int b = 0; b < kHistogramBins; ++b) {
     const int bar = static_cast<int>(40 * q.histogram[b] / peak);
     std::snprintf(line, sizeof line, "  %-10s %8lld  %s\n", histogram_label(b).c_str(),
@@ -112,8 +113,8 @@ std::string quality_json(const QualitySummary& q) {
   std::snprintf(buf, sizeof buf,
                 "{\"hexes\": %lld, \"nodes\": %lld, \"min_js\": %.17g, \"mean_js\": %.17g, "
                 "\"inverted\": %lld, \"threshold\": %.17g, \"below_threshold\": %lld, ",
-                (long long)q.hexes, (long long)q.nodes, q.min_js, q.mean_js,
-                (long long)q.inverted, q.threshold, (long long)q.below_threshold);
+                (long long)q.hexes, (long long)q.nodes, q.min_js, q.mean_js, (long long)q.inverted,
+                q.threshold, (long long)q.below_threshold);
   std::string s = buf;
   s += "\"histogram\": [";
   for (int b = 0; b < kHistogramBins; ++b)

@@ -20,8 +20,8 @@ struct QualitySummary {
   int64_t inverted = 0;         // Js <= 0
   int64_t below_threshold = 0;  // Js < threshold
   double threshold = 0.2;
-  std::vector<int64_t> histogram;                    // bin 0: Js <= 0; bin b: (b-1)/10 < Js <= b/10
-  std::vector<std::pair<int64_t, double>> worst;     // (global hex id, Js), worst first
+  std::vector<int64_t> histogram;                 // bin 0: Js <= 0; bin b: (b-1)/10 < Js <= b/10
+  std::vector<std::pair<int64_t, double>> worst;  // (global hex id, Js), worst first
 };
 
 constexpr int kHistogramBins = 11;

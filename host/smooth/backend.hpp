@@ -45,7 +45,8 @@ class SmoothBackend {
   virtual PassResult laplace(int set, bool smart) = 0;
   // Fixes alpha_max and S_t per node from the current positions (the optimization's start).
   virtual void begin_optimization() = 0;
-  // Marks the free nodes of hexes with Js <= threshold plus one layer of hexes; returns their count.
+  // Marks the free nodes of hexes with Js <= threshold plus one layer of hexes; returns their
+  // count.
   virtual int64_t mark_targets(double threshold) = 0;
   // One optimization step for the marked nodes of a set.
   virtual PassResult optimize(int set) = 0;

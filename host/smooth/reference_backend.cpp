@@ -12,9 +12,10 @@ extern "C" {
 namespace hexsmooth {
 namespace {
 
-// The shared node operations take the mesh arrays one by one (OpenCL 1.2 has no struct of pointers).
-#define ARGS                                                                           \
-  x_.data(), y_.data(), z_.data(), mesh_.hex_nodes.data(), adj_.nh_offsets.data(),     \
+// The shared node operations take the mesh arrays one by one (OpenCL 1.2 has no struct of
+// pointers).
+#define ARGS                                                                       \
+  x_.data(), y_.data(), z_.data(), mesh_.hex_nodes.data(), adj_.nh_offsets.data(), \
       adj_.nh_hexes.data(), adj_.nh_corner.data()
 
 class ReferenceBackend final : public SmoothBackend {
@@ -109,9 +110,7 @@ class ReferenceBackend final : public SmoothBackend {
   void save_positions() override { saved_x_ = x_, saved_y_ = y_, saved_z_ = z_; }
   void restore_positions() override { x_ = saved_x_, y_ = saved_y_, z_ = saved_z_; }
 
-  void download(HexMesh& mesh) override {
-    mesh.x = x_, mesh.y = y_, mesh.z = z_;
-  }
+  void download(HexMesh& mesh) override { mesh.x = x_, mesh.y = y_, mesh.z = z_; }
 
  private:
   struct Move {

@@ -17,9 +17,12 @@ SmoothOptions SmoothOptions::resolved() const {
 const char* method_name(Method m) { return m == Method::kPaper ? "paper" : "guarded"; }
 
 bool parse_method(const std::string& name, Method& out) {
-  if (name == "paper") out = Method::kPaper;
-  else if (name == "guarded") out = Method::kGuarded;
-  else return false;
+  if (name == "paper")
+    out = Method::kPaper;
+  else if (name == "guarded")
+    out = Method::kGuarded;
+  else
+    return false;
   return true;
 }
 

@@ -25,6 +25,7 @@ struct SmoothReport {
 using ProgressFn = std::function<void(const std::string&)>;
 
 // Runs the schedule of paper Fig. 2 (volume nodes; fixed nodes never move) on the mesh in place.
-SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const ProgressFn& progress = {});
+SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options,
+                         const ProgressFn& progress = {});
 
 }  // namespace hexsmooth

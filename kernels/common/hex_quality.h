@@ -1,5 +1,6 @@
-/* Scaled Jacobian and the nodal objective of the paper, written once in plain C for host and device.
- * Every function takes a flat array of 24 coordinates (x0 y0 z0 x1 ... z7) in VTK corner order. */
+/* Scaled Jacobian and the nodal objective of the paper, written once in plain C for host and
+ * device. Every function takes a flat array of 24 coordinates (x0 y0 z0 x1 ... z7) in VTK corner
+ * order. */
 #ifndef HEXSMOOTH_HEX_QUALITY_H
 #define HEXSMOOTH_HEX_QUALITY_H
 

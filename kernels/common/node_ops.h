@@ -13,9 +13,9 @@
 
 #include "hex_quality.h"
 
-#define HS_NODE_MESH_PARAMS                                                            \
-  HS_GLOBAL const double *x, HS_GLOBAL const double *y, HS_GLOBAL const double *z,     \
-      HS_GLOBAL const int *hex_nodes, HS_GLOBAL const int *nh_offsets,                 \
+#define HS_NODE_MESH_PARAMS                                                        \
+  HS_GLOBAL const double *x, HS_GLOBAL const double *y, HS_GLOBAL const double *z, \
+      HS_GLOBAL const int *hex_nodes, HS_GLOBAL const int *nh_offsets,             \
       HS_GLOBAL const int *nh_hexes, HS_GLOBAL const unsigned char *nh_corner
 #define HS_NODE_MESH_ARGS x, y, z, hex_nodes, nh_offsets, nh_hexes, nh_corner
 
@@ -103,17 +103,17 @@ HS_INLINE void hs_laplace_target(HS_GLOBAL const double *x, HS_GLOBAL const doub
 HS_INLINE int hs_laplace_accept(HS_NODE_MESH_PARAMS, int node, const double p[3], double s_t,
                                 int mode) {
   int neg0, neg1;
-  const double f0 = hs_node_objective(HS_NODE_MESH_ARGS, node, x[node], y[node], z[node], s_t,
-                                      mode, &neg0);
+  const double f0 =
+      hs_node_objective(HS_NODE_MESH_ARGS, node, x[node], y[node], z[node], s_t, mode, &neg0);
   const double f1 = hs_node_objective(HS_NODE_MESH_ARGS, node, p[0], p[1], p[2], s_t, mode, &neg1);
   return neg1 < neg0 || (neg1 == neg0 && f1 >= f0);
 }
 
 /* One optimization step of a node (paper section 2): forward-difference gradient of the nodal
  * objective with offset eps = eps_rel * alpha_max (eq. 7), then trial points x0 + alpha * g/|g| for
- * alpha = alpha_max, alpha_max/2, ... (steps of them, a binary chop); the best trial that raises the
- * objective without raising the count of negative corners wins. Returns 1 and writes p when the node
- * moves. */
+ * alpha = alpha_max, alpha_max/2, ... (steps of them, a binary chop); the best trial that raises
+ * the objective without raising the count of negative corners wins. Returns 1 and writes p when the
+ * node moves. */
 HS_INLINE int hs_optimize_node(HS_NODE_MESH_PARAMS, int node, double s_t, double alpha_max,
                                double eps_rel, int steps, int mode, double p[3]) {
   const double x0 = x[node], y0 = y[node], z0 = z[node];

@@ -1,0 +1,66 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "io/mesh_io.hpp"
+#include "mesh/structured_grid.hpp"
+#include "quality/quality.hpp"
+#include "test_support.hpp"
+#include "util/errors.hpp"
+
+namespace hexsmooth {
+namespace {
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+TEST(Writers, LegacyRoundTripIsBitwise) {
+  HexMesh m = make_perturbed_grid(7, 3, 5, 0.7, 42);
+  for (double& v : m.x) v = v * 0.1 + 1e-7;  // values without short decimal forms
+  const std::string path = ::testing::TempDir() + "round.vtk";
+  write_mesh(path, m, hex_scaled_jacobians(m));
+  const HexMesh r = read_mesh(path);
+  EXPECT_TRUE(test::same_bits(m.x, r.x));
+  EXPECT_TRUE(test::same_bits(m.y, r.y));
+  EXPECT_TRUE(test::same_bits(m.z, r.z));
+  EXPECT_EQ(m.hex_nodes, r.hex_nodes);
+  EXPECT_EQ(m.fixed, r.fixed);
+  EXPECT_EQ(m.node_gid, r.node_gid);
+  EXPECT_EQ(m.hex_gid, r.hex_gid);
+}
+
+TEST(Writers, VtuHasPointsCellsAndScaledJacobian) {
+  const HexMesh m = make_perturbed_grid(2, 3, 4, 0.2, 1);
+  const std::string path = ::testing::TempDir() + "mesh.vtu";
+  write_mesh(path, m, hex_scaled_jacobians(m));
+  const std::string s = slurp(path);
+  EXPECT_NE(s.find("NumberOfPoints=\"60\" NumberOfCells=\"24\""), std::string::npos);
+  EXPECT_NE(s.find("Name=\"scaled_jacobian\""), std::string::npos);
+  EXPECT_NE(s.find("Name=\"connectivity\""), std::string::npos);
+  EXPECT_NE(s.find("</VTKFile>"), std::string::npos);
+}
+
+TEST(Writers, UnknownExtensionAndUnwritableFolderAreInputErrors) {
+  const HexMesh m = make_perturbed_grid(1, 1, 1, 0, 1);
+  try {
+    write_mesh("/tmp/out.stl", m, {});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "/tmp/out.stl: unknown output format '.stl' (use .vtk or .vtu)");
+  }
+  try {
+    write_mesh("/nonexistent-dir/out.vtk", m, {});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent-dir/out.vtk: cannot write here", 0), 0u)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hexsmooth

@@ -1,0 +1,41 @@
+// Helpers shared by the tests: paths of the shared meshes and of the CLI, running a command.
+#pragma once
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#include "mesh/hex_mesh.hpp"
+
+namespace hexsmooth::test {
+
+inline std::string mesquite(const std::string& name) {
+  return std::string(HEXSMOOTH_DATA_DIR) + "/mesquite/" + name;
+}
+
+struct CommandResult {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+// Runs the hexsmooth CLI with the given argument string, capturing its output.
+inline CommandResult run_cli(const std::string& args) {
+  CommandResult r;
+  const std::string cmd = std::string(HEXSMOOTH_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  char buf[4096];
+  size_t n;
+  while ((n = fread(buf, 1, sizeof buf, p)) > 0) r.output.append(buf, n);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+inline bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+}  // namespace hexsmooth::test
