@@ -54,18 +54,14 @@ class ReferenceBackend final : public SmoothBackend {
 
   int64_t mark_targets(double threshold) override {
     const std::vector<double> js = hex_quality();
-    std::vector<uint8_t> near_bad(mesh_.num_nodes(), 0);  // nodes of the bad hexes
-    for (int32_t h = 0; h < mesh_.num_hexes(); ++h)
-      if (js[h] <= threshold)
-        for (int a = 0; a < 8; ++a) near_bad[mesh_.hex_nodes[8 * size_t(h) + a]] = 1;
+    std::vector<uint8_t> touches_bad(mesh_.num_nodes());
+    for (int32_t n = 0; n < mesh_.num_nodes(); ++n)
+      touches_bad[n] = static_cast<uint8_t>(hs_node_touches_bad_hex(
+          adj_.nh_offsets.data(), adj_.nh_hexes.data(), js.data(), threshold, n));
     int64_t count = 0;
     for (int32_t n = 0; n < mesh_.num_nodes(); ++n) {
-      // One layer more: a node is targeted when any hex around it has a node of a bad hex.
-      uint8_t mark = 0;
-      for (int32_t i = adj_.nh_offsets[n]; i < adj_.nh_offsets[n + 1] && !mark; ++i)
-        for (int a = 0; a < 8; ++a)
-          if (near_bad[mesh_.hex_nodes[8 * size_t(adj_.nh_hexes[i]) + a]]) mark = 1;
-      marked_[n] = mark && !mesh_.fixed[n];
+      marked_[n] = !mesh_.fixed[n] && hs_node_near_bad_hex(mesh_.hex_nodes.data(), adj_.nh_offsets.data(),
+                                                          adj_.nh_hexes.data(), touches_bad.data(), n);
       count += marked_[n];
     }
     return count;
@@ -76,9 +72,11 @@ class ReferenceBackend final : public SmoothBackend {
     moves_.clear();
     for (int32_t n : sets_[set]) {
       if (!marked_[n]) continue;
-      double p[3] = {0, 0, 0};
-      if (hs_optimize_node(ARGS, n, target_[n], alpha_[n], s_.eps_rel, s_.line_search_steps,
-                           s_.objective_mode, p))
+      double f0, d[3], p[3] = {0, 0, 0};
+      int neg0;
+      if (hs_node_gradient(ARGS, n, target_[n], alpha_[n], s_.eps_rel, s_.objective_mode, &f0, &neg0, d) &&
+          hs_node_line_search(ARGS, n, target_[n], alpha_[n], s_.line_search_steps, s_.objective_mode, f0,
+                              neg0, d, p))
         record(n, p, r);
     }
     commit();
@@ -87,14 +85,8 @@ class ReferenceBackend final : public SmoothBackend {
 
   std::vector<double> hex_quality() override {
     std::vector<double> js(mesh_.num_hexes());
-    for (int32_t h = 0; h < mesh_.num_hexes(); ++h) {
-      double c[24];
-      for (int a = 0; a < 8; ++a) {
-        const int32_t n = mesh_.hex_nodes[8 * size_t(h) + a];
-        c[3 * a] = x_[n], c[3 * a + 1] = y_[n], c[3 * a + 2] = z_[n];
-      }
-      js[h] = hs_hex_scaled_jacobian(c);
-    }
+    for (int32_t h = 0; h < mesh_.num_hexes(); ++h)
+      js[h] = hs_hex_js_at(x_.data(), y_.data(), z_.data(), mesh_.hex_nodes.data(), h);
     return js;
   }
 

@@ -109,32 +109,45 @@ HS_INLINE int hs_laplace_accept(HS_NODE_MESH_PARAMS, int node, const double p[3]
   return neg1 < neg0 || (neg1 == neg0 && f1 >= f0);
 }
 
-/* One optimization step of a node (paper section 2): forward-difference gradient of the nodal
- * objective with offset eps = eps_rel * alpha_max (eq. 7), then trial points x0 + alpha * g/|g| for
- * alpha = alpha_max, alpha_max/2, ... (steps of them, a binary chop); the best trial that raises
- * the objective without raising the count of negative corners wins. Returns 1 and writes p when the
- * node moves. */
-HS_INLINE int hs_optimize_node(HS_NODE_MESH_PARAMS, int node, double s_t, double alpha_max,
-                               double eps_rel, int steps, int mode, double p[3]) {
+/* Gradient half of an optimization step (paper section 2, eq. 7): forward differences of the
+ * nodal objective with offset eps = eps_rel * alpha_max along x, y, z. Writes the objective f0
+ * and its negative-corner count at the old position, and the unit gradient d. Returns 0 where the
+ * gradient vanishes (the node stays). */
+HS_INLINE int hs_node_gradient(HS_NODE_MESH_PARAMS, int node, double s_t, double alpha_max,
+                               double eps_rel, int mode, double *f0, int *neg0, double d[3]) {
   const double x0 = x[node], y0 = y[node], z0 = z[node];
-  int neg0, neg;
-  const double f0 = hs_node_objective(HS_NODE_MESH_ARGS, node, x0, y0, z0, s_t, mode, &neg0);
+  int neg;
+  *f0 = hs_node_objective(HS_NODE_MESH_ARGS, node, x0, y0, z0, s_t, mode, neg0);
   const double eps = eps_rel * alpha_max;
   if (!(eps > 0.0)) return 0;
   const double gx =
-      (hs_node_objective(HS_NODE_MESH_ARGS, node, x0 + eps, y0, z0, s_t, mode, &neg) - f0) / eps;
+      (hs_node_objective(HS_NODE_MESH_ARGS, node, x0 + eps, y0, z0, s_t, mode, &neg) - *f0) / eps;
   const double gy =
-      (hs_node_objective(HS_NODE_MESH_ARGS, node, x0, y0 + eps, z0, s_t, mode, &neg) - f0) / eps;
+      (hs_node_objective(HS_NODE_MESH_ARGS, node, x0, y0 + eps, z0, s_t, mode, &neg) - *f0) / eps;
   const double gz =
-      (hs_node_objective(HS_NODE_MESH_ARGS, node, x0, y0, z0 + eps, s_t, mode, &neg) - f0) / eps;
+      (hs_node_objective(HS_NODE_MESH_ARGS, node, x0, y0, z0 + eps, s_t, mode, &neg) - *f0) / eps;
   const double gn = hs_sqrt(gx * gx + gy * gy + gz * gz);
   if (!(gn > 0.0)) return 0;
-  const double dx = gx / gn, dy = gy / gn, dz = gz / gn;
+  d[0] = gx / gn;
+  d[1] = gy / gn;
+  d[2] = gz / gn;
+  return 1;
+}
+
+/* Line-search half: trial points x0 + alpha * d for alpha = alpha_max, alpha_max/2, ... (steps of
+ * them, a binary chop; d is a unit vector, so alpha is a length); the best trial that raises the
+ * objective above f0 without raising the count of negative corners above neg0 wins. Returns 1 and
+ * writes p when the node moves. */
+HS_INLINE int hs_node_line_search(HS_NODE_MESH_PARAMS, int node, double s_t, double alpha_max,
+                                  int steps, int mode, double f0, int neg0, const double d[3],
+                                  double p[3]) {
+  const double x0 = x[node], y0 = y[node], z0 = z[node];
   double best = f0;
   int moved = 0;
   double alpha = alpha_max;
   for (int s = 0; s < steps; ++s) {
-    const double px = x0 + alpha * dx, py = y0 + alpha * dy, pz = z0 + alpha * dz;
+    int neg;
+    const double px = x0 + alpha * d[0], py = y0 + alpha * d[1], pz = z0 + alpha * d[2];
     const double f = hs_node_objective(HS_NODE_MESH_ARGS, node, px, py, pz, s_t, mode, &neg);
     if (neg <= neg0 && f > best) {
       best = f;
@@ -146,6 +159,38 @@ HS_INLINE int hs_optimize_node(HS_NODE_MESH_PARAMS, int node, double s_t, double
     alpha *= 0.5;
   }
   return moved;
+}
+
+/* Targeted set (paper: hexes with Js <= threshold, expanded by one layer of elements), in two
+ * node-parallel steps over the per-hex Js: first the nodes of bad hexes, then every node of a hex
+ * that holds such a node. */
+HS_INLINE int hs_node_touches_bad_hex(HS_GLOBAL const int *nh_offsets, HS_GLOBAL const int *nh_hexes,
+                                      HS_GLOBAL const double *hex_js, double threshold, int node) {
+  for (int i = nh_offsets[node]; i < nh_offsets[node + 1]; ++i)
+    if (hex_js[nh_hexes[i]] <= threshold) return 1;
+  return 0;
+}
+
+HS_INLINE int hs_node_near_bad_hex(HS_GLOBAL const int *hex_nodes, HS_GLOBAL const int *nh_offsets,
+                                   HS_GLOBAL const int *nh_hexes,
+                                   HS_GLOBAL const unsigned char *touches_bad, int node) {
+  for (int i = nh_offsets[node]; i < nh_offsets[node + 1]; ++i)
+    for (int a = 0; a < HS_HEX_CORNERS; ++a)
+      if (touches_bad[hex_nodes[HS_HEX_CORNERS * nh_hexes[i] + a]]) return 1;
+  return 0;
+}
+
+/* Scaled Jacobian of hex h read straight from the node arrays. */
+HS_INLINE double hs_hex_js_at(HS_GLOBAL const double *x, HS_GLOBAL const double *y,
+                              HS_GLOBAL const double *z, HS_GLOBAL const int *hex_nodes, int h) {
+  double c[24];
+  for (int a = 0; a < HS_HEX_CORNERS; ++a) {
+    const int n = hex_nodes[HS_HEX_CORNERS * h + a];
+    c[3 * a + 0] = x[n];
+    c[3 * a + 1] = y[n];
+    c[3 * a + 2] = z[n];
+  }
+  return hs_hex_scaled_jacobian(c);
 }
 
 #endif
