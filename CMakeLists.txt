@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.18)
+cmake_minimum_required(VERSION 3.21)
 project(hexsmooth VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -16,6 +16,21 @@ set(HEXSMOOTH_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder of the shared real meshes used by tests and benchmarks")
 
 find_package(CLI11 REQUIRED)
+find_package(OpenCL REQUIRED)
+
+# Kernel sources, includes inlined, embedded as one string (cmake/EmbedKernels.cmake).
+set(HEXSMOOTH_KERNELS laplace.cl optimize.cl quality.cl)
+file(GLOB HEXSMOOTH_KERNEL_DEPS ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cl
+     ${CMAKE_CURRENT_SOURCE_DIR}/kernels/common/*.h)
+string(REPLACE ";" "," HEXSMOOTH_KERNEL_LIST "${HEXSMOOTH_KERNELS}")
+set(HEXSMOOTH_KERNEL_CPP ${CMAKE_BINARY_DIR}/generated/kernel_source.cpp)
+add_custom_command(
+  OUTPUT ${HEXSMOOTH_KERNEL_CPP}
+  COMMAND ${CMAKE_COMMAND} -DKERNEL_DIR=${CMAKE_CURRENT_SOURCE_DIR}/kernels
+          -DOUTPUT=${HEXSMOOTH_KERNEL_CPP} -DSOURCES=${HEXSMOOTH_KERNEL_LIST}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedKernels.cmake
+  DEPENDS ${HEXSMOOTH_KERNEL_DEPS} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/EmbedKernels.cmake
+  COMMENT "Embedding OpenCL kernels" VERBATIM)
 
 add_library(hexsmooth_core STATIC
   host/mesh/hex_mesh.cpp
@@ -26,9 +41,14 @@ add_library(hexsmooth_core STATIC
   host/io/mesh_io.cpp
   host/smooth/smooth_options.cpp
   host/smooth/colouring.cpp
-  host/smooth/reference_backend.cpp
-  host/smooth/smoother.cpp)
+  host/backend/reference_backend.cpp
+  host/smooth/smoother.cpp
+  host/backend/backend_select.cpp
+  host/backend/opencl/devices.cpp
+  host/backend/opencl/opencl_backend.cpp
+  ${HEXSMOOTH_KERNEL_CPP})
 target_include_directories(hexsmooth_core PUBLIC host kernels)
+target_link_libraries(hexsmooth_core PUBLIC OpenCL::OpenCL)
 hexsmooth_set_flags(hexsmooth_core)
 
 add_executable(hexsmooth host/cli/main.cpp host/cli/commands.cpp host/cli/progress.cpp)

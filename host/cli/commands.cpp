@@ -1,9 +1,11 @@
 #include "cli/commands.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 
+#include "backend/opencl/devices.hpp"
 #include "cli/progress.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/checksum.hpp"
@@ -56,6 +58,9 @@ int run_quality(const QualityArgs& a) {
 int run_smooth(SmoothArgs a) {
   if (!parse_method(a.method, a.options.method))
     throw InputError("--method " + a.method + ": unknown method (use guarded or paper)");
+  if (!parse_backend(a.backend, a.choice.kind))
+    throw InputError("--backend " + a.backend +
+                     ": unknown backend (use opencl, reference or auto)");
   const bool demo = a.input.empty();
   if (a.output.empty()) {
     if (!demo) throw InputError("smooth " + a.input + ": no output given (-o OUT.vtk or OUT.vtu)");
@@ -72,13 +77,17 @@ int run_smooth(SmoothArgs a) {
 
   Progress progress(!a.quiet);
   std::string phase;
-  const SmoothReport rep = smooth_mesh(mesh, o, [&](const std::string& line) {
+  const auto on_pass = [&](const std::string& line) {
     const std::string p = line.substr(0, line.find(' '));
     if (p != phase) progress.finish();
     phase = p;
     progress.update(line);
-  });
+  };
+  const SmoothReport rep = smooth_mesh(mesh, o, on_pass, a.choice);
   progress.finish();
+  if (!rep.notice.empty()) std::fprintf(stderr, "hexsmooth: %s\n", rep.notice.c_str());
+  if (!rep.guards_intact)
+    throw std::runtime_error("a kernel wrote past the end of a device buffer");
 
   const std::vector<double> js = hex_scaled_jacobians(mesh);
   const QualitySummary after = summarize(mesh, js, o.threshold);
@@ -86,15 +95,10 @@ int run_smooth(SmoothArgs a) {
   write_mesh(a.output, mesh, js);
   const double write_s = seconds_since(t0);
 
-  std::printf(
-      "%s -> %s  (method %s, %d colours, %lld fixed of %lld nodes)\n", a.input.c_str(),
-      a.output.c_str(), method_name(o.method), rep.colours,
-      [&] {
-        long long f = 0;
-        for (auto v : mesh.fixed) f += v;
-        return f;
-      }(),
-      (long long)mesh.num_nodes());
+  const long long fixed = std::count(mesh.fixed.begin(), mesh.fixed.end(), 1);
+  std::printf("%s -> %s  (method %s, backend %s, %d colours, %lld fixed of %lld nodes)\n",
+              a.input.c_str(), a.output.c_str(), method_name(o.method), rep.backend.c_str(),
+              rep.colours, fixed, (long long)mesh.num_nodes());
   std::printf("%s", format_before_after(before, after).c_str());
   std::printf("phase       passes     moves   seconds\n");
   std::printf("%-10s %7s %9s %9.4f\n", "read", "", "", read_s);
@@ -105,6 +109,31 @@ int run_smooth(SmoothArgs a) {
   if (!a.histogram_svg.empty())
     write_text_atomically(a.histogram_svg,
                           histogram_svg(demo ? "demo block" : base_name(a.input), before, &after));
+  return 0;
+}
+
+int run_devices(const DevicesArgs& a) {
+  const std::vector<DeviceInfo> devices = list_devices();
+  if (a.json) {
+    std::printf("[");
+    for (const DeviceInfo& d : devices)
+      std::printf(
+          "%s{\"index\": %d, \"platform\": \"%s\", \"name\": \"%s\", \"type\": \"%s\", "
+          "\"fp64\": %s, \"compute_units\": %u, \"global_mem_bytes\": %llu}",
+          d.index ? ", " : "", d.index, d.platform.c_str(), d.name.c_str(), d.type.c_str(),
+          d.fp64 ? "true" : "false", d.compute_units, d.global_mem);
+    std::printf("]\n");
+    return 0;
+  }
+  if (devices.empty()) {
+    std::printf("no OpenCL platform found: smoothing uses the reference backend\n");
+    return 0;
+  }
+  std::printf("index  type  fp64  units  memory     platform / device\n");
+  for (const DeviceInfo& d : devices)
+    std::printf("%5d  %-4s  %-4s  %5u  %6.1f GiB  %s / %s\n", d.index, d.type.c_str(),
+                d.fp64 ? "yes" : "no", d.compute_units, double(d.global_mem) / (1 << 30),
+                d.platform.c_str(), d.name.c_str());
   return 0;
 }
 

@@ -23,6 +23,8 @@ const char* kExamples =
     "  hexsmooth quality mesh.vtk --json\n"
     "  hexsmooth smooth in.vtk -o out.vtu --checksum\n"
     "  hexsmooth smooth in.vtk -o out.vtk --method paper --opt-iters 5\n"
+    "  hexsmooth smooth in.vtk -o out.vtk --backend reference --checksum\n"
+    "  hexsmooth devices\n"
     "Exit codes: 0 success, 2 bad input (file, value or option), 1 failure.\n";
 
 void add_quality(CLI::App& app, QualityArgs& a) {
@@ -33,6 +35,11 @@ void add_quality(CLI::App& app, QualityArgs& a) {
       ->capture_default_str()
       ->check(CLI::Range(-1.0, 1.0));
   cmd->add_option("--histogram-svg", a.histogram_svg, "Also draw the histogram to this SVG file");
+}
+
+void add_devices(CLI::App& app, DevicesArgs& a) {
+  auto* cmd = app.add_subcommand("devices", "List the OpenCL platforms and devices");
+  cmd->add_flag("--json", a.json, "Print JSON instead of a table");
 }
 
 void add_smooth(CLI::App& app, SmoothArgs& a) {
@@ -64,6 +71,16 @@ void add_smooth(CLI::App& app, SmoothArgs& a) {
   cmd->add_option("--size-factor", o.size_factor,
                   "1: size factor S_f in the objective, 0: not (paper: 1; guarded: 0)")
       ->check(CLI::Range(0, 1));
+  cmd->add_option("--backend", a.backend,
+                  "opencl, reference, or auto (opencl where a device has fp64, else reference)")
+      ->capture_default_str();
+  cmd->add_option("--device", a.choice.device,
+                  "OpenCL device index from `hexsmooth devices` (default: $HEXSMOOTH_DEVICE, else "
+                  "the first with fp64)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--work-group-size", a.choice.work_group_size,
+                  "OpenCL work-group size (default: from the device limits)")
+      ->check(CLI::Range(1, 4096));
   cmd->add_flag("--checksum", a.checksum,
                 "Print a hash of the output coordinates (global-id order)");
   cmd->add_flag("-q,--quiet", a.quiet, "No progress lines");
@@ -80,8 +97,10 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "hexsmooth 0.1.0");
   QualityArgs qa;
   SmoothArgs sa;
+  DevicesArgs da;
   add_quality(app, qa);
   add_smooth(app, sa);
+  add_devices(app, da);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -96,6 +115,7 @@ int main(int argc, char** argv) {
   }
   try {
     if (app.got_subcommand("quality")) return run_quality(qa);
+    if (app.got_subcommand("devices")) return run_devices(da);
     return run_smooth(sa);
   } catch (const InputError& e) {
     std::fprintf(stderr, "hexsmooth: %s\n", e.what());

@@ -4,7 +4,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "smooth/backend.hpp"
+#include "backend/backend.hpp"
 #include "smooth/colouring.hpp"
 
 extern "C" {
@@ -29,7 +29,8 @@ void report(const ProgressFn& progress, const char* phase, int pass, int of, int
 
 }  // namespace
 
-SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const ProgressFn& progress) {
+SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const ProgressFn& progress,
+                         const BackendChoice& choice) {
   const SmoothOptions o = options.resolved();
   const bool paper = o.method == Method::kPaper;
   SmoothReport rep;
@@ -44,7 +45,8 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
   s.target_size = o.target_size;
   s.eps_rel = o.eps_rel;
   s.line_search_steps = o.line_search_steps;
-  auto backend = make_reference_backend(mesh, adj, sets, s);
+  auto backend = make_backend(choice, mesh, adj, sets, s, &rep.notice);
+  rep.backend = backend->name();
   const int nsets = static_cast<int>(sets.size());
   rep.phases.push_back({"setup", 0, 0, seconds_since(t0)});
 
@@ -100,6 +102,7 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
   rep.phases.push_back(opt);
 
   backend->download(mesh);
+  rep.guards_intact = backend->guards_intact();
   return rep;
 }
 

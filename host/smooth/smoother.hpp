@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "backend/backend.hpp"
 #include "mesh/hex_mesh.hpp"
 #include "smooth/smooth_options.hpp"
 
@@ -19,13 +20,18 @@ struct PhaseReport {
 struct SmoothReport {
   std::vector<PhaseReport> phases;
   int colours = 0;
+  std::string backend;        // which backend ran
+  std::string notice;         // one line for the user (e.g. the fallback to the reference backend)
+  bool guards_intact = true;  // no kernel wrote past a buffer
 };
 
 // Called with one line of progress per pass ("laplace 12/200 ...").
 using ProgressFn = std::function<void(const std::string&)>;
 
 // Runs the schedule of paper Fig. 2 (volume nodes; fixed nodes never move) on the mesh in place.
+// The backend defaults to the reference one; the CLI passes the user's choice.
 SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options,
-                         const ProgressFn& progress = {});
+                         const ProgressFn& progress = {},
+                         const BackendChoice& backend = {BackendKind::kReference});
 
 }  // namespace hexsmooth

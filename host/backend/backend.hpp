@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "mesh/hex_mesh.hpp"
@@ -57,7 +58,35 @@ class SmoothBackend {
   virtual void restore_positions() = 0;
   // Copies the current coordinates into the mesh.
   virtual void download(HexMesh& mesh) = 0;
+  // False when a kernel wrote past the end of a buffer (guard regions behind device buffers).
+  virtual bool guards_intact() { return true; }
 };
+
+enum class BackendKind {
+  kAuto,       // opencl where a device has fp64, else reference with a notice
+  kReference,  // plain C++ loops
+  kOpenCl,     // kernels on an OpenCL device
+};
+
+struct BackendChoice {
+  BackendKind kind = BackendKind::kAuto;
+  int device = -1;          // -1: HEXSMOOTH_DEVICE or the first fp64 device
+  int work_group_size = 0;  // 0: chosen from the device limits
+};
+
+bool parse_backend(const std::string& name, BackendKind& out);
+
+// Builds the chosen backend; for kAuto without an fp64 device, the reference one, and *notice says
+// so.
+std::unique_ptr<SmoothBackend> make_backend(const BackendChoice& choice, const HexMesh& mesh,
+                                            const MeshAdjacency& adj,
+                                            const std::vector<std::vector<int32_t>>& sets,
+                                            const NodeOpSettings& settings, std::string* notice);
+
+std::unique_ptr<SmoothBackend> make_opencl_backend(int device, int work_group_size,
+                                                   const HexMesh& mesh, const MeshAdjacency& adj,
+                                                   const std::vector<std::vector<int32_t>>& sets,
+                                                   const NodeOpSettings& settings);
 
 std::unique_ptr<SmoothBackend> make_reference_backend(const HexMesh& mesh, const MeshAdjacency& adj,
                                                       std::vector<std::vector<int32_t>> sets,

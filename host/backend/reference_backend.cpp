@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "smooth/backend.hpp"
+#include "backend/backend.hpp"
 
 extern "C" {
 #include "common/node_ops.h"
@@ -60,8 +60,9 @@ class ReferenceBackend final : public SmoothBackend {
           adj_.nh_offsets.data(), adj_.nh_hexes.data(), js.data(), threshold, n));
     int64_t count = 0;
     for (int32_t n = 0; n < mesh_.num_nodes(); ++n) {
-      marked_[n] = !mesh_.fixed[n] && hs_node_near_bad_hex(mesh_.hex_nodes.data(), adj_.nh_offsets.data(),
-                                                          adj_.nh_hexes.data(), touches_bad.data(), n);
+      marked_[n] =
+          !mesh_.fixed[n] && hs_node_near_bad_hex(mesh_.hex_nodes.data(), adj_.nh_offsets.data(),
+                                                  adj_.nh_hexes.data(), touches_bad.data(), n);
       count += marked_[n];
     }
     return count;
@@ -74,9 +75,10 @@ class ReferenceBackend final : public SmoothBackend {
       if (!marked_[n]) continue;
       double f0, d[3], p[3] = {0, 0, 0};
       int neg0;
-      if (hs_node_gradient(ARGS, n, target_[n], alpha_[n], s_.eps_rel, s_.objective_mode, &f0, &neg0, d) &&
-          hs_node_line_search(ARGS, n, target_[n], alpha_[n], s_.line_search_steps, s_.objective_mode, f0,
-                              neg0, d, p))
+      if (hs_node_gradient(ARGS, n, target_[n], alpha_[n], s_.eps_rel, s_.objective_mode, &f0,
+                           &neg0, d) &&
+          hs_node_line_search(ARGS, n, target_[n], alpha_[n], s_.line_search_steps,
+                              s_.objective_mode, f0, neg0, d, p))
         record(n, p, r);
     }
     commit();

@@ -1,0 +1,240 @@
+// The OpenCL backend: the schedule's passes as kernel launches (kernels/*.cl) over device buffers
+// allocated once. Positions are double-buffered: a pass reads x/y/z and writes nx/ny/nz, and a
+// commit launch ends it. Only per-work-group counts, minima and maxima come back between passes.
+#include <algorithm>
+#include <cstring>
+#include <map>
+#include <memory>
+
+#include "backend/backend.hpp"
+#include "backend/opencl/devices.hpp"
+
+extern "C" {
+#include "common/node_ops.h"
+}
+
+namespace hexsmooth {
+namespace {
+
+constexpr size_t kGuardBytes = 64;  // after each written buffer, checked at the end
+constexpr unsigned char kGuardByte = 0xA5;
+
+class OpenClBackend final : public SmoothBackend {
+ public:
+  OpenClBackend(std::shared_ptr<ClRuntime> rt, const HexMesh& mesh, const MeshAdjacency& adj,
+                const std::vector<std::vector<int32_t>>& sets, const NodeOpSettings& s,
+                int work_group_size)
+      : rt_(std::move(rt)), q_(rt_->queue), s_(s), nn_(mesh.num_nodes()), nh_(mesh.num_hexes()) {
+    for (const auto& set : sets) {
+      set_begin_.push_back(static_cast<int>(set_nodes_host_.size()));
+      set_nodes_host_.insert(set_nodes_host_.end(), set.begin(), set.end());
+      set_count_.push_back(static_cast<int>(set.size()));
+      max_set_ = std::max(max_set_, set.size());
+    }
+    x_ = input(mesh.x), y_ = input(mesh.y), z_ = input(mesh.z);
+    nx_ = input(mesh.x), ny_ = input(mesh.y), nz_ = input(mesh.z);
+    for (const cl::Buffer& b : {x_, y_, z_, nx_, ny_, nz_})
+      guarded_.emplace_back(b, 8 * size_t(nn_));
+    hex_nodes_ = input(mesh.hex_nodes);
+    nh_offsets_ = input(adj.nh_offsets), nh_hexes_ = input(adj.nh_hexes);
+    nh_corner_ = input(adj.nh_corner);
+    nn_offsets_ = input(adj.nn_offsets), nn_nodes_ = input(adj.nn_nodes);
+    set_nodes_ = input(set_nodes_host_);
+    fixed_ = input(mesh.fixed);
+    marked_ = output(nn_), touches_ = output(nn_);
+    alpha_ = output(8 * size_t(nn_)), target_ = output(8 * size_t(nn_));
+    hex_js_ = output(8 * size_t(nh_));
+    const size_t slots = std::max<size_t>(max_set_, 1);
+    f0_ = output(8 * slots), neg0_ = output(4 * slots), dir_ = output(24 * slots);
+    has_dir_ = output(slots);
+
+    const size_t kernel_max = cl::Kernel(rt_->program, "hs_laplace")
+                                  .getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(rt_->info.device);
+    wg_ = work_group_size > 0 ? size_t(work_group_size) : std::min<size_t>(64, kernel_max);
+    if (wg_ > kernel_max)
+      throw std::runtime_error("work-group size " + std::to_string(wg_) +
+                               " exceeds the device limit " + std::to_string(kernel_max));
+    const size_t groups =
+        (std::max<size_t>({size_t(nn_), size_t(nh_), max_set_, 1}) + wg_ - 1) / wg_;
+    group_int_ = output(4 * groups), group_double_ = output(8 * groups);
+    for (const char* name :
+         {"hs_laplace", "hs_commit", "hs_gradient", "hs_line_search", "hs_begin_optimization",
+          "hs_hex_quality", "hs_mark_touching", "hs_mark_targets"})
+      kernels_[name] = cl::Kernel(rt_->program, name);
+  }
+
+  const char* name() const override { return "opencl"; }
+
+  PassResult laplace(int set, bool smart) override {
+    PassResult r;
+    const int count = set_count_[set];
+    if (count == 0) return r;
+    cl::Kernel& k = kernels_["hs_laplace"];
+    set_args(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, hex_nodes_, nh_offsets_,
+             nh_hexes_, nh_corner_, set_nodes_, set_begin_[set], count, int(smart),
+             s_.objective_mode, group_int_, group_double_, cl::Local(4 * wg_), cl::Local(8 * wg_));
+    const size_t groups = launch(k, count);
+    commit(set);
+    for (int v : read<int>(group_int_, groups)) r.moved += v;
+    for (double v : read<double>(group_double_, groups))
+      r.max_rel_move = std::max(r.max_rel_move, v);
+    return r;
+  }
+
+  void begin_optimization() override {
+    cl::Kernel& k = kernels_["hs_begin_optimization"];
+    set_args(k, x_, y_, z_, nn_offsets_, nn_nodes_, nn_, int(s_.size_factor), s_.target_size,
+             alpha_, target_);
+    launch(k, nn_);
+  }
+
+  int64_t mark_targets(double threshold) override {
+    run_quality();
+    cl::Kernel& touch = kernels_["hs_mark_touching"];
+    set_args(touch, nh_offsets_, nh_hexes_, hex_js_, threshold, nn_, touches_);
+    launch(touch, nn_);
+    cl::Kernel& mark = kernels_["hs_mark_targets"];
+    set_args(mark, hex_nodes_, nh_offsets_, nh_hexes_, touches_, fixed_, nn_, marked_, group_int_,
+             cl::Local(4 * wg_));
+    int64_t total = 0;
+    for (int v : read<int>(group_int_, launch(mark, nn_))) total += v;
+    return total;
+  }
+
+  PassResult optimize(int set) override {
+    PassResult r;
+    const int count = set_count_[set];
+    if (count == 0) return r;
+    cl::Kernel& g = kernels_["hs_gradient"];
+    set_args(g, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
+             set_begin_[set], count, marked_, alpha_, target_, s_.eps_rel, s_.objective_mode, f0_,
+             neg0_, dir_, has_dir_);
+    launch(g, count);
+    cl::Kernel& ls = kernels_["hs_line_search"];
+    set_args(ls, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
+             set_begin_[set], count, alpha_, target_, s_.line_search_steps, s_.objective_mode, f0_,
+             neg0_, dir_, has_dir_, nx_, ny_, nz_, group_int_, cl::Local(4 * wg_));
+    const size_t groups = launch(ls, count);
+    commit(set);
+    for (int v : read<int>(group_int_, groups)) r.moved += v;
+    return r;
+  }
+
+  std::vector<double> hex_quality() override {
+    run_quality();
+    return read<double>(hex_js_, nh_);
+  }
+
+  QualityStats quality_stats() override {
+    const size_t groups = run_quality();
+    QualityStats q;
+    for (double v : read<double>(group_double_, groups)) q.min_js = std::min(q.min_js, v);
+    for (int v : read<int>(group_int_, groups)) q.inverted += v;
+    return q;
+  }
+
+  void save_positions() override {
+    if (!saved_) {
+      sx_ = output(8 * size_t(nn_)), sy_ = output(8 * size_t(nn_)), sz_ = output(8 * size_t(nn_));
+      saved_ = true;
+    }
+    copy(x_, sx_), copy(y_, sy_), copy(z_, sz_);
+  }
+  void restore_positions() override {
+    copy(sx_, x_), copy(sy_, y_), copy(sz_, z_);
+    copy(sx_, nx_), copy(sy_, ny_), copy(sz_, nz_);  // both buffers agree outside a pass
+  }
+
+  void download(HexMesh& mesh) override {
+    mesh.x = read<double>(x_, nn_), mesh.y = read<double>(y_, nn_), mesh.z = read<double>(z_, nn_);
+  }
+
+  bool guards_intact() override {
+    for (const auto& [buffer, size] : guarded_) {
+      std::vector<unsigned char> tail(kGuardBytes);
+      q_.enqueueReadBuffer(buffer, CL_TRUE, size, kGuardBytes, tail.data());
+      for (unsigned char b : tail)
+        if (b != kGuardByte) return false;
+    }
+    return true;
+  }
+
+ private:
+  // A read-only device copy of a host array, with a guard region behind it.
+  template <typename T>
+  cl::Buffer input(const std::vector<T>& host) {
+    const size_t bytes = std::max<size_t>(host.size() * sizeof(T), sizeof(T));
+    std::vector<unsigned char> staging(bytes + kGuardBytes, kGuardByte);
+    std::memcpy(staging.data(), host.data(), host.size() * sizeof(T));
+    return cl::Buffer(rt_->context, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, staging.size(),
+                      staging.data());
+  }
+  // A device buffer the kernels write, guard region included and registered for the check.
+  cl::Buffer output(size_t bytes) {
+    bytes = std::max<size_t>(bytes, 8);
+    std::vector<unsigned char> staging(bytes + kGuardBytes, kGuardByte);
+    cl::Buffer b(rt_->context, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, staging.size(),
+                 staging.data());
+    guarded_.emplace_back(b, bytes);
+    return b;
+  }
+  template <typename T>
+  std::vector<T> read(const cl::Buffer& b, size_t count) {
+    std::vector<T> out(count);
+    if (count) q_.enqueueReadBuffer(b, CL_TRUE, 0, count * sizeof(T), out.data());
+    return out;
+  }
+  void copy(const cl::Buffer& from, const cl::Buffer& to) {
+    q_.enqueueCopyBuffer(from, to, 0, 0, 8 * size_t(nn_));
+  }
+  template <typename... Args>
+  static void set_args(cl::Kernel& k, const Args&... args) {
+    cl_uint i = 0;
+    (k.setArg(i++, args), ...);
+  }
+  // Launches k over `count` work-items rounded up to whole work-groups; returns the group count.
+  size_t launch(cl::Kernel& k, size_t count) {
+    const size_t groups = (count + wg_ - 1) / wg_;
+    q_.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(groups * wg_), cl::NDRange(wg_));
+    return groups;
+  }
+  void commit(int set) {
+    cl::Kernel& k = kernels_["hs_commit"];
+    set_args(k, x_, y_, z_, nx_, ny_, nz_, set_nodes_, set_begin_[set], set_count_[set]);
+    launch(k, set_count_[set]);
+  }
+  size_t run_quality() {
+    cl::Kernel& k = kernels_["hs_hex_quality"];
+    set_args(k, x_, y_, z_, hex_nodes_, nh_, hex_js_, group_double_, group_int_, cl::Local(8 * wg_),
+             cl::Local(4 * wg_));
+    return launch(k, nh_);
+  }
+
+  std::shared_ptr<ClRuntime> rt_;
+  cl::CommandQueue q_;
+  NodeOpSettings s_;
+  int nn_, nh_;
+  size_t wg_ = 64, max_set_ = 0;
+  std::vector<int32_t> set_nodes_host_;
+  std::vector<int> set_begin_, set_count_;
+  cl::Buffer x_, y_, z_, nx_, ny_, nz_, sx_, sy_, sz_;
+  cl::Buffer hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, nn_offsets_, nn_nodes_, set_nodes_,
+      fixed_;
+  cl::Buffer marked_, touches_, alpha_, target_, hex_js_, f0_, neg0_, dir_, has_dir_;
+  cl::Buffer group_int_, group_double_;
+  bool saved_ = false;
+  std::vector<std::pair<cl::Buffer, size_t>> guarded_;  // buffer, bytes before its guard
+  std::map<std::string, cl::Kernel> kernels_;
+};
+
+}  // namespace
+
+std::unique_ptr<SmoothBackend> make_opencl_backend(int device, int work_group_size,
+                                                   const HexMesh& mesh, const MeshAdjacency& adj,
+                                                   const std::vector<std::vector<int32_t>>& sets,
+                                                   const NodeOpSettings& settings) {
+  return std::make_unique<OpenClBackend>(open_device(device), mesh, adj, sets, settings,
+                                         work_group_size);
+}
+
+}  // namespace hexsmooth

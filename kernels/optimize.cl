@@ -1,0 +1,80 @@
+/* Targeted optimization (paper section 2), as two launches per node set:
+ *
+ * hs_gradient: one work-item per node of the set. For marked nodes, the objective f0 and its
+ *   negative-corner count at the old position and the unit finite-difference gradient (eq. 7).
+ *   Reads x, y, z, the hex CSR, marked, alpha (alpha_max per node), target (S_t per node).
+ *   Writes f0, neg0, dir (3 per slot), has_dir (0: node stays) at the set slot i.
+ * hs_line_search: one work-item per node of the set. Binary-chop trials along dir; writes the best
+ *   accepted position (or the old one) to nx, ny, nz at the node, and the per-group move count.
+ *   x, y, z must not alias nx, ny, nz; hs_commit (laplace.cl) then ends the pass.
+ * hs_begin_optimization: one work-item per node: alpha = mean edge length at the node, target =
+ *   the constant S_t, the node's alpha, or 0 (no size factor). */
+#pragma OPENCL FP_CONTRACT OFF
+#include "common/node_ops.h"
+#include "common/reduce.h"
+
+__kernel void hs_gradient(__global const double *x, __global const double *y,
+                          __global const double *z, __global const int *hex_nodes,
+                          __global const int *nh_offsets, __global const int *nh_hexes,
+                          __global const unsigned char *nh_corner, __global const int *set_nodes,
+                          int set_begin, int set_count, __global const unsigned char *marked,
+                          __global const double *alpha, __global const double *target,
+                          double eps_rel, int mode, __global double *f0, __global int *neg0,
+                          __global double *dir, __global unsigned char *has_dir) {
+  const int i = (int)get_global_id(0);
+  if (i >= set_count) return;
+  const int node = set_nodes[set_begin + i];
+  int ok = 0;
+  double f = 0.0, d[3] = {0.0, 0.0, 0.0};
+  int neg = 0;
+  if (marked[node])
+    ok = hs_node_gradient(HS_NODE_MESH_ARGS, node, target[node], alpha[node], eps_rel, mode, &f,
+                          &neg, d);
+  f0[i] = f;
+  neg0[i] = neg;
+  dir[3 * i + 0] = d[0];
+  dir[3 * i + 1] = d[1];
+  dir[3 * i + 2] = d[2];
+  has_dir[i] = (unsigned char)ok;
+}
+
+__kernel void hs_line_search(__global const double *x, __global const double *y,
+                             __global const double *z, __global const int *hex_nodes,
+                             __global const int *nh_offsets, __global const int *nh_hexes,
+                             __global const unsigned char *nh_corner,
+                             __global const int *set_nodes, int set_begin, int set_count,
+                             __global const double *alpha, __global const double *target,
+                             int steps, int mode, __global const double *f0,
+                             __global const int *neg0, __global const double *dir,
+                             __global const unsigned char *has_dir, __global double *nx,
+                             __global double *ny, __global double *nz, __global int *group_moved,
+                             __local int *scratch_int) {
+  const int i = (int)get_global_id(0);
+  int moved = 0;
+  if (i < set_count) {
+    const int node = set_nodes[set_begin + i];
+    double p[3] = {x[node], y[node], z[node]};
+    if (has_dir[i]) {
+      const double d[3] = {dir[3 * i + 0], dir[3 * i + 1], dir[3 * i + 2]};
+      moved = hs_node_line_search(HS_NODE_MESH_ARGS, node, target[node], alpha[node], steps, mode,
+                                  f0[i], neg0[i], d, p);
+    }
+    nx[node] = p[0];
+    ny[node] = p[1];
+    nz[node] = p[2];
+  }
+  const int count = hs_group_sum_int(scratch_int, moved);
+  if (get_local_id(0) == 0) group_moved[get_group_id(0)] = count;
+}
+
+__kernel void hs_begin_optimization(__global const double *x, __global const double *y,
+                                    __global const double *z, __global const int *nn_offsets,
+                                    __global const int *nn_nodes, int num_nodes, int size_factor,
+                                    double target_size, __global double *alpha,
+                                    __global double *target) {
+  const int n = (int)get_global_id(0);
+  if (n >= num_nodes) return;
+  const double a = hs_node_mean_edge(x, y, z, nn_offsets, nn_nodes, n);
+  alpha[n] = a;
+  target[n] = !size_factor ? 0.0 : target_size > 0.0 ? target_size : a;
+}

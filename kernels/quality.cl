@@ -1,0 +1,54 @@
+/* Quality and the targeted node set.
+ *
+ * hs_hex_quality: one work-item per hex. Writes hex_js[h] (eq. 2) and per work-group the minimum
+ *   Js and the count of hexes with Js <= 0.
+ * hs_mark_touching: one work-item per node: touches[n] = 1 where a hex around n has Js <= threshold.
+ * hs_mark_targets: one work-item per node: marked[n] = 1 for free nodes of any hex that holds a
+ *   touching node (the paper's one extra layer); per work-group count of marked nodes. */
+#pragma OPENCL FP_CONTRACT OFF
+#include "common/node_ops.h"
+#include "common/reduce.h"
+
+__kernel void hs_hex_quality(__global const double *x, __global const double *y,
+                             __global const double *z, __global const int *hex_nodes,
+                             int num_hexes, __global double *hex_js, __global double *group_min,
+                             __global int *group_inverted, __local double *scratch_double,
+                             __local int *scratch_int) {
+  const int h = (int)get_global_id(0);
+  double js = 1.0;
+  int inverted = 0;
+  if (h < num_hexes) {
+    js = hs_hex_js_at(x, y, z, hex_nodes, h);
+    hex_js[h] = js;
+    inverted = js <= 0.0;
+  }
+  const double worst = hs_group_min_double(scratch_double, js);
+  const int count = hs_group_sum_int(scratch_int, inverted);
+  if (get_local_id(0) == 0) {
+    group_min[get_group_id(0)] = worst;
+    group_inverted[get_group_id(0)] = count;
+  }
+}
+
+__kernel void hs_mark_touching(__global const int *nh_offsets, __global const int *nh_hexes,
+                               __global const double *hex_js, double threshold, int num_nodes,
+                               __global unsigned char *touches) {
+  const int n = (int)get_global_id(0);
+  if (n >= num_nodes) return;
+  touches[n] = (unsigned char)hs_node_touches_bad_hex(nh_offsets, nh_hexes, hex_js, threshold, n);
+}
+
+__kernel void hs_mark_targets(__global const int *hex_nodes, __global const int *nh_offsets,
+                              __global const int *nh_hexes, __global const unsigned char *touches,
+                              __global const unsigned char *fixed, int num_nodes,
+                              __global unsigned char *marked, __global int *group_count,
+                              __local int *scratch_int) {
+  const int n = (int)get_global_id(0);
+  int mark = 0;
+  if (n < num_nodes) {
+    mark = !fixed[n] && hs_node_near_bad_hex(hex_nodes, nh_offsets, nh_hexes, touches, n);
+    marked[n] = (unsigned char)mark;
+  }
+  const int count = hs_group_sum_int(scratch_int, mark);
+  if (get_local_id(0) == 0) group_count[get_group_id(0)] = count;
+}
