@@ -8,6 +8,8 @@ packages=(
   libcli11-dev              # command line parsing
   libgtest-dev              # tests
   libbenchmark-dev          # bench/
+  ocl-icd-opencl-dev opencl-clhpp-headers   # OpenCL loader, headers, C++ bindings
+  pocl-opencl-icd           # the OpenCL CPU device the tests run on
 )
 
 missing=()

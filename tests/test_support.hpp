@@ -20,10 +20,11 @@ struct CommandResult {
   std::string output;  // stdout and stderr together
 };
 
-// Runs the hexsmooth CLI with the given argument string, capturing its output.
-inline CommandResult run_cli(const std::string& args) {
+// Runs the hexsmooth CLI with the given argument string (and environment assignments before it),
+// capturing its output.
+inline CommandResult run_cli(const std::string& args, const std::string& env = "") {
   CommandResult r;
-  const std::string cmd = std::string(HEXSMOOTH_EXE) + " " + args + " 2>&1";
+  const std::string cmd = env + " " + std::string(HEXSMOOTH_EXE) + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
   char buf[4096];
