@@ -19,7 +19,7 @@ find_package(CLI11 REQUIRED)
 find_package(OpenCL REQUIRED)
 
 # Kernel sources, includes inlined, embedded as one string (cmake/EmbedKernels.cmake).
-set(HEXSMOOTH_KERNELS laplace.cl optimize.cl quality.cl)
+set(HEXSMOOTH_KERNELS laplace.cl optimize.cl quality.cl triad.cl)
 file(GLOB HEXSMOOTH_KERNEL_DEPS ${CMAKE_CURRENT_SOURCE_DIR}/kernels/*.cl
      ${CMAKE_CURRENT_SOURCE_DIR}/kernels/common/*.h)
 string(REPLACE ";" "," HEXSMOOTH_KERNEL_LIST "${HEXSMOOTH_KERNELS}")

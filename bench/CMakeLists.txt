@@ -4,3 +4,11 @@ target_link_libraries(hexsmooth-bench-meshes PRIVATE hexsmooth_core)
 target_compile_definitions(hexsmooth-bench-meshes PRIVATE HEXSMOOTH_DATA_DIR="${HEXSMOOTH_DATA_DIR}")
 hexsmooth_set_flags(hexsmooth-bench-meshes)
 set_target_properties(hexsmooth-bench-meshes PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# hexsmooth-bench: the kernel benchmark runner (Google Benchmark).
+find_package(benchmark REQUIRED)
+add_executable(hexsmooth-bench kernel_bench.cpp)
+target_link_libraries(hexsmooth-bench PRIVATE hexsmooth_core benchmark::benchmark)
+target_compile_definitions(hexsmooth-bench PRIVATE HEXSMOOTH_DATA_DIR="${HEXSMOOTH_DATA_DIR}")
+hexsmooth_set_flags(hexsmooth-bench)
+set_target_properties(hexsmooth-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -63,8 +63,7 @@ __kernel void hs_line_search(__global const double *x, __global const double *y,
     ny[node] = p[1];
     nz[node] = p[2];
   }
-  const int count = hs_group_sum_int(scratch_int, moved);
-  if (get_local_id(0) == 0) group_moved[get_group_id(0)] = count;
+  hs_group_sum(scratch_int, moved, group_moved);
 }
 
 __kernel void hs_begin_optimization(__global const double *x, __global const double *y,

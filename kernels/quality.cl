@@ -22,12 +22,7 @@ __kernel void hs_hex_quality(__global const double *x, __global const double *y,
     hex_js[h] = js;
     inverted = js <= 0.0;
   }
-  const double worst = hs_group_min_double(scratch_double, js);
-  const int count = hs_group_sum_int(scratch_int, inverted);
-  if (get_local_id(0) == 0) {
-    group_min[get_group_id(0)] = worst;
-    group_inverted[get_group_id(0)] = count;
-  }
+  hs_group_sum_min(scratch_int, scratch_double, inverted, js, group_inverted, group_min);
 }
 
 __kernel void hs_mark_touching(__global const int *nh_offsets, __global const int *nh_hexes,
@@ -49,6 +44,5 @@ __kernel void hs_mark_targets(__global const int *hex_nodes, __global const int 
     mark = !fixed[n] && hs_node_near_bad_hex(hex_nodes, nh_offsets, nh_hexes, touches, n);
     marked[n] = (unsigned char)mark;
   }
-  const int count = hs_group_sum_int(scratch_int, mark);
-  if (get_local_id(0) == 0) group_count[get_group_id(0)] = count;
+  hs_group_sum(scratch_int, mark, group_count);
 }

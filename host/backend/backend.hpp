@@ -12,7 +12,7 @@ namespace hexsmooth {
 // What one (sub-)pass did: moves are counts and a maximum, safe to reduce in any order.
 struct PassResult {
   int64_t moved = 0;
-  double max_rel_move = 0;  // largest move over the node's mean edge length
+  double max_rel_move2 = 0;  // largest squared move over the node's mean squared edge length
 };
 
 // Mesh-wide quality from the device: a minimum and a count, safe to reduce in any order.
@@ -75,6 +75,10 @@ struct BackendChoice {
 };
 
 bool parse_backend(const std::string& name, BackendKind& out);
+
+// Each node's mean squared edge length at the given positions (the shared hs_node_mean_edge2):
+// the scale of the Laplacian convergence measure, computed once from the input by every backend.
+std::vector<double> mean_edge2(const HexMesh& mesh, const MeshAdjacency& adj);
 
 // Builds the chosen backend; for kAuto without an fp64 device, the reference one, and *notice says
 // so.

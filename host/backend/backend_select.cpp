@@ -3,7 +3,19 @@
 #include "backend/backend.hpp"
 #include "backend/opencl/devices.hpp"
 
+extern "C" {
+#include "common/node_ops.h"
+}
+
 namespace hexsmooth {
+
+std::vector<double> mean_edge2(const HexMesh& mesh, const MeshAdjacency& adj) {
+  std::vector<double> e(mesh.num_nodes());
+  for (int32_t n = 0; n < mesh.num_nodes(); ++n)
+    e[n] = hs_node_mean_edge2(mesh.x.data(), mesh.y.data(), mesh.z.data(), adj.nn_offsets.data(),
+                              adj.nn_nodes.data(), n);
+  return e;
+}
 
 bool parse_backend(const std::string& name, BackendKind& out) {
   if (name == "auto")

@@ -26,6 +26,7 @@ class ReferenceBackend final : public SmoothBackend {
     alpha_.assign(mesh.num_nodes(), 0.0);
     target_.assign(mesh.num_nodes(), 0.0);
     marked_.assign(mesh.num_nodes(), 0);
+    edge2_ = mean_edge2(mesh, adj);
   }
 
   const char* name() const override { return "reference"; }
@@ -38,7 +39,7 @@ class ReferenceBackend final : public SmoothBackend {
       hs_laplace_target(x_.data(), y_.data(), z_.data(), adj_.nn_offsets.data(),
                         adj_.nn_nodes.data(), n, p);
       if (smart && !hs_laplace_accept(ARGS, n, p, 0.0, s_.objective_mode)) continue;
-      record(n, p, r);
+      record(n, p, hs_relative_move2(x_[n], y_[n], z_[n], p, edge2_[n]), r);
     }
     commit();
     return r;
@@ -79,7 +80,7 @@ class ReferenceBackend final : public SmoothBackend {
                            &neg0, d) &&
           hs_node_line_search(ARGS, n, target_[n], alpha_[n], s_.line_search_steps,
                               s_.objective_mode, f0, neg0, d, p))
-        record(n, p, r);
+        record(n, p, 0.0, r);
     }
     commit();
     return r;
@@ -111,10 +112,8 @@ class ReferenceBackend final : public SmoothBackend {
     int32_t node;
     double p[3];
   };
-  void record(int32_t n, const double p[3], PassResult& r) {
-    const double rel = hs_relative_move(x_.data(), y_.data(), z_.data(), adj_.nn_offsets.data(),
-                                        adj_.nn_nodes.data(), n, p);
-    r.max_rel_move = std::max(r.max_rel_move, rel);
+  void record(int32_t n, const double p[3], double rel_move2, PassResult& r) {
+    r.max_rel_move2 = std::max(r.max_rel_move2, rel_move2);
     ++r.moved;
     moves_.push_back({n, {p[0], p[1], p[2]}});
   }
@@ -128,7 +127,7 @@ class ReferenceBackend final : public SmoothBackend {
   NodeOpSettings s_;
   std::vector<double> x_, y_, z_;
   std::vector<double> saved_x_, saved_y_, saved_z_;
-  std::vector<double> alpha_, target_;
+  std::vector<double> alpha_, target_, edge2_;
   std::vector<uint8_t> marked_;
   std::vector<Move> moves_;
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "backend/backend.hpp"
@@ -63,7 +64,7 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
     for (int c = 0; c < nsets; ++c) {
       const PassResult r = backend->laplace(c, !plain);
       pass.moved += r.moved;
-      pass.max_rel_move = std::max(pass.max_rel_move, r.max_rel_move);
+      pass.max_rel_move2 = std::max(pass.max_rel_move2, r.max_rel_move2);
     }
     if (plain && !paper) {
       const QualityStats now = backend->quality_stats();
@@ -78,8 +79,8 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
     ++lap.passes;
     lap.moves += pass.moved;
     report(progress, plain ? "laplace" : "laplace(smart)", it + 1, o.laplace_iters, pass.moved,
-           "largest relative move", pass.max_rel_move);
-    if (!paper && (pass.moved == 0 || pass.max_rel_move < o.laplace_tol)) break;
+           "largest relative move", std::sqrt(pass.max_rel_move2));
+    if (!paper && (pass.moved == 0 || pass.max_rel_move2 < o.laplace_tol * o.laplace_tol)) break;
   }
   lap.seconds = seconds_since(t0);
   rep.phases.push_back(lap);

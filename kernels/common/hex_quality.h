@@ -7,38 +7,40 @@
 #include "hex_topology.h"
 
 /* Corner scaled Jacobian, paper eq. (1): det[E_i/|E_i|, E_j/|E_j|, E_k/|E_k|] of the three ordered
- * edges leaving corner k. Range [-1, 1]; 1 for every corner of the unit cube. A zero-length edge
- * gives -1, the worst value, never inf or NaN. Also returns the shortest of the three edge lengths
- * (e_s of eq. 6) through min_edge. */
-HS_INLINE double hs_corner_scaled_jacobian(const double c[24], int k, double* min_edge) {
-  double e[3][3];
-  double len_min = 0.0;
-  int valid = 1;
+ * edges leaving corner k, computed as det[E_i, E_j, E_k] / sqrt(|E_i|^2 |E_j|^2 |E_k|^2): one square
+ * root and one division instead of three and nine, the same value up to rounding. Range [-1, 1];
+ * 1 for every corner of the unit cube. A zero-length edge gives -1, the worst value, never inf or
+ * NaN. Where min_edge is not null it receives the shortest of the three edges (e_s of eq. 6). Exact
+ * under scaling by powers of two; edge lengths must stay within about 1e-50 .. 1e50. */
+HS_INLINE double hs_corner_scaled_jacobian(const double c[24], int k, double *min_edge) {
+  double e[3][3], len2[3];
   for (int a = 0; a < 3; ++a) {
     const int n = hs_hex_corner_edges[k][a];
-    const double dx = c[3 * n + 0] - c[3 * k + 0];
-    const double dy = c[3 * n + 1] - c[3 * k + 1];
-    const double dz = c[3 * n + 2] - c[3 * k + 2];
-    const double len = hs_sqrt(dx * dx + dy * dy + dz * dz);
-    if (!(len > 0.0)) valid = 0;
-    if (a == 0 || len < len_min) len_min = len;
-    e[a][0] = valid ? dx / len : 0.0;
-    e[a][1] = valid ? dy / len : 0.0;
-    e[a][2] = valid ? dz / len : 0.0;
+    e[a][0] = c[3 * n + 0] - c[3 * k + 0];
+    e[a][1] = c[3 * n + 1] - c[3 * k + 1];
+    e[a][2] = c[3 * n + 2] - c[3 * k + 2];
+    len2[a] = e[a][0] * e[a][0] + e[a][1] * e[a][1] + e[a][2] * e[a][2];
   }
-  *min_edge = len_min;
-  if (!valid) return -1.0;
-  return e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) +
-         e[0][1] * (e[1][2] * e[2][0] - e[1][0] * e[2][2]) +
-         e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+  if (min_edge) {
+    double m = len2[0];
+    if (len2[1] < m) m = len2[1];
+    if (len2[2] < m) m = len2[2];
+    *min_edge = hs_sqrt(m);
+  }
+  const double norm2 = len2[0] * len2[1] * len2[2];
+  if (!(norm2 > 0.0)) return -1.0;
+  const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) +
+                     e[0][1] * (e[1][2] * e[2][0] - e[1][0] * e[2][2]) +
+                     e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+  const double q = det / hs_sqrt(norm2);
+  return q > 1.0 ? 1.0 : q < -1.0 ? -1.0 : q; /* rounding must not leave the range */
 }
 
 /* Hex scaled Jacobian, paper eq. (2): minimum of the 8 corner values. Range [-1, 1]. */
 HS_INLINE double hs_hex_scaled_jacobian(const double c[24]) {
   double worst = 1.0;
   for (int k = 0; k < HS_HEX_CORNERS; ++k) {
-    double e_s;
-    const double q = hs_corner_scaled_jacobian(c, k, &e_s);
+    const double q = hs_corner_scaled_jacobian(c, k, 0);
     if (q < worst) worst = q;
   }
   return worst;
@@ -52,10 +54,10 @@ HS_INLINE double hs_size_factor(double e_s, double s_t) {
 
 /* Corner value of the nodal objective, paper eq. (4): S_f * det. s_t <= 0 means no size factor. */
 HS_INLINE double hs_corner_objective(const double c[24], int k, double s_t) {
+  if (!(s_t > 0.0)) return hs_corner_scaled_jacobian(c, k, 0);
   double e_s;
   const double det = hs_corner_scaled_jacobian(c, k, &e_s);
-  if (s_t > 0.0 && e_s > 0.0) return hs_size_factor(e_s, s_t) * det;
-  return det;
+  return e_s > 0.0 ? hs_size_factor(e_s, s_t) * det : det;
 }
 
 #endif

@@ -70,16 +70,6 @@ HS_INLINE double hs_node_mean_edge(HS_GLOBAL const double *x, HS_GLOBAL const do
   return end > begin ? sum / (double)(end - begin) : 0.0;
 }
 
-/* Length of the move from the node's old position to p over its mean edge length: the
- * scale-free convergence measure of the Laplacian passes. */
-HS_INLINE double hs_relative_move(HS_GLOBAL const double *x, HS_GLOBAL const double *y,
-                                  HS_GLOBAL const double *z, HS_GLOBAL const int *nn_offsets,
-                                  HS_GLOBAL const int *nn_nodes, int node, const double p[3]) {
-  const double dx = p[0] - x[node], dy = p[1] - y[node], dz = p[2] - z[node];
-  const double edge = hs_node_mean_edge(x, y, z, nn_offsets, nn_nodes, node);
-  return edge > 0.0 ? hs_sqrt(dx * dx + dy * dy + dz * dz) / edge : 0.0;
-}
-
 /* Laplacian target: the mean of the edge neighbours' old positions, summed in canonical order. */
 HS_INLINE void hs_laplace_target(HS_GLOBAL const double *x, HS_GLOBAL const double *y,
                                  HS_GLOBAL const double *z, HS_GLOBAL const int *nn_offsets,
@@ -96,6 +86,29 @@ HS_INLINE void hs_laplace_target(HS_GLOBAL const double *x, HS_GLOBAL const doub
   p[0] = end > begin ? sx / count : x[node];
   p[1] = end > begin ? sy / count : y[node];
   p[2] = end > begin ? sz / count : z[node];
+}
+
+/* Mean squared length of the edges at a node, in canonical order: the scale of the Laplacian
+ * convergence measure, taken once from the input positions. */
+HS_INLINE double hs_node_mean_edge2(HS_GLOBAL const double *x, HS_GLOBAL const double *y,
+                                    HS_GLOBAL const double *z, HS_GLOBAL const int *nn_offsets,
+                                    HS_GLOBAL const int *nn_nodes, int node) {
+  double sum = 0.0;
+  const int begin = nn_offsets[node], end = nn_offsets[node + 1];
+  for (int i = begin; i < end; ++i) {
+    const int n = nn_nodes[i];
+    const double dx = x[n] - x[node], dy = y[n] - y[node], dz = z[n] - z[node];
+    sum += dx * dx + dy * dy + dz * dz;
+  }
+  return end > begin ? sum / (double)(end - begin) : 0.0;
+}
+
+/* Squared length of a move from (x0, y0, z0) to p over the node's mean squared edge length: the
+ * scale-free convergence measure of the Laplacian passes, free of square roots. */
+HS_INLINE double hs_relative_move2(double x0, double y0, double z0, const double p[3],
+                                   double edge2) {
+  const double dx = p[0] - x0, dy = p[1] - y0, dz = p[2] - z0;
+  return edge2 > 0.0 ? (dx * dx + dy * dy + dz * dz) / edge2 : 0.0;
 }
 
 /* "Smart" acceptance of a Laplacian target: keep it where it turns corners positive, or where it

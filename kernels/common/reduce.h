@@ -1,32 +1,63 @@
-/* Work-group reductions for the kernels (OpenCL only): every work-item calls them with its value,
- * work-item 0 gets the group's result. Any work-group size, power of two or not. Counts are sums of
- * integers and the rest are maxima or minima, so the mesh-wide results do not depend on the
- * work-group size or on the order in which the host combines the groups. */
+/* Work-group reductions for the kernels (OpenCL only): each work-item stores its values in local
+ * memory, and after one barrier work-item 0 combines them. One barrier instead of a log-depth tree:
+ * on CPU devices every barrier splits the work-group loop, and the serial combine is a few cycles
+ * per item. Works for any work-group size. The combined values are integer sums, minima and maxima,
+ * so the results do not depend on the work-group size or on the order the host combines groups. */
 #ifndef HEXSMOOTH_REDUCE_H
 #define HEXSMOOTH_REDUCE_H
 
 #ifdef __OPENCL_C_VERSION__
 #pragma OPENCL FP_CONTRACT OFF
 
-#define HS_DEFINE_GROUP_REDUCE(NAME, T, COMBINE)                                    \
-  static inline T NAME(__local T *scratch, T value) {                              \
-    const int lid = (int)get_local_id(0), size = (int)get_local_size(0);            \
-    scratch[lid] = value;                                                          \
-    barrier(CLK_LOCAL_MEM_FENCE);                                                  \
-    for (int step = 1; step < size; step <<= 1) {                                  \
-      if (lid % (2 * step) == 0 && lid + step < size)                              \
-        scratch[lid] = COMBINE(scratch[lid], scratch[lid + step]);                  \
-      barrier(CLK_LOCAL_MEM_FENCE);                                                \
-    }                                                                              \
-    return scratch[0];                                                             \
+/* Sum of an int and maximum of a double over the group; work-item 0 writes them to out_*. */
+static inline void hs_group_sum_max(__local int *si, __local double *sd, int count, double value,
+                                    __global int *out_sum, __global double *out_max) {
+  const int lid = (int)get_local_id(0);
+  si[lid] = count;
+  sd[lid] = value;
+  barrier(CLK_LOCAL_MEM_FENCE);
+  if (lid == 0) {
+    int sum = 0;
+    double m = sd[0];
+    for (int i = 0; i < (int)get_local_size(0); ++i) {
+      sum += si[i];
+      if (sd[i] > m) m = sd[i];
+    }
+    out_sum[get_group_id(0)] = sum;
+    out_max[get_group_id(0)] = m;
   }
+}
 
-#define HS_ADD(a, b) ((a) + (b))
-#define HS_MAX(a, b) ((a) > (b) ? (a) : (b))
-#define HS_MIN(a, b) ((a) < (b) ? (a) : (b))
-HS_DEFINE_GROUP_REDUCE(hs_group_sum_int, int, HS_ADD)
-HS_DEFINE_GROUP_REDUCE(hs_group_max_double, double, HS_MAX)
-HS_DEFINE_GROUP_REDUCE(hs_group_min_double, double, HS_MIN)
+/* Sum of an int and minimum of a double over the group. */
+static inline void hs_group_sum_min(__local int *si, __local double *sd, int count, double value,
+                                    __global int *out_sum, __global double *out_min) {
+  const int lid = (int)get_local_id(0);
+  si[lid] = count;
+  sd[lid] = value;
+  barrier(CLK_LOCAL_MEM_FENCE);
+  if (lid == 0) {
+    int sum = 0;
+    double m = sd[0];
+    for (int i = 0; i < (int)get_local_size(0); ++i) {
+      sum += si[i];
+      if (sd[i] < m) m = sd[i];
+    }
+    out_sum[get_group_id(0)] = sum;
+    out_min[get_group_id(0)] = m;
+  }
+}
+
+/* Sum of an int over the group. */
+static inline void hs_group_sum(__local int *si, int count, __global int *out_sum) {
+  const int lid = (int)get_local_id(0);
+  si[lid] = count;
+  barrier(CLK_LOCAL_MEM_FENCE);
+  if (lid == 0) {
+    int sum = 0;
+    for (int i = 0; i < (int)get_local_size(0); ++i) sum += si[i];
+    out_sum[get_group_id(0)] = sum;
+  }
+}
 #endif
 
 #endif

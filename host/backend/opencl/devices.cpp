@@ -35,6 +35,10 @@ cl::Program build_program(const cl::Context& context, const cl::Device& device) 
 
 std::vector<DeviceInfo> list_devices() {
   std::vector<DeviceInfo> out;
+  // PoCL's default work-group vectorizer makes these gather-heavy kernels about 2x slower on CPUs
+  // than plain work-item loops (measured in bench/README.md); ask for loops unless the user chose.
+  // Other platforms ignore the variable, and the results are the same bits either way.
+  setenv("POCL_WORK_GROUP_METHOD", "loops", /*overwrite=*/0);
   std::vector<cl::Platform> platforms;
   try {
     cl::Platform::get(&platforms);

@@ -8,6 +8,7 @@
 
 #include "backend/backend.hpp"
 #include "backend/opencl/devices.hpp"
+#include "util/errors.hpp"
 
 extern "C" {
 #include "common/node_ops.h"
@@ -25,7 +26,9 @@ class OpenClBackend final : public SmoothBackend {
                 const std::vector<std::vector<int32_t>>& sets, const NodeOpSettings& s,
                 int work_group_size)
       : rt_(std::move(rt)), q_(rt_->queue), s_(s), nn_(mesh.num_nodes()), nh_(mesh.num_hexes()) {
+    const int64_t free_nodes = std::count(mesh.fixed.begin(), mesh.fixed.end(), 0);
     for (const auto& set : sets) {
+      covers_all_free_.push_back(static_cast<int64_t>(set.size()) == free_nodes);
       set_begin_.push_back(static_cast<int>(set_nodes_host_.size()));
       set_nodes_host_.insert(set_nodes_host_.end(), set.begin(), set.end());
       set_count_.push_back(static_cast<int>(set.size()));
@@ -41,6 +44,7 @@ class OpenClBackend final : public SmoothBackend {
     nn_offsets_ = input(adj.nn_offsets), nn_nodes_ = input(adj.nn_nodes);
     set_nodes_ = input(set_nodes_host_);
     fixed_ = input(mesh.fixed);
+    edge2_ = input(mean_edge2(mesh, adj));
     marked_ = output(nn_), touches_ = output(nn_);
     alpha_ = output(8 * size_t(nn_)), target_ = output(8 * size_t(nn_));
     hex_js_ = output(8 * size_t(nh_));
@@ -48,19 +52,19 @@ class OpenClBackend final : public SmoothBackend {
     f0_ = output(8 * slots), neg0_ = output(4 * slots), dir_ = output(24 * slots);
     has_dir_ = output(slots);
 
-    const size_t kernel_max = cl::Kernel(rt_->program, "hs_laplace")
-                                  .getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(rt_->info.device);
+    for (const char* name : {"hs_laplace_plain", "hs_laplace_smart", "hs_commit", "hs_gradient",
+                             "hs_line_search", "hs_begin_optimization", "hs_hex_quality",
+                             "hs_mark_touching", "hs_mark_targets"})
+      kernels_[name] = cl::Kernel(rt_->program, name);
+    size_t kernel_max = rt_->info.max_work_group;  // what every kernel accepts on this device
+    for (auto& [name, k] : kernels_)
+      kernel_max = std::min(kernel_max, k.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(rt_->info.device));
     wg_ = work_group_size > 0 ? size_t(work_group_size) : std::min<size_t>(64, kernel_max);
     if (wg_ > kernel_max)
-      throw std::runtime_error("work-group size " + std::to_string(wg_) +
-                               " exceeds the device limit " + std::to_string(kernel_max));
-    const size_t groups =
-        (std::max<size_t>({size_t(nn_), size_t(nh_), max_set_, 1}) + wg_ - 1) / wg_;
+      throw InputError("--work-group-size " + std::to_string(wg_) + ": the device allows at most " +
+                       std::to_string(kernel_max));
+    const size_t groups = (std::max<size_t>({size_t(nn_), size_t(nh_), max_set_, 1}) + wg_ - 1) / wg_;
     group_int_ = output(4 * groups), group_double_ = output(8 * groups);
-    for (const char* name :
-         {"hs_laplace", "hs_commit", "hs_gradient", "hs_line_search", "hs_begin_optimization",
-          "hs_hex_quality", "hs_mark_touching", "hs_mark_targets"})
-      kernels_[name] = cl::Kernel(rt_->program, name);
   }
 
   const char* name() const override { return "opencl"; }
@@ -69,15 +73,19 @@ class OpenClBackend final : public SmoothBackend {
     PassResult r;
     const int count = set_count_[set];
     if (count == 0) return r;
-    cl::Kernel& k = kernels_["hs_laplace"];
-    set_args(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, hex_nodes_, nh_offsets_,
-             nh_hexes_, nh_corner_, set_nodes_, set_begin_[set], count, int(smart),
-             s_.objective_mode, group_int_, group_double_, cl::Local(4 * wg_), cl::Local(8 * wg_));
+    cl::Kernel& k = kernels_[smart ? "hs_laplace_smart" : "hs_laplace_plain"];
+    set_args(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, edge2_, set_nodes_, set_begin_[set],
+             count, group_int_, group_double_, cl::Local(4 * wg_), cl::Local(8 * wg_));
+    if (smart) {
+      cl_uint i = 16;
+      for (const cl::Buffer* b : {&hex_nodes_, &nh_offsets_, &nh_hexes_, &nh_corner_}) k.setArg(i++, *b);
+      k.setArg(i, s_.objective_mode);
+    }
     const size_t groups = launch(k, count);
     commit(set);
     for (int v : read<int>(group_int_, groups)) r.moved += v;
     for (double v : read<double>(group_double_, groups))
-      r.max_rel_move = std::max(r.max_rel_move, v);
+      r.max_rel_move2 = std::max(r.max_rel_move2, v);
     return r;
   }
 
@@ -198,7 +206,13 @@ class OpenClBackend final : public SmoothBackend {
     q_.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(groups * wg_), cl::NDRange(wg_));
     return groups;
   }
+  // Ends a pass. x/y/z always hold the positions; nx/ny/nz hold the fixed nodes too (they never
+  // move), so a pass that wrote every free node can swap the buffers instead of copying back.
   void commit(int set) {
+    if (covers_all_free_[set]) {
+      std::swap(x_, nx_), std::swap(y_, ny_), std::swap(z_, nz_);
+      return;
+    }
     cl::Kernel& k = kernels_["hs_commit"];
     set_args(k, x_, y_, z_, nx_, ny_, nz_, set_nodes_, set_begin_[set], set_count_[set]);
     launch(k, set_count_[set]);
@@ -217,8 +231,9 @@ class OpenClBackend final : public SmoothBackend {
   size_t wg_ = 64, max_set_ = 0;
   std::vector<int32_t> set_nodes_host_;
   std::vector<int> set_begin_, set_count_;
+  std::vector<bool> covers_all_free_;  // the set holds every free node (the paper's Jacobi pass)
   cl::Buffer x_, y_, z_, nx_, ny_, nz_, sx_, sy_, sz_;
-  cl::Buffer hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, nn_offsets_, nn_nodes_, set_nodes_,
+  cl::Buffer edge2_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, nn_offsets_, nn_nodes_, set_nodes_,
       fixed_;
   cl::Buffer marked_, touches_, alpha_, target_, hex_js_, f0_, neg0_, dir_, has_dir_;
   cl::Buffer group_int_, group_double_;
