@@ -81,8 +81,8 @@ void bench_pass(benchmark::State& state, const std::string& mesh_name, BackendKi
   backend->mark_targets(1.0);  // every free node targeted
   auto run = [&] {
     switch (pass) {
-      case Pass::kLaplace: benchmark::DoNotOptimize(backend->laplace(0, false)); break;
-      case Pass::kOptimize: benchmark::DoNotOptimize(backend->optimize(0)); break;
+      case Pass::kLaplace: benchmark::DoNotOptimize(backend->laplace_pass(false)); break;
+      case Pass::kOptimize: benchmark::DoNotOptimize(backend->optimize_pass()); break;
       case Pass::kQuality: benchmark::DoNotOptimize(backend->quality_stats()); break;
     }
   };
@@ -104,14 +104,15 @@ void bench_pass(benchmark::State& state, const std::string& mesh_name, BackendKi
 void bench_smooth(benchmark::State& state, const std::string& mesh_name, BackendKind kind) {
   BenchMesh& m = mesh_named(mesh_name);
   SmoothOptions o;
-  double laplace = 0, optimize = 0;
+  SmoothReport last;
   for (auto _ : state) {
     HexMesh copy = m.mesh;
-    const SmoothReport r = smooth_mesh(copy, o, {}, {kind});
-    for (const PhaseReport& p : r.phases) (p.name == "laplace" ? laplace : optimize) += p.seconds;
+    last = smooth_mesh(copy, o, {}, {kind});
   }
-  state.counters["laplace_s"] = benchmark::Counter(laplace, benchmark::Counter::kAvgIterations);
-  state.counters["optimize_s"] = benchmark::Counter(optimize, benchmark::Counter::kAvgIterations);
+  for (const PhaseReport& p : last.phases) {  // the last run's phases (runs are identical)
+    state.counters[p.name + "_s"] = p.seconds;
+    state.counters[p.name + "_passes"] = p.passes;
+  }
 }
 
 // STREAM triad, best of several runs: a = b + s*c over three 128 MiB arrays.

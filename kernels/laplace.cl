@@ -5,7 +5,7 @@
  *          length from the input, the scale of the convergence measure).
  *   Writes nx, ny, nz at the set's nodes: the mean of the neighbours' old positions;
  *          group_moved / group_max_rel2: per work-group count of moved nodes and largest squared
- *          relative move. x, y, z must not alias nx, ny, nz.
+ *          relative move, at entry group_base + group id. x, y, z must not alias nx, ny, nz.
  * hs_laplace_smart: the same, but a node keeps its old position where hs_laplace_accept refuses
  *   the move (it also reads the hex CSR). A separate kernel so that the plain sweep stays small.
  * hs_commit: one work-item per node of the set; copies nx, ny, nz into x, y, z at those nodes,
@@ -20,7 +20,8 @@ __kernel void hs_laplace_plain(__global const double *x, __global const double *
                                __global const int *nn_nodes, __global const double *edge2,
                                __global const int *set_nodes, int set_begin, int set_count,
                                __global int *group_moved, __global double *group_max_rel2,
-                               __local int *scratch_int, __local double *scratch_double) {
+                               __local int *scratch_int, __local double *scratch_double,
+                               int group_base) {
   const int i = (int)get_global_id(0);
   int moved = 0;
   double rel2 = 0.0;
@@ -34,7 +35,8 @@ __kernel void hs_laplace_plain(__global const double *x, __global const double *
     ny[node] = p[1];
     nz[node] = p[2];
   }
-  hs_group_sum_max(scratch_int, scratch_double, moved, rel2, group_moved, group_max_rel2);
+  hs_group_sum_max(scratch_int, scratch_double, moved, rel2, group_moved, group_max_rel2,
+                   group_base);
 }
 
 __kernel void hs_laplace_smart(__global const double *x, __global const double *y,
@@ -44,7 +46,7 @@ __kernel void hs_laplace_smart(__global const double *x, __global const double *
                                __global const int *set_nodes, int set_begin, int set_count,
                                __global int *group_moved, __global double *group_max_rel2,
                                __local int *scratch_int, __local double *scratch_double,
-                               __global const int *hex_nodes, __global const int *nh_offsets,
+                               int group_base, __global const int *hex_nodes, __global const int *nh_offsets,
                                __global const int *nh_hexes,
                                __global const unsigned char *nh_corner, int mode) {
   const int i = (int)get_global_id(0);
@@ -66,7 +68,8 @@ __kernel void hs_laplace_smart(__global const double *x, __global const double *
     ny[node] = p[1];
     nz[node] = p[2];
   }
-  hs_group_sum_max(scratch_int, scratch_double, moved, rel2, group_moved, group_max_rel2);
+  hs_group_sum_max(scratch_int, scratch_double, moved, rel2, group_moved, group_max_rel2,
+                   group_base);
 }
 
 __kernel void hs_commit(__global double *x, __global double *y, __global double *z,

@@ -5,7 +5,8 @@
  *   Reads x, y, z, the hex CSR, marked, alpha (alpha_max per node), target (S_t per node).
  *   Writes f0, neg0, dir (3 per slot), has_dir (0: node stays) at the set slot i.
  * hs_line_search: one work-item per node of the set. Binary-chop trials along dir; writes the best
- *   accepted position (or the old one) to nx, ny, nz at the node, and the per-group move count.
+ *   accepted position (or the old one) to nx, ny, nz at the node, and the per-group move count at
+ *   entry group_base + group id.
  *   x, y, z must not alias nx, ny, nz; hs_commit (laplace.cl) then ends the pass.
  * hs_begin_optimization: one work-item per node: alpha = mean edge length at the node, target =
  *   the constant S_t, the node's alpha, or 0 (no size factor). */
@@ -48,7 +49,7 @@ __kernel void hs_line_search(__global const double *x, __global const double *y,
                              __global const int *neg0, __global const double *dir,
                              __global const unsigned char *has_dir, __global double *nx,
                              __global double *ny, __global double *nz, __global int *group_moved,
-                             __local int *scratch_int) {
+                             __local int *scratch_int, int group_base) {
   const int i = (int)get_global_id(0);
   int moved = 0;
   if (i < set_count) {
@@ -63,7 +64,7 @@ __kernel void hs_line_search(__global const double *x, __global const double *y,
     ny[node] = p[1];
     nz[node] = p[2];
   }
-  hs_group_sum(scratch_int, moved, group_moved);
+  hs_group_sum(scratch_int, moved, group_moved, group_base);
 }
 
 __kernel void hs_begin_optimization(__global const double *x, __global const double *y,

@@ -22,7 +22,7 @@ __kernel void hs_hex_quality(__global const double *x, __global const double *y,
     hex_js[h] = js;
     inverted = js <= 0.0;
   }
-  hs_group_sum_min(scratch_int, scratch_double, inverted, js, group_inverted, group_min);
+  hs_group_sum_min(scratch_int, scratch_double, inverted, js, group_inverted, group_min, 0);
 }
 
 __kernel void hs_mark_touching(__global const int *nh_offsets, __global const int *nh_hexes,
@@ -44,5 +44,5 @@ __kernel void hs_mark_targets(__global const int *hex_nodes, __global const int 
     mark = !fixed[n] && hs_node_near_bad_hex(hex_nodes, nh_offsets, nh_hexes, touches, n);
     marked[n] = (unsigned char)mark;
   }
-  hs_group_sum(scratch_int, mark, group_count);
+  hs_group_sum(scratch_int, mark, group_count, 0);
 }

@@ -41,16 +41,16 @@ class SmoothBackend {
  public:
   virtual ~SmoothBackend() = default;
   virtual const char* name() const = 0;
-  // Laplacian over every node of a set; smart = keep a move only where the nodal objective does
-  // not drop and no corner turns negative.
-  virtual PassResult laplace(int set, bool smart) = 0;
+  // One Laplacian pass: a sub-pass over each node set in turn, each reading old positions and
+  // committing at its end. smart = keep a move only where hs_laplace_accept allows it.
+  virtual PassResult laplace_pass(bool smart) = 0;
   // Fixes alpha_max and S_t per node from the current positions (the optimization's start).
   virtual void begin_optimization() = 0;
   // Marks the free nodes of hexes with Js <= threshold plus one layer of hexes; returns their
   // count.
   virtual int64_t mark_targets(double threshold) = 0;
-  // One optimization step for the marked nodes of a set.
-  virtual PassResult optimize(int set) = 0;
+  // One optimization pass: a sub-pass over the marked nodes of each set in turn.
+  virtual PassResult optimize_pass() = 0;
   virtual std::vector<double> hex_quality() = 0;
   virtual QualityStats quality_stats() = 0;
   // A copy of the coordinates to go back to when a pass made things worse.

@@ -31,10 +31,21 @@ class ReferenceBackend final : public SmoothBackend {
 
   const char* name() const override { return "reference"; }
 
-  PassResult laplace(int set, bool smart) override {
+  PassResult laplace_pass(bool smart) override {
     PassResult r;
+    for (const auto& set : sets_) laplace_sub_pass(set, smart, r);
+    return r;
+  }
+
+  PassResult optimize_pass() override {
+    PassResult r;
+    for (const auto& set : sets_) optimize_sub_pass(set, r);
+    return r;
+  }
+
+  void laplace_sub_pass(const std::vector<int32_t>& set, bool smart, PassResult& r) {
     moves_.clear();
-    for (int32_t n : sets_[set]) {
+    for (int32_t n : set) {
       double p[3];
       hs_laplace_target(x_.data(), y_.data(), z_.data(), adj_.nn_offsets.data(),
                         adj_.nn_nodes.data(), n, p);
@@ -42,7 +53,6 @@ class ReferenceBackend final : public SmoothBackend {
       record(n, p, hs_relative_move2(x_[n], y_[n], z_[n], p, edge2_[n]), r);
     }
     commit();
-    return r;
   }
 
   void begin_optimization() override {
@@ -69,10 +79,9 @@ class ReferenceBackend final : public SmoothBackend {
     return count;
   }
 
-  PassResult optimize(int set) override {
-    PassResult r;
+  void optimize_sub_pass(const std::vector<int32_t>& set, PassResult& r) {
     moves_.clear();
-    for (int32_t n : sets_[set]) {
+    for (int32_t n : set) {
       if (!marked_[n]) continue;
       double f0, d[3], p[3] = {0, 0, 0};
       int neg0;
@@ -83,7 +92,6 @@ class ReferenceBackend final : public SmoothBackend {
         record(n, p, 0.0, r);
     }
     commit();
-    return r;
   }
 
   std::vector<double> hex_quality() override {

@@ -48,42 +48,39 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
   s.line_search_steps = o.line_search_steps;
   auto backend = make_backend(choice, mesh, adj, sets, s, &rep.notice);
   rep.backend = backend->name();
-  const int nsets = static_cast<int>(sets.size());
   rep.phases.push_back({"setup", 0, 0, seconds_since(t0)});
 
   // Laplacian phase. Paper: plain Jacobi passes. Guarded: plain passes while each keeps the
   // mesh-wide (inverted, min Js) from getting worse; the first that does is undone and the rest
   // are smart passes that keep only the moves that help locally. Both stop early once converged.
-  t0 = std::chrono::steady_clock::now();
-  PhaseReport lap{"laplace"};
+  PhaseReport lap{"laplace"}, smart{"smart-laplace"};
   bool plain = true;
   QualityStats best = paper ? QualityStats{} : backend->quality_stats();
   for (int it = 0; it < o.laplace_iters; ++it) {
+    t0 = std::chrono::steady_clock::now();
     if (plain && !paper) backend->save_positions();
-    PassResult pass;
-    for (int c = 0; c < nsets; ++c) {
-      const PassResult r = backend->laplace(c, !plain);
-      pass.moved += r.moved;
-      pass.max_rel_move2 = std::max(pass.max_rel_move2, r.max_rel_move2);
-    }
+    const PassResult pass = backend->laplace_pass(!plain);
+    PhaseReport& phase = plain ? lap : smart;
     if (plain && !paper) {
       const QualityStats now = backend->quality_stats();
       if (worse_than(now, best)) {
         backend->restore_positions();
         plain = false;
+        lap.seconds += seconds_since(t0);
         --it;  // this pass again, as a smart one
         continue;
       }
       best = now;
     }
-    ++lap.passes;
-    lap.moves += pass.moved;
-    report(progress, plain ? "laplace" : "laplace(smart)", it + 1, o.laplace_iters, pass.moved,
+    ++phase.passes;
+    phase.moves += pass.moved;
+    phase.seconds += seconds_since(t0);
+    report(progress, plain ? "laplace" : "smart-laplace", it + 1, o.laplace_iters, pass.moved,
            "largest relative move", std::sqrt(pass.max_rel_move2));
     if (!paper && (pass.moved == 0 || pass.max_rel_move2 < o.laplace_tol * o.laplace_tol)) break;
   }
-  lap.seconds = seconds_since(t0);
   rep.phases.push_back(lap);
+  if (!paper) rep.phases.push_back(smart);
 
   // Targeted optimization of the nodes near hexes at or below the threshold.
   t0 = std::chrono::steady_clock::now();
@@ -92,8 +89,7 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
   for (int it = 0; it < o.opt_iters; ++it) {
     const int64_t targets = backend->mark_targets(o.threshold);
     if (targets == 0) break;
-    int64_t moved = 0;
-    for (int c = 0; c < nsets; ++c) moved += backend->optimize(c).moved;
+    const int64_t moved = backend->optimize_pass().moved;
     ++opt.passes;
     opt.moves += moved;
     report(progress, "optimize", it + 1, o.opt_iters, moved, "targeted nodes", double(targets));

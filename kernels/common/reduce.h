@@ -1,5 +1,6 @@
 /* Work-group reductions for the kernels (OpenCL only): each work-item stores its values in local
- * memory, and after one barrier work-item 0 combines them. One barrier instead of a log-depth tree:
+ * memory, and after one barrier work-item 0 combines them into entry base + group id of the
+ * output (so the sub-passes of one pass can each write their own range and be read back once). One barrier instead of a log-depth tree:
  * on CPU devices every barrier splits the work-group loop, and the serial combine is a few cycles
  * per item. Works for any work-group size. The combined values are integer sums, minima and maxima,
  * so the results do not depend on the work-group size or on the order the host combines groups. */
@@ -11,7 +12,7 @@
 
 /* Sum of an int and maximum of a double over the group; work-item 0 writes them to out_*. */
 static inline void hs_group_sum_max(__local int *si, __local double *sd, int count, double value,
-                                    __global int *out_sum, __global double *out_max) {
+                                    __global int *out_sum, __global double *out_max, int base) {
   const int lid = (int)get_local_id(0);
   si[lid] = count;
   sd[lid] = value;
@@ -23,14 +24,14 @@ static inline void hs_group_sum_max(__local int *si, __local double *sd, int cou
       sum += si[i];
       if (sd[i] > m) m = sd[i];
     }
-    out_sum[get_group_id(0)] = sum;
-    out_max[get_group_id(0)] = m;
+    out_sum[base + (int)get_group_id(0)] = sum;
+    out_max[base + (int)get_group_id(0)] = m;
   }
 }
 
 /* Sum of an int and minimum of a double over the group. */
 static inline void hs_group_sum_min(__local int *si, __local double *sd, int count, double value,
-                                    __global int *out_sum, __global double *out_min) {
+                                    __global int *out_sum, __global double *out_min, int base) {
   const int lid = (int)get_local_id(0);
   si[lid] = count;
   sd[lid] = value;
@@ -42,20 +43,20 @@ static inline void hs_group_sum_min(__local int *si, __local double *sd, int cou
       sum += si[i];
       if (sd[i] < m) m = sd[i];
     }
-    out_sum[get_group_id(0)] = sum;
-    out_min[get_group_id(0)] = m;
+    out_sum[base + (int)get_group_id(0)] = sum;
+    out_min[base + (int)get_group_id(0)] = m;
   }
 }
 
 /* Sum of an int over the group. */
-static inline void hs_group_sum(__local int *si, int count, __global int *out_sum) {
+static inline void hs_group_sum(__local int *si, int count, __global int *out_sum, int base) {
   const int lid = (int)get_local_id(0);
   si[lid] = count;
   barrier(CLK_LOCAL_MEM_FENCE);
   if (lid == 0) {
     int sum = 0;
     for (int i = 0; i < (int)get_local_size(0); ++i) sum += si[i];
-    out_sum[get_group_id(0)] = sum;
+    out_sum[base + (int)get_group_id(0)] = sum;
   }
 }
 #endif

@@ -63,29 +63,35 @@ class OpenClBackend final : public SmoothBackend {
     if (wg_ > kernel_max)
       throw InputError("--work-group-size " + std::to_string(wg_) + ": the device allows at most " +
                        std::to_string(kernel_max));
-    const size_t groups = (std::max<size_t>({size_t(nn_), size_t(nh_), max_set_, 1}) + wg_ - 1) / wg_;
+    // Room for the groups of every sub-pass of a pass (each set rounds up once) or of one sweep.
+    const size_t groups =
+        (std::max<size_t>({size_t(nn_), size_t(nh_), 1}) + wg_ - 1) / wg_ + set_count_.size() + 1;
     group_int_ = output(4 * groups), group_double_ = output(8 * groups);
   }
 
   const char* name() const override { return "opencl"; }
 
-  PassResult laplace(int set, bool smart) override {
-    PassResult r;
-    const int count = set_count_[set];
-    if (count == 0) return r;
+  PassResult laplace_pass(bool smart) override {
     cl::Kernel& k = kernels_[smart ? "hs_laplace_smart" : "hs_laplace_plain"];
-    set_args(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, edge2_, set_nodes_, set_begin_[set],
-             count, group_int_, group_double_, cl::Local(4 * wg_), cl::Local(8 * wg_));
-    if (smart) {
-      cl_uint i = 16;
-      for (const cl::Buffer* b : {&hex_nodes_, &nh_offsets_, &nh_hexes_, &nh_corner_}) k.setArg(i++, *b);
-      k.setArg(i, s_.objective_mode);
+    size_t base = 0;
+    for (size_t set = 0; set < set_count_.size(); ++set) {
+      const int count = set_count_[set];
+      if (count == 0) continue;
+      set_args(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, edge2_, set_nodes_,
+               set_begin_[set], count, group_int_, group_double_, cl::Local(4 * wg_),
+               cl::Local(8 * wg_), int(base));
+      if (smart) {
+        cl_uint i = 17;
+        for (const cl::Buffer* b : {&hex_nodes_, &nh_offsets_, &nh_hexes_, &nh_corner_})
+          k.setArg(i++, *b);
+        k.setArg(i, s_.objective_mode);
+      }
+      base += launch(k, count);
+      commit(set);
     }
-    const size_t groups = launch(k, count);
-    commit(set);
-    for (int v : read<int>(group_int_, groups)) r.moved += v;
-    for (double v : read<double>(group_double_, groups))
-      r.max_rel_move2 = std::max(r.max_rel_move2, v);
+    PassResult r;  // one read for the whole pass: the sub-passes wrote their own group ranges
+    for (int v : read<int>(group_int_, base)) r.moved += v;
+    for (double v : read<double>(group_double_, base)) r.max_rel_move2 = std::max(r.max_rel_move2, v);
     return r;
   }
 
@@ -109,22 +115,25 @@ class OpenClBackend final : public SmoothBackend {
     return total;
   }
 
-  PassResult optimize(int set) override {
-    PassResult r;
-    const int count = set_count_[set];
-    if (count == 0) return r;
+  PassResult optimize_pass() override {
     cl::Kernel& g = kernels_["hs_gradient"];
-    set_args(g, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
-             set_begin_[set], count, marked_, alpha_, target_, s_.eps_rel, s_.objective_mode, f0_,
-             neg0_, dir_, has_dir_);
-    launch(g, count);
     cl::Kernel& ls = kernels_["hs_line_search"];
-    set_args(ls, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
-             set_begin_[set], count, alpha_, target_, s_.line_search_steps, s_.objective_mode, f0_,
-             neg0_, dir_, has_dir_, nx_, ny_, nz_, group_int_, cl::Local(4 * wg_));
-    const size_t groups = launch(ls, count);
-    commit(set);
-    for (int v : read<int>(group_int_, groups)) r.moved += v;
+    size_t base = 0;
+    for (size_t set = 0; set < set_count_.size(); ++set) {
+      const int count = set_count_[set];
+      if (count == 0) continue;
+      set_args(g, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
+               set_begin_[set], count, marked_, alpha_, target_, s_.eps_rel, s_.objective_mode,
+               f0_, neg0_, dir_, has_dir_);
+      launch(g, count);
+      set_args(ls, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
+               set_begin_[set], count, alpha_, target_, s_.line_search_steps, s_.objective_mode,
+               f0_, neg0_, dir_, has_dir_, nx_, ny_, nz_, group_int_, cl::Local(4 * wg_), int(base));
+      base += launch(ls, count);
+      commit(set);
+    }
+    PassResult r;
+    for (int v : read<int>(group_int_, base)) r.moved += v;
     return r;
   }
 
