@@ -41,8 +41,9 @@ class SmoothBackend {
  public:
   virtual ~SmoothBackend() = default;
   virtual const char* name() const = 0;
-  // One Laplacian pass: a sub-pass over each node set in turn, each reading old positions and
-  // committing at its end. smart = keep a move only where hs_laplace_accept allows it.
+  // One Laplacian pass. Plain: one Jacobi pass over every free node (the paper's). Smart: a
+  // sub-pass over each node set (colour) in turn, keeping a move only where hs_laplace_accept
+  // allows it. Every (sub-)pass reads old positions and commits at its end.
   virtual PassResult laplace_pass(bool smart) = 0;
   // Fixes alpha_max and S_t per node from the current positions (the optimization's start).
   virtual void begin_optimization() = 0;

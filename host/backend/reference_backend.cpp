@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "backend/backend.hpp"
+#include "smooth/colouring.hpp"
 
 extern "C" {
 #include "common/node_ops.h"
@@ -23,6 +24,7 @@ class ReferenceBackend final : public SmoothBackend {
   ReferenceBackend(const HexMesh& mesh, const MeshAdjacency& adj,
                    std::vector<std::vector<int32_t>> sets, const NodeOpSettings& s)
       : mesh_(mesh), adj_(adj), sets_(std::move(sets)), s_(s), x_(mesh.x), y_(mesh.y), z_(mesh.z) {
+    all_free_ = single_free_set(mesh)[0];
     alpha_.assign(mesh.num_nodes(), 0.0);
     target_.assign(mesh.num_nodes(), 0.0);
     marked_.assign(mesh.num_nodes(), 0);
@@ -33,7 +35,11 @@ class ReferenceBackend final : public SmoothBackend {
 
   PassResult laplace_pass(bool smart) override {
     PassResult r;
-    for (const auto& set : sets_) laplace_sub_pass(set, smart, r);
+    if (smart) {
+      for (const auto& set : sets_) laplace_sub_pass(set, true, r);
+    } else {
+      laplace_sub_pass(all_free_, false, r);
+    }
     return r;
   }
 
@@ -132,6 +138,7 @@ class ReferenceBackend final : public SmoothBackend {
   const HexMesh& mesh_;
   const MeshAdjacency& adj_;
   std::vector<std::vector<int32_t>> sets_;
+  std::vector<int32_t> all_free_;
   NodeOpSettings s_;
   std::vector<double> x_, y_, z_;
   std::vector<double> saved_x_, saved_y_, saved_z_;

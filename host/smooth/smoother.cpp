@@ -50,7 +50,7 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
   rep.backend = backend->name();
   rep.phases.push_back({"setup", 0, 0, seconds_since(t0)});
 
-  // Laplacian phase. Paper: plain Jacobi passes. Guarded: plain passes while each keeps the
+  // Laplacian phase. Paper: plain Jacobi passes. Guarded: plain Jacobi passes while each keeps the
   // mesh-wide (inverted, min Js) from getting worse; the first that does is undone and the rest
   // are smart passes that keep only the moves that help locally. Both stop early once converged.
   PhaseReport lap{"laplace"}, smart{"smart-laplace"};

@@ -8,6 +8,7 @@
 
 #include "backend/backend.hpp"
 #include "backend/opencl/devices.hpp"
+#include "smooth/colouring.hpp"
 #include "util/errors.hpp"
 
 extern "C" {
@@ -27,7 +28,10 @@ class OpenClBackend final : public SmoothBackend {
                 int work_group_size)
       : rt_(std::move(rt)), q_(rt_->queue), s_(s), nn_(mesh.num_nodes()), nh_(mesh.num_hexes()) {
     const int64_t free_nodes = std::count(mesh.fixed.begin(), mesh.fixed.end(), 0);
-    for (const auto& set : sets) {
+    std::vector<std::vector<int32_t>> all = sets;  // the colours, then every free node (plain passes)
+    all.push_back(single_free_set(mesh)[0]);
+    colours_ = sets.size();
+    for (const auto& set : all) {
       covers_all_free_.push_back(static_cast<int64_t>(set.size()) == free_nodes);
       set_begin_.push_back(static_cast<int>(set_nodes_host_.size()));
       set_nodes_host_.insert(set_nodes_host_.end(), set.begin(), set.end());
@@ -74,7 +78,8 @@ class OpenClBackend final : public SmoothBackend {
   PassResult laplace_pass(bool smart) override {
     cl::Kernel& k = kernels_[smart ? "hs_laplace_smart" : "hs_laplace_plain"];
     size_t base = 0;
-    for (size_t set = 0; set < set_count_.size(); ++set) {
+    const size_t first = smart ? 0 : colours_, end = smart ? colours_ : colours_ + 1;
+    for (size_t set = first; set < end; ++set) {
       const int count = set_count_[set];
       if (count == 0) continue;
       set_args(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, edge2_, set_nodes_,
@@ -119,7 +124,7 @@ class OpenClBackend final : public SmoothBackend {
     cl::Kernel& g = kernels_["hs_gradient"];
     cl::Kernel& ls = kernels_["hs_line_search"];
     size_t base = 0;
-    for (size_t set = 0; set < set_count_.size(); ++set) {
+    for (size_t set = 0; set < colours_; ++set) {
       const int count = set_count_[set];
       if (count == 0) continue;
       set_args(g, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
@@ -239,6 +244,7 @@ class OpenClBackend final : public SmoothBackend {
   int nn_, nh_;
   size_t wg_ = 64, max_set_ = 0;
   std::vector<int32_t> set_nodes_host_;
+  size_t colours_ = 0;                  // sets [0, colours_) colour the free nodes; the last has all
   std::vector<int> set_begin_, set_count_;
   std::vector<bool> covers_all_free_;  // the set holds every free node (the paper's Jacobi pass)
   cl::Buffer x_, y_, z_, nx_, ny_, nz_, sx_, sy_, sz_;
