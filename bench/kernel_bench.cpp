@@ -104,6 +104,7 @@ void bench_pass(benchmark::State& state, const std::string& mesh_name, BackendKi
 void bench_smooth(benchmark::State& state, const std::string& mesh_name, BackendKind kind) {
   BenchMesh& m = mesh_named(mesh_name);
   SmoothOptions o;
+  if (kind == BackendKind::kOpenCl) open_device(-1);  // compile the kernels outside the timing
   SmoothReport last;
   for (auto _ : state) {
     HexMesh copy = m.mesh;

@@ -15,6 +15,9 @@ extern "C" {
 namespace hexsmooth {
 namespace {
 
+// Plain Laplacian passes between two checks of the mesh-wide quality (guarded method).
+constexpr int kGuardBlock = 4;
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -54,30 +57,48 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
   // mesh-wide (inverted, min Js) from getting worse; the first that does is undone and the rest
   // are smart passes that keep only the moves that help locally. Both stop early once converged.
   PhaseReport lap{"laplace"}, smart{"smart-laplace"};
+  const double tol2 = o.laplace_tol * o.laplace_tol;
+  auto converged = [&](const PassResult& p) {
+    return !paper && (p.moved == 0 || p.max_rel_move2 < tol2);
+  };
   bool plain = true;
   QualityStats best = paper ? QualityStats{} : backend->quality_stats();
-  for (int it = 0; it < o.laplace_iters; ++it) {
+  int it = 0;
+  bool done = false;
+  while (it < o.laplace_iters && !done) {
     t0 = std::chrono::steady_clock::now();
-    if (plain && !paper) backend->save_positions();
-    const PassResult pass = backend->laplace_pass(!plain);
-    PhaseReport& phase = plain ? lap : smart;
     if (plain && !paper) {
+      // A block of plain passes, kept only if the mesh-wide quality did not get worse; checking
+      // per block rather than per pass keeps the check's cost (a quality sweep) a fraction.
+      backend->save_positions();
+      std::vector<PassResult> block;
+      while (int(block.size()) < kGuardBlock && it + int(block.size()) < o.laplace_iters) {
+        block.push_back(backend->laplace_pass(false));
+        if (converged(block.back())) break;
+      }
       const QualityStats now = backend->quality_stats();
+      lap.seconds += seconds_since(t0);
       if (worse_than(now, best)) {
         backend->restore_positions();
-        plain = false;
-        lap.seconds += seconds_since(t0);
-        --it;  // this pass again, as a smart one
+        plain = false;  // the same passes again, as smart ones
         continue;
       }
       best = now;
+      for (const PassResult& p : block) {
+        ++lap.passes, lap.moves += p.moved, ++it;
+        report(progress, "laplace", it, o.laplace_iters, p.moved, "largest relative move",
+               std::sqrt(p.max_rel_move2));
+      }
+      done = converged(block.back());
+      continue;
     }
-    ++phase.passes;
-    phase.moves += pass.moved;
+    const PassResult pass = backend->laplace_pass(!plain && !paper);
+    PhaseReport& phase = paper ? lap : smart;
+    ++phase.passes, phase.moves += pass.moved, ++it;
     phase.seconds += seconds_since(t0);
-    report(progress, plain ? "laplace" : "smart-laplace", it + 1, o.laplace_iters, pass.moved,
+    report(progress, paper ? "laplace" : "smart-laplace", it, o.laplace_iters, pass.moved,
            "largest relative move", std::sqrt(pass.max_rel_move2));
-    if (!paper && (pass.moved == 0 || pass.max_rel_move2 < o.laplace_tol * o.laplace_tol)) break;
+    done = converged(pass);
   }
   rep.phases.push_back(lap);
   if (!paper) rep.phases.push_back(smart);
