@@ -73,7 +73,8 @@ void report(benchmark::State& state, const bench::PassSize& size, double seconds
 
 enum class Pass { kLaplace, kOptimize, kQuality };
 
-void bench_pass(benchmark::State& state, const std::string& mesh_name, BackendKind kind, Pass pass) {
+void bench_pass(benchmark::State& state, const std::string& mesh_name, BackendKind kind,
+                Pass pass) {
   BenchMesh& m = mesh_named(mesh_name);
   auto backend = backend_for(m, kind);
   const int64_t free_nodes = static_cast<int64_t>(m.all_free[0].size());
@@ -81,9 +82,15 @@ void bench_pass(benchmark::State& state, const std::string& mesh_name, BackendKi
   backend->mark_targets(1.0);  // every free node targeted
   auto run = [&] {
     switch (pass) {
-      case Pass::kLaplace: benchmark::DoNotOptimize(backend->laplace_pass(false)); break;
-      case Pass::kOptimize: benchmark::DoNotOptimize(backend->optimize_pass()); break;
-      case Pass::kQuality: benchmark::DoNotOptimize(backend->quality_stats()); break;
+      case Pass::kLaplace:
+        benchmark::DoNotOptimize(backend->laplace_pass(false));
+        break;
+      case Pass::kOptimize:
+        benchmark::DoNotOptimize(backend->optimize_pass());
+        break;
+      case Pass::kQuality:
+        benchmark::DoNotOptimize(backend->quality_stats());
+        break;
     }
   };
   run();  // warm-up: first launches, page faults
@@ -95,9 +102,10 @@ void bench_pass(benchmark::State& state, const std::string& mesh_name, BackendKi
     seconds += std::chrono::duration<double>(Clock::now() - t0).count();
     ++passes;
   }
-  const bench::PassSize size = pass == Pass::kLaplace   ? bench::laplace_pass(m.adj, free_nodes)
-                               : pass == Pass::kOptimize ? bench::optimize_pass(m.mesh, m.adj, free_nodes)
-                                                         : bench::quality_pass(m.mesh);
+  const bench::PassSize size = pass == Pass::kLaplace ? bench::laplace_pass(m.adj, free_nodes)
+                               : pass == Pass::kOptimize
+                                   ? bench::optimize_pass(m.mesh, m.adj, free_nodes)
+                                   : bench::quality_pass(m.mesh);
   report(state, size, seconds, passes, kind);
 }
 
@@ -158,9 +166,12 @@ int main(int argc, char** argv) {
   std::vector<int> sizes = {32, 64, 128}, smooth_sizes = {32, 64, 128};
   std::vector<char*> rest = {argv[0]};
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc) sizes = parse_sizes(argv[++i]);
-    else if (!std::strcmp(argv[i], "--smooth-sizes") && i + 1 < argc) smooth_sizes = parse_sizes(argv[++i]);
-    else rest.push_back(argv[i]);
+    if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc)
+      sizes = parse_sizes(argv[++i]);
+    else if (!std::strcmp(argv[i], "--smooth-sizes") && i + 1 < argc)
+      smooth_sizes = parse_sizes(argv[++i]);
+    else
+      rest.push_back(argv[i]);
   }
   int rest_argc = static_cast<int>(rest.size());
   benchmark::Initialize(&rest_argc, rest.data());
@@ -178,8 +189,9 @@ int main(int argc, char** argv) {
   meshes.push_back("1000hex-block-internal-bias");
   const std::pair<BackendKind, const char*> backends[] = {{BackendKind::kReference, "reference"},
                                                           {BackendKind::kOpenCl, "opencl"}};
-  const std::pair<Pass, const char*> passes[] = {
-      {Pass::kLaplace, "laplace"}, {Pass::kOptimize, "gradient+line_search"}, {Pass::kQuality, "quality"}};
+  const std::pair<Pass, const char*> passes[] = {{Pass::kLaplace, "laplace"},
+                                                 {Pass::kOptimize, "gradient+line_search"},
+                                                 {Pass::kQuality, "quality"}};
   for (const auto& [pass, pass_name] : passes)
     for (const std::string& mesh : meshes)
       for (const auto& [kind, backend_name] : backends) {
@@ -195,7 +207,9 @@ int main(int argc, char** argv) {
       const std::string mesh = "grid" + std::to_string(n);
       benchmark::RegisterBenchmark(("smooth/" + mesh + "/" + backend_name).c_str(),
                                    [=](benchmark::State& s) { bench_smooth(s, mesh, kind); })
-          ->UseRealTime()->Unit(benchmark::kMillisecond)->Iterations(1);
+          ->UseRealTime()
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(1);
     }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -27,8 +27,8 @@ inline PassSize laplace_pass(const MeshAdjacency& adj, int64_t nodes) {
 // dir, has_dir), its new position written.
 inline PassSize optimize_pass(const HexMesh& mesh, const MeshAdjacency& adj, int64_t nodes) {
   const double hexes_per_node = double(adj.nh_hexes.size()) / double(mesh.num_nodes());
-  const double per_node = 2 * 4 + 4 + hexes_per_node * (4 + 1 + 32) + 24 + 2 * 16 +
-                          2 * (8 + 4 + 24 + 1) + 24;
+  const double per_node =
+      2 * 4 + 4 + hexes_per_node * (4 + 1 + 32) + 24 + 2 * 16 + 2 * (8 + 4 + 24 + 1) + 24;
   return {nodes, nodes * per_node};
 }
 

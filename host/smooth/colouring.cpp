@@ -13,29 +13,45 @@ uint64_t hash_global_id(int64_t gid) {
 }
 
 std::vector<std::vector<int32_t>> colour_free_nodes(const HexMesh& mesh, const MeshAdjacency& adj) {
+  // Greedy colouring in decreasing priority order: colour(n) = the smallest colour not taken by a
+  // neighbour (a node sharing a hex) of higher priority. Evaluated by a depth-first walk from each
+  // node in storage order towards its higher-priority neighbours, so every step touches nodes that
+  // are close in the mesh (and in memory); the result is the same as sorting by priority.
   const int32_t nn = mesh.num_nodes();
-  std::vector<int32_t> order;
-  for (int32_t n = 0; n < nn; ++n)
-    if (!mesh.fixed[n]) order.push_back(n);
-  std::sort(order.begin(), order.end(), [&](int32_t a, int32_t b) {
-    const uint64_t ha = hash_global_id(mesh.node_gid[a]), hb = hash_global_id(mesh.node_gid[b]);
-    return ha != hb ? ha > hb : mesh.node_gid[a] > mesh.node_gid[b];
-  });
+  std::vector<uint64_t> priority(nn);
+  for (int32_t n = 0; n < nn; ++n) priority[n] = hash_global_id(mesh.node_gid[n]);
+  auto higher = [&](int32_t a, int32_t b) {  // a before b in the greedy order
+    return priority[a] != priority[b] ? priority[a] > priority[b]
+                                      : mesh.node_gid[a] > mesh.node_gid[b];
+  };
   std::vector<int32_t> colour(nn, -1);
   std::vector<uint8_t> used;
-  for (int32_t n : order) {
-    used.assign(used.size(), 0);
-    for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i) {
-      const int32_t* corners = &mesh.hex_nodes[8 * size_t(adj.nh_hexes[i])];
-      for (int a = 0; a < 8; ++a) {
-        const int32_t c = colour[corners[a]];
-        if (c >= 0) {
-          if (size_t(c) >= used.size()) used.resize(c + 1, 0);
-          used[c] = 1;
+  std::vector<int32_t> stack;
+  for (int32_t start = 0; start < nn; ++start) {
+    if (mesh.fixed[start] || colour[start] >= 0) continue;
+    stack.push_back(start);
+    while (!stack.empty()) {
+      const int32_t n = stack.back();
+      bool waiting = false;  // a higher-priority neighbour still needs its colour
+      std::fill(used.begin(), used.end(), 0);
+      for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1] && !waiting; ++i) {
+        const int32_t* corners = &mesh.hex_nodes[8 * size_t(adj.nh_hexes[i])];
+        for (int a = 0; a < 8; ++a) {
+          const int32_t m = corners[a];
+          if (m == n || mesh.fixed[m] || !higher(m, n)) continue;
+          if (colour[m] < 0) {
+            stack.push_back(m);
+            waiting = true;
+            break;
+          }
+          if (size_t(colour[m]) >= used.size()) used.resize(colour[m] + 1, 0);
+          used[colour[m]] = 1;
         }
       }
+      if (waiting) continue;
+      colour[n] = static_cast<int32_t>(std::find(used.begin(), used.end(), 0) - used.begin());
+      stack.pop_back();
     }
-    colour[n] = static_cast<int32_t>(std::find(used.begin(), used.end(), 0) - used.begin());
   }
   std::vector<std::vector<int32_t>> sets;
   for (int32_t n = 0; n < nn; ++n) {

@@ -7,11 +7,11 @@
 #include "hex_topology.h"
 
 /* Corner scaled Jacobian, paper eq. (1): det[E_i/|E_i|, E_j/|E_j|, E_k/|E_k|] of the three ordered
- * edges leaving corner k, computed as det[E_i, E_j, E_k] / sqrt(|E_i|^2 |E_j|^2 |E_k|^2): one square
- * root and one division instead of three and nine, the same value up to rounding. Range [-1, 1];
- * 1 for every corner of the unit cube. A zero-length edge gives -1, the worst value, never inf or
- * NaN. Where min_edge is not null it receives the shortest of the three edges (e_s of eq. 6). Exact
- * under scaling by powers of two; edge lengths must stay within about 1e-50 .. 1e50. */
+ * edges leaving corner k, computed as det[E_i, E_j, E_k] / sqrt(|E_i|^2 |E_j|^2 |E_k|^2): one
+ * square root and one division instead of three and nine, the same value up to rounding. Range [-1,
+ * 1]; 1 for every corner of the unit cube. A zero-length edge gives -1, the worst value, never inf
+ * or NaN. Where min_edge is not null it receives the shortest of the three edges (e_s of eq. 6).
+ * Exact under scaling by powers of two; edge lengths must stay within about 1e-50 .. 1e50. */
 HS_INLINE double hs_corner_scaled_jacobian(const double c[24], int k, double *min_edge) {
   double e[3][3], len2[3];
   for (int a = 0; a < 3; ++a) {

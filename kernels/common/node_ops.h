@@ -177,8 +177,9 @@ HS_INLINE int hs_node_line_search(HS_NODE_MESH_PARAMS, int node, double s_t, dou
 /* Targeted set (paper: hexes with Js <= threshold, expanded by one layer of elements), in two
  * node-parallel steps over the per-hex Js: first the nodes of bad hexes, then every node of a hex
  * that holds such a node. */
-HS_INLINE int hs_node_touches_bad_hex(HS_GLOBAL const int *nh_offsets, HS_GLOBAL const int *nh_hexes,
-                                      HS_GLOBAL const double *hex_js, double threshold, int node) {
+HS_INLINE int hs_node_touches_bad_hex(HS_GLOBAL const int *nh_offsets,
+                                      HS_GLOBAL const int *nh_hexes, HS_GLOBAL const double *hex_js,
+                                      double threshold, int node) {
   for (int i = nh_offsets[node]; i < nh_offsets[node + 1]; ++i)
     if (hex_js[nh_hexes[i]] <= threshold) return 1;
   return 0;

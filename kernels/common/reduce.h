@@ -1,9 +1,10 @@
 /* Work-group reductions for the kernels (OpenCL only): each work-item stores its values in local
  * memory, and after one barrier work-item 0 combines them into entry base + group id of the
- * output (so the sub-passes of one pass can each write their own range and be read back once). One barrier instead of a log-depth tree:
- * on CPU devices every barrier splits the work-group loop, and the serial combine is a few cycles
- * per item. Works for any work-group size. The combined values are integer sums, minima and maxima,
- * so the results do not depend on the work-group size or on the order the host combines groups. */
+ * output (so the sub-passes of one pass can each write their own range and be read back once). One
+ * barrier instead of a log-depth tree: on CPU devices every barrier splits the work-group loop, and
+ * the serial combine is a few cycles per item. Works for any work-group size. The combined values
+ * are integer sums, minima and maxima, so the results do not depend on the work-group size or on
+ * the order the host combines groups. */
 #ifndef HEXSMOOTH_REDUCE_H
 #define HEXSMOOTH_REDUCE_H
 

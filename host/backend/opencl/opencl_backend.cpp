@@ -28,7 +28,8 @@ class OpenClBackend final : public SmoothBackend {
                 int work_group_size)
       : rt_(std::move(rt)), q_(rt_->queue), s_(s), nn_(mesh.num_nodes()), nh_(mesh.num_hexes()) {
     const int64_t free_nodes = std::count(mesh.fixed.begin(), mesh.fixed.end(), 0);
-    std::vector<std::vector<int32_t>> all = sets;  // the colours, then every free node (plain passes)
+    std::vector<std::vector<int32_t>> all =
+        sets;  // the colours, then every free node (plain passes)
     all.push_back(single_free_set(mesh)[0]);
     colours_ = sets.size();
     for (const auto& set : all) {
@@ -56,13 +57,14 @@ class OpenClBackend final : public SmoothBackend {
     f0_ = output(8 * slots), neg0_ = output(4 * slots), dir_ = output(24 * slots);
     has_dir_ = output(slots);
 
-    for (const char* name : {"hs_laplace_plain", "hs_laplace_smart", "hs_commit", "hs_gradient",
-                             "hs_line_search", "hs_begin_optimization", "hs_hex_quality",
-                             "hs_mark_touching", "hs_mark_targets"})
+    for (const char* name :
+         {"hs_laplace_plain", "hs_laplace_smart", "hs_commit", "hs_gradient", "hs_line_search",
+          "hs_begin_optimization", "hs_hex_quality", "hs_mark_touching", "hs_mark_targets"})
       kernels_[name] = cl::Kernel(rt_->program, name);
     size_t kernel_max = rt_->info.max_work_group;  // what every kernel accepts on this device
     for (auto& [name, k] : kernels_)
-      kernel_max = std::min(kernel_max, k.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(rt_->info.device));
+      kernel_max =
+          std::min(kernel_max, k.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(rt_->info.device));
     wg_ = work_group_size > 0 ? size_t(work_group_size) : std::min<size_t>(64, kernel_max);
     if (wg_ > kernel_max)
       throw InputError("--work-group-size " + std::to_string(wg_) + ": the device allows at most " +
@@ -96,7 +98,8 @@ class OpenClBackend final : public SmoothBackend {
     }
     PassResult r;  // one read for the whole pass: the sub-passes wrote their own group ranges
     for (int v : read<int>(group_int_, base)) r.moved += v;
-    for (double v : read<double>(group_double_, base)) r.max_rel_move2 = std::max(r.max_rel_move2, v);
+    for (double v : read<double>(group_double_, base))
+      r.max_rel_move2 = std::max(r.max_rel_move2, v);
     return r;
   }
 
@@ -128,12 +131,13 @@ class OpenClBackend final : public SmoothBackend {
       const int count = set_count_[set];
       if (count == 0) continue;
       set_args(g, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
-               set_begin_[set], count, marked_, alpha_, target_, s_.eps_rel, s_.objective_mode,
-               f0_, neg0_, dir_, has_dir_);
+               set_begin_[set], count, marked_, alpha_, target_, s_.eps_rel, s_.objective_mode, f0_,
+               neg0_, dir_, has_dir_);
       launch(g, count);
       set_args(ls, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
                set_begin_[set], count, alpha_, target_, s_.line_search_steps, s_.objective_mode,
-               f0_, neg0_, dir_, has_dir_, nx_, ny_, nz_, group_int_, cl::Local(4 * wg_), int(base));
+               f0_, neg0_, dir_, has_dir_, nx_, ny_, nz_, group_int_, cl::Local(4 * wg_),
+               int(base));
       base += launch(ls, count);
       commit(set);
     }
@@ -244,12 +248,12 @@ class OpenClBackend final : public SmoothBackend {
   int nn_, nh_;
   size_t wg_ = 64, max_set_ = 0;
   std::vector<int32_t> set_nodes_host_;
-  size_t colours_ = 0;                  // sets [0, colours_) colour the free nodes; the last has all
+  size_t colours_ = 0;  // sets [0, colours_) colour the free nodes; the last has all
   std::vector<int> set_begin_, set_count_;
   std::vector<bool> covers_all_free_;  // the set holds every free node (the paper's Jacobi pass)
   cl::Buffer x_, y_, z_, nx_, ny_, nz_, sx_, sy_, sz_;
-  cl::Buffer edge2_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, nn_offsets_, nn_nodes_, set_nodes_,
-      fixed_;
+  cl::Buffer edge2_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, nn_offsets_, nn_nodes_,
+      set_nodes_, fixed_;
   cl::Buffer marked_, touches_, alpha_, target_, hex_js_, f0_, neg0_, dir_, has_dir_;
   cl::Buffer group_int_, group_double_;
   bool saved_ = false;
