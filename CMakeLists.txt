@@ -17,6 +17,11 @@ set(HEXSMOOTH_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
 
 find_package(CLI11 REQUIRED)
 find_package(OpenCL REQUIRED)
+find_package(nlohmann_json REQUIRED)
+# Debian's libexodusii-dev ships no CMake config: Exodus 6.02 links as -lexoIIv2c -lnetcdf.
+find_path(EXODUS_INCLUDE_DIR exodusII.h REQUIRED)
+find_library(EXODUS_LIBRARY exoIIv2c REQUIRED)
+find_library(NETCDF_LIBRARY netcdf REQUIRED)
 
 # Kernel sources, includes inlined, embedded as one string (cmake/EmbedKernels.cmake).
 set(HEXSMOOTH_KERNELS laplace.cl optimize.cl quality.cl triad.cl)
@@ -39,6 +44,10 @@ add_library(hexsmooth_core STATIC
   host/quality/quality.cpp
   host/io/vtk_legacy_reader.cpp
   host/io/mesh_io.cpp
+  host/io/exodus_io.cpp
+  host/geometry/geometry.cpp
+  host/generate/overlay_grid.cpp
+  host/generate/hex_generator.cpp
   host/smooth/smooth_options.cpp
   host/smooth/colouring.cpp
   host/backend/reference_backend.cpp
@@ -48,10 +57,13 @@ add_library(hexsmooth_core STATIC
   host/backend/opencl/opencl_backend.cpp
   ${HEXSMOOTH_KERNEL_CPP})
 target_include_directories(hexsmooth_core PUBLIC host kernels)
-target_link_libraries(hexsmooth_core PUBLIC OpenCL::OpenCL)
+target_include_directories(hexsmooth_core PRIVATE ${EXODUS_INCLUDE_DIR})
+target_link_libraries(hexsmooth_core PUBLIC OpenCL::OpenCL nlohmann_json::nlohmann_json
+                      ${EXODUS_LIBRARY} ${NETCDF_LIBRARY})
 hexsmooth_set_flags(hexsmooth_core)
 
-add_executable(hexsmooth host/cli/main.cpp host/cli/commands.cpp host/cli/progress.cpp)
+add_executable(hexsmooth host/cli/main.cpp host/cli/commands.cpp host/cli/mesh_command.cpp
+               host/cli/progress.cpp)
 target_link_libraries(hexsmooth PRIVATE hexsmooth_core CLI11::CLI11)
 hexsmooth_set_flags(hexsmooth)
 set_target_properties(hexsmooth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

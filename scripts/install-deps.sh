@@ -10,6 +10,9 @@ packages=(
   libbenchmark-dev          # bench/
   ocl-icd-opencl-dev opencl-clhpp-headers   # OpenCL loader, headers, C++ bindings
   pocl-opencl-icd           # the OpenCL CPU device the tests run on
+  nlohmann-json3-dev        # geometry specs
+  libexodusii-dev           # Exodus II meshes
+  python3-meshio            # a test opens our Exodus output in meshio (via /usr/bin/python3)
 )
 
 missing=()

@@ -43,6 +43,38 @@ std::string base_name(const std::string& path) {
 
 }  // namespace
 
+void print_phases(const std::vector<std::pair<std::string, double>>& before, const SmoothReport& rep,
+                  const std::vector<std::pair<std::string, double>>& after) {
+  std::printf("phase            passes     moves   seconds\n");
+  for (const auto& [name, s] : before) std::printf("%-15s %7s %9s %9.4f\n", name.c_str(), "", "", s);
+  for (const PhaseReport& p : rep.phases)
+    std::printf("%-15s %7d %9lld %9.4f\n", p.name.c_str(), p.passes, (long long)p.moves, p.seconds);
+  for (const auto& [name, s] : after) std::printf("%-15s %7s %9s %9.4f\n", name.c_str(), "", "", s);
+}
+
+SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const SmoothArgs& a) {
+  Progress progress(!a.quiet);
+  std::string phase;
+  const auto on_pass = [&](const std::string& line) {
+    const std::string p = line.substr(0, line.find(' '));
+    if (p != phase) progress.finish();
+    phase = p;
+    progress.update(line);
+  };
+  const SmoothReport rep = smooth_mesh(mesh, o, on_pass, a.choice);
+  progress.finish();
+  if (!rep.notice.empty()) std::fprintf(stderr, "hexsmooth: %s\n", rep.notice.c_str());
+  if (!rep.guards_intact) throw std::runtime_error("a kernel wrote past the end of a device buffer");
+  return rep;
+}
+
+void resolve_smooth_args(SmoothArgs& a) {
+  if (!parse_method(a.method, a.options.method))
+    throw InputError("--method " + a.method + ": unknown method (use guarded or paper)");
+  if (!parse_backend(a.backend, a.choice.kind))
+    throw InputError("--backend " + a.backend + ": unknown backend (use opencl, reference or auto)");
+}
+
 int run_quality(const QualityArgs& a) {
   const HexMesh mesh = read_mesh(a.mesh);
   const QualitySummary q = summarize(mesh, hex_scaled_jacobians(mesh), a.threshold);
@@ -56,11 +88,7 @@ int run_quality(const QualityArgs& a) {
 }
 
 int run_smooth(SmoothArgs a) {
-  if (!parse_method(a.method, a.options.method))
-    throw InputError("--method " + a.method + ": unknown method (use guarded or paper)");
-  if (!parse_backend(a.backend, a.choice.kind))
-    throw InputError("--backend " + a.backend +
-                     ": unknown backend (use opencl, reference or auto)");
+  resolve_smooth_args(a);
   const bool demo = a.input.empty();
   if (a.output.empty()) {
     if (!demo) throw InputError("smooth " + a.input + ": no output given (-o OUT.vtk or OUT.vtu)");
@@ -75,19 +103,7 @@ int run_smooth(SmoothArgs a) {
   const double read_s = seconds_since(t0);
   const QualitySummary before = summarize(mesh, hex_scaled_jacobians(mesh), o.threshold);
 
-  Progress progress(!a.quiet);
-  std::string phase;
-  const auto on_pass = [&](const std::string& line) {
-    const std::string p = line.substr(0, line.find(' '));
-    if (p != phase) progress.finish();
-    phase = p;
-    progress.update(line);
-  };
-  const SmoothReport rep = smooth_mesh(mesh, o, on_pass, a.choice);
-  progress.finish();
-  if (!rep.notice.empty()) std::fprintf(stderr, "hexsmooth: %s\n", rep.notice.c_str());
-  if (!rep.guards_intact)
-    throw std::runtime_error("a kernel wrote past the end of a device buffer");
+  const SmoothReport rep = smooth_with_progress(mesh, o, a);
 
   const std::vector<double> js = hex_scaled_jacobians(mesh);
   const QualitySummary after = summarize(mesh, js, o.threshold);
@@ -100,11 +116,7 @@ int run_smooth(SmoothArgs a) {
               a.input.c_str(), a.output.c_str(), method_name(o.method), rep.backend.c_str(),
               rep.colours, fixed, (long long)mesh.num_nodes());
   std::printf("%s", format_before_after(before, after).c_str());
-  std::printf("phase       passes     moves   seconds\n");
-  std::printf("%-10s %7s %9s %9.4f\n", "read", "", "", read_s);
-  for (const PhaseReport& p : rep.phases)
-    std::printf("%-10s %7d %9lld %9.4f\n", p.name.c_str(), p.passes, (long long)p.moves, p.seconds);
-  std::printf("%-10s %7s %9s %9.4f\n", "write", "", "", write_s);
+  print_phases({{"read", read_s}}, rep, {{"write", write_s}});
   if (a.checksum) std::printf("checksum %s\n", checksum_hex(coordinate_checksum(mesh)).c_str());
   if (!a.histogram_svg.empty())
     write_text_atomically(a.histogram_svg,

@@ -1,6 +1,10 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
+
+#include "smooth/smoother.hpp"
 
 #include "backend/backend.hpp"
 #include "smooth/smooth_options.hpp"
@@ -29,9 +33,25 @@ struct SmoothArgs {
   std::string histogram_svg;
 };
 
+struct MeshArgs {
+  std::string geometry;  // empty: the built-in default part
+  std::string output;
+  double cell_size = 0;
+  int cells = 0;
+  bool no_smooth = false;
+  SmoothArgs smooth;     // the smoothing options (input/output unused)
+};
+
+// Shared by the commands that smooth: option checks, the run with a progress line, the phase table.
+void resolve_smooth_args(SmoothArgs& a);
+SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const SmoothArgs& a);
+void print_phases(const std::vector<std::pair<std::string, double>>& before, const SmoothReport& rep,
+                  const std::vector<std::pair<std::string, double>>& after);
+
 // Each returns the process exit code; bad input surfaces as InputError.
 int run_quality(const QualityArgs& args);
 int run_smooth(SmoothArgs args);
 int run_devices(const DevicesArgs& args);
+int run_mesh(MeshArgs args);
 
 }  // namespace hexsmooth

@@ -19,6 +19,8 @@ namespace {
 
 const char* kExamples =
     "\nExamples:\n"
+    "  hexsmooth mesh              (built-in default part -> hexsmooth-demo.exo and .vtu)\n"
+    "  hexsmooth mesh examples/sphere.json --cells 32 -o sphere.exo\n"
     "  hexsmooth smooth            (built-in demo input, writes hexsmooth-demo.vtu)\n"
     "  hexsmooth quality mesh.vtk --json\n"
     "  hexsmooth smooth in.vtk -o out.vtu --checksum\n"
@@ -37,6 +39,20 @@ void add_quality(CLI::App& app, QualityArgs& a) {
   cmd->add_option("--histogram-svg", a.histogram_svg, "Also draw the histogram to this SVG file");
 }
 
+void add_smooth_options(CLI::App* cmd, SmoothArgs& a);
+
+void add_mesh(CLI::App& app, MeshArgs& a) {
+  auto* cmd = app.add_subcommand("mesh", "Generate a hex mesh from an implicit geometry (JSON), then smooth it");
+  cmd->add_option("geometry", a.geometry,
+                  "Geometry spec (.json, see examples/); none: the built-in default part, written to "
+                  "hexsmooth-demo.exo and .vtu");
+  cmd->add_option("-o,--output", a.output, "Output mesh (.exo, .e, .vtu or .vtk; default NAME.exo)");
+  cmd->add_option("--cell-size", a.cell_size, "Overlay grid cell size")->check(CLI::PositiveNumber);
+  cmd->add_option("--cells", a.cells, "Cells along the longest axis (default 32)")->check(CLI::Range(1, 100000));
+  cmd->add_flag("--no-smooth", a.no_smooth, "Write the mesh as generated (it has inverted hexes)");
+  add_smooth_options(cmd, a.smooth);
+}
+
 void add_devices(CLI::App& app, DevicesArgs& a) {
   auto* cmd = app.add_subcommand("devices", "List the OpenCL platforms and devices");
   cmd->add_flag("--json", a.json, "Print JSON instead of a table");
@@ -44,12 +60,16 @@ void add_devices(CLI::App& app, DevicesArgs& a) {
 
 void add_smooth(CLI::App& app, SmoothArgs& a) {
   auto* cmd = app.add_subcommand("smooth", "Smooth a hex mesh (fixed nodes stay where they are)");
-  SmoothOptions& o = a.options;
   cmd->add_option("input", a.input,
-                  "Input mesh (.vtk); none: a built-in tangled 12x10x8 demo block");
+                  "Input mesh (.vtk, .exo, .e); none: a built-in tangled 12x10x8 demo block");
   cmd->add_option(
       "-o,--output", a.output,
       "Output mesh (.vtk legacy or .vtu XML; default with no input: hexsmooth-demo.vtu)");
+  add_smooth_options(cmd, a);
+}
+
+void add_smooth_options(CLI::App* cmd, SmoothArgs& a) {
+  SmoothOptions& o = a.options;
   cmd->add_option("--method", a.method,
                   "guarded (default: colour sub-passes, smart Laplacian, all moved corners) or "
                   "paper (the paper's schedule as written)")
@@ -98,7 +118,9 @@ int main(int argc, char** argv) {
   QualityArgs qa;
   SmoothArgs sa;
   DevicesArgs da;
+  MeshArgs ma;
   add_quality(app, qa);
+  add_mesh(app, ma);
   add_smooth(app, sa);
   add_devices(app, da);
   try {
@@ -116,6 +138,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("quality")) return run_quality(qa);
     if (app.got_subcommand("devices")) return run_devices(da);
+    if (app.got_subcommand("mesh")) return run_mesh(ma);
     return run_smooth(sa);
   } catch (const InputError& e) {
     std::fprintf(stderr, "hexsmooth: %s\n", e.what());

@@ -145,8 +145,8 @@ FILE* open_temp(const std::string& path, std::string& temp_path) {
 
 void check_output_path(const std::string& path) {
   const std::string ext = extension(path);
-  if (ext != ".vtk" && ext != ".vtu")
-    throw InputError(path + ": unknown output format '" + ext + "' (use .vtk or .vtu)");
+  if (ext != ".vtk" && ext != ".vtu" && ext != ".exo" && ext != ".e")
+    throw InputError(path + ": unknown output format '" + ext + "' (use .vtk, .vtu, .exo or .e)");
   std::string temp;
   FILE* f = open_temp(path, temp);
   std::fclose(f);
@@ -157,6 +157,21 @@ void write_mesh(const std::string& path, const HexMesh& mesh, const std::vector<
   check_output_path(path);
   std::string temp;
   FILE* f = open_temp(path, temp);
+  if (extension(path) == ".exo" || extension(path) == ".e") {
+    std::fclose(f);
+    try {
+      write_exodus(temp, mesh);
+    } catch (...) {
+      std::remove(temp.c_str());
+      throw;
+    }
+    if (std::rename(temp.c_str(), path.c_str()) != 0) {
+      const std::string why = std::strerror(errno);
+      std::remove(temp.c_str());
+      throw InputError(path + ": write failed (" + why + ")");
+    }
+    return;
+  }
   bool ok;
   {
     Out o(f);
@@ -182,7 +197,12 @@ HexMesh read_mesh(const std::string& path) {
     if (!mesh.has_fixed_array) mesh.fixed = boundary_nodes(mesh);  // no fixed array: boundary fixed
     return mesh;
   }
-  throw InputError(path + ": unknown input format '" + ext + "' (hexsmooth reads legacy .vtk)");
+  if (ext == ".exo" || ext == ".e") {
+    HexMesh mesh = read_exodus(path);
+    if (!mesh.has_fixed_array) mesh.fixed = boundary_nodes(mesh);
+    return mesh;
+  }
+  throw InputError(path + ": unknown input format '" + ext + "' (hexsmooth reads .vtk, .exo and .e)");
 }
 
 }  // namespace hexsmooth

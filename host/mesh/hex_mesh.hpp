@@ -4,9 +4,27 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace hexsmooth {
+
+// Named node and side sets (Exodus II): a generated mesh has one side set per geometric surface
+// and one node set per surface and per curve; a file read back carries them too.
+struct NodeSet {
+  std::string name;
+  std::vector<int32_t> nodes;  // local node indices
+};
+struct SideSet {
+  std::string name;
+  std::vector<int32_t> hexes;  // local hex indices
+  std::vector<uint8_t> sides;  // Exodus side numbers, 1..6
+};
+struct MeshSets {
+  std::string block_name = "hexes";
+  std::vector<NodeSet> node_sets;
+  std::vector<SideSet> side_sets;
+};
 
 struct HexMesh {
   std::vector<double> x, y, z;     // node coordinates
@@ -15,6 +33,7 @@ struct HexMesh {
   std::vector<int64_t> hex_gid;    // global hex ids (unique)
   std::vector<uint8_t> fixed;      // 1 = the node never moves
   bool has_fixed_array = false;    // the input said which nodes are fixed
+  MeshSets sets;                   // named node/side sets (not kept by permuted())
 
   int32_t num_nodes() const { return static_cast<int32_t>(x.size()); }
   int32_t num_hexes() const { return static_cast<int32_t>(hex_nodes.size() / 8); }

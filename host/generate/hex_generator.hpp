@@ -1,0 +1,34 @@
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "generate/overlay_grid.hpp"
+#include "mesh/hex_mesh.hpp"
+
+namespace hexsmooth {
+
+// What a node lies on (the paper's G^0..G^3).
+enum class NodeKind : uint8_t { kVolume = 0, kSurface = 1, kCurve = 2, kVertex = 3 };
+
+struct GeneratedMesh {
+  HexMesh mesh;                  // grid hexes then pillow hexes; outer pillow nodes fixed
+  std::vector<NodeKind> kind;    // per node
+  std::vector<int32_t> entity;   // surface id, curve id or vertex id (-1 for volume nodes)
+  std::vector<std::array<int, 2>> curves;    // curve id -> its two surfaces
+  std::vector<std::array<int, 3>> vertices;  // vertex id -> its three surfaces
+  std::vector<int32_t> boundary_hex;         // per boundary face: its pillow hex
+  std::vector<int32_t> boundary_surface;     // per boundary face: its surface id
+  GridSize grid;
+  int64_t kept_cells = 0;
+  int manifold_fixes = 0;
+  int projection_fallbacks = 0;  // curve/vertex nodes that had to be projected as less
+};
+
+// Overlay grid -> kept cells -> hexes -> one pillow layer along the whole boundary -> outer
+// nodes projected onto their surface, curve or vertex. Throws InputError for an empty volume.
+GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size);
+
+}  // namespace hexsmooth
