@@ -12,7 +12,7 @@ packages=(
   pocl-opencl-icd           # the OpenCL CPU device the tests run on
   nlohmann-json3-dev        # geometry specs
   libexodusii-dev           # Exodus II meshes
-  python3-meshio            # a test opens our Exodus output in meshio (via /usr/bin/python3)
+  python3-meshio python3-netcdf4   # a test opens our Exodus output in meshio (/usr/bin/python3)
 )
 
 missing=()

@@ -8,7 +8,8 @@ function(hexsmooth_add_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     HEXSMOOTH_DATA_DIR="${HEXSMOOTH_DATA_DIR}"
-    HEXSMOOTH_EXE="$<TARGET_FILE:hexsmooth>")
+    HEXSMOOTH_EXE="$<TARGET_FILE:hexsmooth>"
+    HEXSMOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   hexsmooth_set_flags(${name})
   add_dependencies(${name} hexsmooth)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
@@ -18,5 +19,7 @@ hexsmooth_add_test(test_quality quality/metric_test.cpp quality/summary_test.cpp
 hexsmooth_add_test(test_mesh mesh/adjacency_test.cpp)
 hexsmooth_add_test(test_io io/vtk_reader_test.cpp io/writer_test.cpp)
 hexsmooth_add_test(test_smooth smooth/smooth_test.cpp smooth/colouring_test.cpp)
-hexsmooth_add_test(test_cli cli/cli_test.cpp cli/devices_test.cpp)
+hexsmooth_add_test(test_cli cli/cli_test.cpp cli/devices_test.cpp cli/mesh_cli_test.cpp)
 hexsmooth_add_test(test_backend backend/opencl_test.cpp)
+hexsmooth_add_test(test_geometry geometry/geometry_test.cpp)
+hexsmooth_add_test(test_generate generate/generate_test.cpp io/exodus_test.cpp)

@@ -43,10 +43,12 @@ std::string base_name(const std::string& path) {
 
 }  // namespace
 
-void print_phases(const std::vector<std::pair<std::string, double>>& before, const SmoothReport& rep,
+void print_phases(const std::vector<std::pair<std::string, double>>& before,
+                  const SmoothReport& rep,
                   const std::vector<std::pair<std::string, double>>& after) {
   std::printf("phase            passes     moves   seconds\n");
-  for (const auto& [name, s] : before) std::printf("%-15s %7s %9s %9.4f\n", name.c_str(), "", "", s);
+  for (const auto& [name, s] : before)
+    std::printf("%-15s %7s %9s %9.4f\n", name.c_str(), "", "", s);
   for (const PhaseReport& p : rep.phases)
     std::printf("%-15s %7d %9lld %9.4f\n", p.name.c_str(), p.passes, (long long)p.moves, p.seconds);
   for (const auto& [name, s] : after) std::printf("%-15s %7s %9s %9.4f\n", name.c_str(), "", "", s);
@@ -64,7 +66,8 @@ SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const S
   const SmoothReport rep = smooth_mesh(mesh, o, on_pass, a.choice);
   progress.finish();
   if (!rep.notice.empty()) std::fprintf(stderr, "hexsmooth: %s\n", rep.notice.c_str());
-  if (!rep.guards_intact) throw std::runtime_error("a kernel wrote past the end of a device buffer");
+  if (!rep.guards_intact)
+    throw std::runtime_error("a kernel wrote past the end of a device buffer");
   return rep;
 }
 
@@ -72,7 +75,8 @@ void resolve_smooth_args(SmoothArgs& a) {
   if (!parse_method(a.method, a.options.method))
     throw InputError("--method " + a.method + ": unknown method (use guarded or paper)");
   if (!parse_backend(a.backend, a.choice.kind))
-    throw InputError("--backend " + a.backend + ": unknown backend (use opencl, reference or auto)");
+    throw InputError("--backend " + a.backend +
+                     ": unknown backend (use opencl, reference or auto)");
 }
 
 int run_quality(const QualityArgs& a) {

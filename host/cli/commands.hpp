@@ -4,10 +4,9 @@
 #include <utility>
 #include <vector>
 
-#include "smooth/smoother.hpp"
-
 #include "backend/backend.hpp"
 #include "smooth/smooth_options.hpp"
+#include "smooth/smoother.hpp"
 
 namespace hexsmooth {
 
@@ -39,13 +38,14 @@ struct MeshArgs {
   double cell_size = 0;
   int cells = 0;
   bool no_smooth = false;
-  SmoothArgs smooth;     // the smoothing options (input/output unused)
+  SmoothArgs smooth;  // the smoothing options (input/output unused)
 };
 
 // Shared by the commands that smooth: option checks, the run with a progress line, the phase table.
 void resolve_smooth_args(SmoothArgs& a);
 SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const SmoothArgs& a);
-void print_phases(const std::vector<std::pair<std::string, double>>& before, const SmoothReport& rep,
+void print_phases(const std::vector<std::pair<std::string, double>>& before,
+                  const SmoothReport& rep,
                   const std::vector<std::pair<std::string, double>>& after);
 
 // Each returns the process exit code; bad input surfaces as InputError.

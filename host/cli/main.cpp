@@ -42,13 +42,17 @@ void add_quality(CLI::App& app, QualityArgs& a) {
 void add_smooth_options(CLI::App* cmd, SmoothArgs& a);
 
 void add_mesh(CLI::App& app, MeshArgs& a) {
-  auto* cmd = app.add_subcommand("mesh", "Generate a hex mesh from an implicit geometry (JSON), then smooth it");
-  cmd->add_option("geometry", a.geometry,
-                  "Geometry spec (.json, see examples/); none: the built-in default part, written to "
-                  "hexsmooth-demo.exo and .vtu");
-  cmd->add_option("-o,--output", a.output, "Output mesh (.exo, .e, .vtu or .vtk; default NAME.exo)");
+  auto* cmd = app.add_subcommand(
+      "mesh", "Generate a hex mesh from an implicit geometry (JSON), then smooth it");
+  cmd->add_option(
+      "geometry", a.geometry,
+      "Geometry spec (.json, see examples/); none: the built-in default part, written to "
+      "hexsmooth-demo.exo and .vtu");
+  cmd->add_option("-o,--output", a.output,
+                  "Output mesh (.exo, .e, .vtu or .vtk; default NAME.exo)");
   cmd->add_option("--cell-size", a.cell_size, "Overlay grid cell size")->check(CLI::PositiveNumber);
-  cmd->add_option("--cells", a.cells, "Cells along the longest axis (default 32)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--cells", a.cells, "Cells along the longest axis (default 32)")
+      ->check(CLI::Range(1, 100000));
   cmd->add_flag("--no-smooth", a.no_smooth, "Write the mesh as generated (it has inverted hexes)");
   add_smooth_options(cmd, a.smooth);
 }

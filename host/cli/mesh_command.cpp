@@ -27,9 +27,12 @@ int run_mesh(MeshArgs a) {
   resolve_smooth_args(a.smooth);
   const bool builtin = a.geometry.empty();
   std::vector<std::string> outputs;
-  if (!a.output.empty()) outputs.push_back(a.output);
-  else if (builtin) outputs = {"hexsmooth-demo.exo", "hexsmooth-demo.vtu"};
-  else outputs.push_back(stem(a.geometry) + ".exo");
+  if (!a.output.empty())
+    outputs.push_back(a.output);
+  else if (builtin)
+    outputs = {"hexsmooth-demo.exo", "hexsmooth-demo.vtu"};
+  else
+    outputs.push_back(stem(a.geometry) + ".exo");
   for (const std::string& out : outputs) check_output_path(out);
   if (a.cell_size > 0 && a.cells > 0) throw InputError("give --cell-size or --cells, not both");
   if (a.cell_size <= 0 && a.cells <= 0) a.cells = 32;
@@ -51,11 +54,12 @@ int run_mesh(MeshArgs a) {
   std::printf("%s: grid %dx%dx%d, cell %.4g, %lld cells kept (+%d for a manifold boundary)\n",
               g.name.c_str(), size.nx, size.ny, size.nz, size.h, (long long)gen.kept_cells,
               gen.manifold_fixes);
-  std::printf("%d hexes (%zu in the pillow layer), %d nodes: %lld volume, %lld surface, %lld curve, "
-              "%lld vertex; %zu curves, %zu vertices, %d surfaces\n",
-              mesh.num_hexes(), gen.boundary_hex.size(), mesh.num_nodes(), (long long)counts[0],
-              (long long)counts[1], (long long)counts[2], (long long)counts[3], gen.curves.size(),
-              gen.vertices.size(), g.surfaces());
+  std::printf(
+      "%d hexes (%zu in the pillow layer), %d nodes: %lld volume, %lld surface, %lld curve, "
+      "%lld vertex; %zu curves, %zu vertices, %d surfaces\n",
+      mesh.num_hexes(), gen.boundary_hex.size(), mesh.num_nodes(), (long long)counts[0],
+      (long long)counts[1], (long long)counts[2], (long long)counts[3], gen.curves.size(),
+      gen.vertices.size(), g.surfaces());
   SmoothReport rep;
   if (!a.no_smooth) rep = smooth_with_progress(mesh, o, a.smooth);
   const std::vector<double> js = hex_scaled_jacobians(mesh);

@@ -15,7 +15,8 @@ namespace hexsmooth {
 namespace {
 
 // Outward neighbour offset of each face of hs_hex_faces, and its Exodus side number.
-constexpr int kFaceDir[6][3] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}};
+constexpr int kFaceDir[6][3] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0},
+                                {1, 0, 0},  {0, 1, 0}, {-1, 0, 0}};
 constexpr uint8_t kPillowOuterSide = 6;  // the outer face of a pillow hex is VTK's top = Exodus 6
 
 void sort_small(int* v, int n) {  // n <= 3
@@ -51,9 +52,13 @@ bool project_to_faces(const Geometry& g, const int* ids, int m, double p[3], dou
     if (worst <= tol) return true;
     double A[3][3] = {{0}};  // J J^T
     for (int r = 0; r < m; ++r)
-      for (int c = 0; c < m; ++c) A[r][c] = J[r][0] * J[c][0] + J[r][1] * J[c][1] + J[r][2] * J[c][2];
+      for (int c = 0; c < m; ++c)
+        A[r][c] = J[r][0] * J[c][0] + J[r][1] * J[c][1] + J[r][2] * J[c][2];
     double y[3];  // solve A y = f by Cramer (m <= 3)
-    if (m == 2) {
+    if (m == 1) {
+      if (!(A[0][0] > 0)) return false;
+      y[0] = f[0] / A[0][0];
+    } else if (m == 2) {
       const double det = A[0][0] * A[1][1] - A[0][1] * A[1][0];
       if (std::fabs(det) < 1e-14) return false;
       y[0] = (f[0] * A[1][1] - A[0][1] * f[1]) / det;
@@ -69,7 +74,8 @@ bool project_to_faces(const Geometry& g, const int* ids, int m, double p[3], dou
           for (int c = 0; c < 3; ++c) B[r][c] = c == col ? f[r] : A[r][c];
         y[col] = (B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) -
                   B[0][1] * (B[1][0] * B[2][2] - B[1][2] * B[2][0]) +
-                  B[0][2] * (B[1][0] * B[2][1] - B[1][1] * B[2][0])) / det;
+                  B[0][2] * (B[1][0] * B[2][1] - B[1][1] * B[2][0])) /
+                 det;
       }
     }
     for (int a = 0; a < 3; ++a)
@@ -95,11 +101,12 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size) {
       for (int i = 0; i < s.nx; ++i) {
         if (!grid.keep[s.cell(i, j, k)]) continue;
         ++out.kept_cells;
-        for (int c = 0; c < 8; ++c) local[s.point(i + (c & 1), j + ((c >> 1) & 1), k + (c >> 2))] = 0;
+        for (int c = 0; c < 8; ++c)
+          local[s.point(i + (c & 1), j + ((c >> 1) & 1), k + (c >> 2))] = 0;
       }
   if (out.kept_cells == 0)
-    throw InputError(g.name + ": no cell is inside the geometry at cell size " + std::to_string(s.h) +
-                     " (the volume is empty or thinner than a cell)");
+    throw InputError(g.name + ": no cell is inside the geometry at cell size " +
+                     std::to_string(s.h) + " (the volume is empty or thinner than a cell)");
   for (int k = 0; k <= s.nz; ++k)
     for (int j = 0; j <= s.ny; ++j)
       for (int i = 0; i <= s.nx; ++i) {
@@ -121,16 +128,20 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size) {
       for (int i = 0; i < s.nx; ++i) {
         const int64_t cell = s.cell(i, j, k);
         if (!grid.keep[cell]) continue;
-        const int32_t h[8] = {local[s.point(i, j, k)],         local[s.point(i + 1, j, k)],
-                              local[s.point(i + 1, j + 1, k)], local[s.point(i, j + 1, k)],
-                              local[s.point(i, j, k + 1)],     local[s.point(i + 1, j, k + 1)],
-                              local[s.point(i + 1, j + 1, k + 1)], local[s.point(i, j + 1, k + 1)]};
+        const int32_t h[8] = {local[s.point(i, j, k)],
+                              local[s.point(i + 1, j, k)],
+                              local[s.point(i + 1, j + 1, k)],
+                              local[s.point(i, j + 1, k)],
+                              local[s.point(i, j, k + 1)],
+                              local[s.point(i + 1, j, k + 1)],
+                              local[s.point(i + 1, j + 1, k + 1)],
+                              local[s.point(i, j + 1, k + 1)]};
         m.hex_nodes.insert(m.hex_nodes.end(), h, h + 8);
         m.hex_gid.push_back(cell);
         for (int f = 0; f < 6; ++f) {
           const int ni = i + kFaceDir[f][0], nj = j + kFaceDir[f][1], nk = k + kFaceDir[f][2];
-          const bool inside = ni >= 0 && nj >= 0 && nk >= 0 && ni < s.nx && nj < s.ny && nk < s.nz &&
-                              grid.keep[s.cell(ni, nj, nk)];
+          const bool inside = ni >= 0 && nj >= 0 && nk >= 0 && ni < s.nx && nj < s.ny &&
+                              nk < s.nz && grid.keep[s.cell(ni, nj, nk)];
           if (inside) continue;
           // As hs_hex_faces lists it: right-hand normal pointing out of the volume.
           faces.push_back({h[hs_hex_faces[f][0]], h[hs_hex_faces[f][1]], h[hs_hex_faces[f][2]],
@@ -153,7 +164,8 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size) {
     const auto& f = faces[b];
     // VTK's bottom face (0,1,2,3) has its right-hand normal towards the top (4,5,6,7): here the
     // outward boundary face, with the outer copies above it.
-    const int32_t h[8] = {f[0], f[1], f[2], f[3], outer[f[0]], outer[f[1]], outer[f[2]], outer[f[3]]};
+    const int32_t h[8] = {f[0],        f[1],        f[2],        f[3],
+                          outer[f[0]], outer[f[1]], outer[f[2]], outer[f[3]]};
     out.boundary_hex.push_back(m.num_hexes());
     m.hex_nodes.insert(m.hex_nodes.end(), h, h + 8);
     m.hex_gid.push_back(s.cells() + face_gid[b]);
@@ -199,8 +211,17 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size) {
     const double p0[3] = {m.x[n], m.y[n], m.z[n]};
     std::copy(p0, p0 + 3, p);
     if (level == 1) {
-      project_to_surface(g, p, tol);
+      // Onto the smooth face of the node's main surface, which cannot snap onto a neighbouring
+      // curve the way a Newton walk on the CSG function (with its kinks) can; that walk only
+      // where the face's point is not on the boundary.
       double grad[3];
+      int active;
+      const bool ok = project_to_faces(g, ids, 1, p, tol);
+      const double d[3] = {p[0] - p0[0], p[1] - p0[1], p[2] - p0[2]};
+      if (!ok || norm2(d) > 4 * s.h * s.h || std::fabs(g.eval(p, grad, &active)) > 1e-9 * s.h) {
+        std::copy(p0, p0 + 3, p);
+        project_to_surface(g, p, tol);
+      }
       g.eval(p, grad, &ids[0]);
       return true;
     }
@@ -211,7 +232,8 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size) {
     return ok && norm2(d) <= 4 * s.h * s.h && std::fabs(g.eval(p, grad, &active)) <= 1e-9 * s.h;
   };
   std::vector<int> level(m.num_nodes(), 0);
-  for (int32_t n = grid_nodes; n < m.num_nodes(); ++n) level[n] = std::min<int>(3, int(around[n].size()));
+  for (int32_t n = grid_nodes; n < m.num_nodes(); ++n)
+    level[n] = std::min<int>(3, int(around[n].size()));
   // One node per geometric vertex: where several nodes touch the same three surfaces, the one
   // nearest the vertex keeps it and the others become curve nodes (else they would all land on
   // the same point).
@@ -254,12 +276,15 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size) {
     for (const auto& [dist2, n] : nodes) {
       bool clash = false;
       for (int32_t k : kept) {
-        const double d[3] = {curve_point[n][0] - curve_point[k][0], curve_point[n][1] - curve_point[k][1],
+        const double d[3] = {curve_point[n][0] - curve_point[k][0],
+                             curve_point[n][1] - curve_point[k][1],
                              curve_point[n][2] - curve_point[k][2]};
         clash |= norm2(d) < 0.0625 * s.h * s.h;
       }
-      if (clash) level[n] = 1, ++out.projection_fallbacks;
-      else kept.push_back(n);
+      if (clash)
+        level[n] = 1, ++out.projection_fallbacks;
+      else
+        kept.push_back(n);
     }
   }
   std::vector<std::array<double, 3>> placed(m.num_nodes());
@@ -274,11 +299,13 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size) {
       out.entity[n] = ids[0];
     } else if (lv == 2) {
       out.kind[n] = NodeKind::kCurve;
-      out.entity[n] = curve_ids.emplace(std::array<int, 2>{ids[0], ids[1]}, int(curve_ids.size())).first->second;
+      out.entity[n] = curve_ids.emplace(std::array<int, 2>{ids[0], ids[1]}, int(curve_ids.size()))
+                          .first->second;
     } else {
       out.kind[n] = NodeKind::kVertex;
       out.entity[n] =
-          vertex_ids.emplace(std::array<int, 3>{ids[0], ids[1], ids[2]}, int(vertex_ids.size())).first->second;
+          vertex_ids.emplace(std::array<int, 3>{ids[0], ids[1], ids[2]}, int(vertex_ids.size()))
+              .first->second;
     }
     placed[n] = {p[0], p[1], p[2]};
   }
@@ -329,13 +356,15 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size) {
     m.sets.node_sets.push_back(std::move(nodes));
   }
   for (size_t c = 0; c < out.curves.size(); ++c) {
-    NodeSet nodes{"curve:" + g.surface_names[out.curves[c][0]] + "/" + g.surface_names[out.curves[c][1]], {}};
+    NodeSet nodes{
+        "curve:" + g.surface_names[out.curves[c][0]] + "/" + g.surface_names[out.curves[c][1]], {}};
     for (int32_t n = grid_nodes; n < m.num_nodes(); ++n) {
       const bool on = out.kind[n] == NodeKind::kCurve && out.entity[n] == int(c);
       bool at_vertex = false;
       if (out.kind[n] == NodeKind::kVertex) {
         const auto& v = out.vertices[out.entity[n]];
-        at_vertex = std::count(v.begin(), v.end(), out.curves[c][0]) && std::count(v.begin(), v.end(), out.curves[c][1]);
+        at_vertex = std::count(v.begin(), v.end(), out.curves[c][0]) &&
+                    std::count(v.begin(), v.end(), out.curves[c][1]);
       }
       if (on || at_vertex) nodes.nodes.push_back(n);
     }

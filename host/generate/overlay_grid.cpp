@@ -12,7 +12,8 @@
 namespace hexsmooth {
 namespace {
 
-// Bytes per hex of the generated and smoothed mesh, measured (docs/mesh-generation.md), with margin.
+// Bytes per hex of the generated and smoothed mesh, measured (docs/mesh-generation.md), with
+// margin.
 constexpr double kBytesPerHex = 1000;
 
 double physical_memory() {
@@ -34,10 +35,12 @@ GridSize size_grid(const Geometry& g, double cell_size, int cells) {
   if (cells > 0) {
     s.h = longest / cells;
   } else {
-    if (!(cell_size > 0)) throw InputError("--cell-size " + std::to_string(cell_size) + ": must be positive");
+    if (!(cell_size > 0))
+      throw InputError("--cell-size " + std::to_string(cell_size) + ": must be positive");
     if (cell_size > longest)
-      throw InputError("--cell-size " + std::to_string(cell_size) + " is larger than the geometry (" +
-                       "its longest side is " + std::to_string(longest) + ")");
+      throw InputError("--cell-size " + std::to_string(cell_size) +
+                       " is larger than the geometry (" + "its longest side is " +
+                       std::to_string(longest) + ")");
     s.h = cell_size;
   }
   double n[3];
@@ -46,11 +49,14 @@ GridSize size_grid(const Geometry& g, double cell_size, int cells) {
   // Hexes: the volume's cells (its analytic volume where known, else the whole box) and a pillow
   // layer; plus a few bytes per grid cell for the fractions.
   const double inside = g.volume > 0 ? g.volume / (s.h * s.h * s.h) : total;
-  const double bytes = std::min(total, 1.5 * inside + 4 * std::cbrt(total) * std::cbrt(total)) * kBytesPerHex + total * 6;
+  const double bytes =
+      std::min(total, 1.5 * inside + 4 * std::cbrt(total) * std::cbrt(total)) * kBytesPerHex +
+      total * 6;
   if (total > 2e9 || bytes > 0.75 * physical_memory()) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%.3g", total);
-    throw InputError(std::string(cells > 0 ? "--cells " + std::to_string(cells) : "--cell-size " + std::to_string(cell_size)) +
+    throw InputError(std::string(cells > 0 ? "--cells " + std::to_string(cells)
+                                           : "--cell-size " + std::to_string(cell_size)) +
                      ": a grid of " + buf + " cells would need about " + gib(bytes) +
                      ", more than this machine can give (" + gib(physical_memory()) + ")");
   }
@@ -106,7 +112,9 @@ void fill_best(OverlayGrid& g, const int (*cells)[3], int count) {
   float fbest = -1;
   for (int c = 0; c < count; ++c) {
     const auto& q = cells[c];
-    if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] >= g.size.nx || q[1] >= g.size.ny || q[2] >= g.size.nz) continue;
+    if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] >= g.size.nx || q[1] >= g.size.ny ||
+        q[2] >= g.size.nz)
+      continue;
     const int64_t id = g.size.cell(q[0], q[1], q[2]);
     if (!g.keep[id] && g.fraction[id] > fbest) fbest = g.fraction[id], best = c;
   }
@@ -148,7 +156,8 @@ bool fix_non_manifold_once(OverlayGrid& g) {
         uint8_t block[8];
         int cells[8][3];
         for (int c = 0; c < 8; ++c) {
-          cells[c][0] = i - 1 + (c & 1), cells[c][1] = j - 1 + ((c >> 1) & 1), cells[c][2] = k - 1 + ((c >> 2) & 1);
+          cells[c][0] = i - 1 + (c & 1), cells[c][1] = j - 1 + ((c >> 1) & 1),
+          cells[c][2] = k - 1 + ((c >> 2) & 1);
           block[c] = kept(g, cells[c][0], cells[c][1], cells[c][2]);
         }
         if (groups_in_block(block, 1) > 1 || groups_in_block(block, 0) > 1) fill_best(g, cells, 8);
@@ -187,7 +196,8 @@ void keep_largest_component(OverlayGrid& g) {
       stack.pop_back();
       ++count;
       const int i = int(c % s.nx), j = int(c / s.nx % s.ny), k = int(c / (int64_t(s.nx) * s.ny));
-      const int nb[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k}, {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
+      const int nb[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k},
+                            {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
       for (const auto& q : nb) {
         if (!kept(g, q[0], q[1], q[2])) continue;
         const int64_t n = s.cell(q[0], q[1], q[2]);

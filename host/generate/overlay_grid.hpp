@@ -16,7 +16,9 @@ struct GridSize {
   double origin[3] = {0, 0, 0};
   int64_t cells() const { return int64_t(nx) * ny * nz; }
   int64_t cell(int i, int j, int k) const { return i + int64_t(nx) * (j + int64_t(ny) * k); }
-  int64_t point(int i, int j, int k) const { return i + int64_t(nx + 1) * (j + int64_t(ny + 1) * k); }
+  int64_t point(int i, int j, int k) const {
+    return i + int64_t(nx + 1) * (j + int64_t(ny + 1) * k);
+  }
   int64_t points() const { return int64_t(nx + 1) * (ny + 1) * (nz + 1); }
 };
 

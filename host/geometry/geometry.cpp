@@ -54,7 +54,8 @@ struct Similarity {
 };
 
 Similarity rotation(const double axis_in[3], double radians) {  // Rodrigues
-  const double n = std::sqrt(axis_in[0] * axis_in[0] + axis_in[1] * axis_in[1] + axis_in[2] * axis_in[2]);
+  const double n =
+      std::sqrt(axis_in[0] * axis_in[0] + axis_in[1] * axis_in[1] + axis_in[2] * axis_in[2]);
   const double x = axis_in[0] / n, y = axis_in[1] / n, z = axis_in[2] / n;
   const double c = std::cos(radians), s = std::sin(radians), C = 1 - c;
   Similarity o;
@@ -108,11 +109,12 @@ class Parser {
   }
 
   // Emits the postfix program of a node; returns its world bounding box.
-  void node(const json& j, const std::string& where, const Similarity& parent, double lo[3], double hi[3]) {
+  void node(const json& j, const std::string& where, const Similarity& parent, double lo[3],
+            double hi[3]) {
     if (!j.is_object()) fail(where, "expected an object, found " + j.dump());
     Similarity scale, rotate, translate;
-    static const char* kShapes[] = {"sphere", "box", "cylinder", "cone", "torus", "halfspace",
-                                    "union", "intersection", "difference"};
+    static const char* kShapes[] = {"sphere",    "box",   "cylinder",     "cone",      "torus",
+                                    "halfspace", "union", "intersection", "difference"};
     std::string shape;
     for (const auto& [key, value] : j.items()) {
       bool known_shape = false;
@@ -123,7 +125,8 @@ class Parser {
       } else if (key == "translate") {
         vec3(value, where + "/translate", translate.t);
       } else if (key == "rotate") {
-        if (!value.is_object() || !value.contains("axis") || !value.contains("degrees") || value.size() != 2)
+        if (!value.is_object() || !value.contains("axis") || !value.contains("degrees") ||
+            value.size() != 2)
           fail(where + "/rotate", "expected {\"axis\": [x, y, z], \"degrees\": d}");
         double axis[3];
         nonzero3(value["axis"], where + "/rotate/axis", axis);
@@ -134,13 +137,19 @@ class Parser {
         fail(where, "unknown key '" + key + "'");
       }
     }
-    if (shape.empty()) fail(where, "no shape (one of sphere, box, cylinder, cone, torus, halfspace, union, intersection, difference)");
+    if (shape.empty())
+      fail(where,
+           "no shape (one of sphere, box, cylinder, cone, torus, halfspace, union, intersection, "
+           "difference)");
     // A node's transforms apply to its shape: scale first, then rotate, then translate.
     const Similarity frame = parent.then(translate.then(rotate.then(scale)));
     const json& body = j[shape];
     if (shape == "union" || shape == "intersection" || shape == "difference") {
-      if (!body.is_array() || body.size() < 2) fail(where + "/" + shape, "expected a list of at least two shapes");
-      const int op = shape == "union" ? HS_GEOM_UNION : shape == "intersection" ? HS_GEOM_INTERSECTION : HS_GEOM_DIFFERENCE;
+      if (!body.is_array() || body.size() < 2)
+        fail(where + "/" + shape, "expected a list of at least two shapes");
+      const int op = shape == "union"          ? HS_GEOM_UNION
+                     : shape == "intersection" ? HS_GEOM_INTERSECTION
+                                               : HS_GEOM_DIFFERENCE;
       for (size_t i = 0; i < body.size(); ++i) {
         double clo[3], chi[3];
         node(body[i], where + "/" + shape + "/" + std::to_string(i), frame, clo, chi);
@@ -152,7 +161,8 @@ class Parser {
         emit_op(op);
         for (int a = 0; a < 3; ++a) {
           if (op == HS_GEOM_UNION) lo[a] = std::min(lo[a], clo[a]), hi[a] = std::max(hi[a], chi[a]);
-          if (op == HS_GEOM_INTERSECTION) lo[a] = std::max(lo[a], clo[a]), hi[a] = std::min(hi[a], chi[a]);
+          if (op == HS_GEOM_INTERSECTION)
+            lo[a] = std::max(lo[a], clo[a]), hi[a] = std::min(hi[a], chi[a]);
         }
       }
       return;
@@ -242,7 +252,8 @@ class Parser {
       for (int a = 0; a < 3; ++a) lo[a] = -INFINITY, hi[a] = INFINITY;
     } else {
       for (int c = 0; c < 8; ++c) {
-        const double q[3] = {c & 1 ? ext[0] : -ext[0], c & 2 ? ext[1] : -ext[1], c & 4 ? ext[2] : -ext[2]};
+        const double q[3] = {c & 1 ? ext[0] : -ext[0], c & 2 ? ext[1] : -ext[1],
+                             c & 4 ? ext[2] : -ext[2]};
         double p[3];
         world.apply(q, p);
         for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
@@ -264,21 +275,28 @@ class Parser {
     single_volume = volume < 0 ? -1 : volume * world.s * world.s * world.s;
 
     // Surface names: the node's "surfaces" list, else "<name>.<face>".
-    static const char* kFaces[6][6] = {{""}, {"-x", "+x", "-y", "+y", "-z", "+z"}, {"side", "bottom", "top"},
-                                       {"side", "base"}, {""}, {""}};
+    static const char* kFaces[6][6] = {{""},
+                                       {"-x", "+x", "-y", "+y", "-z", "+z"},
+                                       {"side", "bottom", "top"},
+                                       {"side", "base"},
+                                       {""},
+                                       {""}};
     const int n = hs_prim_surface_count(prim);
-    const std::string base = j.contains("name") && j["name"].is_string() ? j["name"].get<std::string>()
-                                                                         : kind + std::to_string(primitives);
+    const std::string base = j.contains("name") && j["name"].is_string()
+                                 ? j["name"].get<std::string>()
+                                 : kind + std::to_string(primitives);
     if (j.contains("surfaces")) {
       const json& names = j["surfaces"];
       if (!names.is_array() || int(names.size()) != n)
-        fail(where, kind + " has " + std::to_string(n) + " surface(s): 'surfaces' must list that many names");
+        fail(where, kind + " has " + std::to_string(n) +
+                        " surface(s): 'surfaces' must list that many names");
       for (const auto& s : names) {
         if (!s.is_string()) fail(where, "surface names must be strings");
         g_.surface_names.push_back(s.get<std::string>());
       }
     } else {
-      for (int f = 0; f < n; ++f) g_.surface_names.push_back(n == 1 ? base : base + "." + kFaces[prim][f]);
+      for (int f = 0; f < n; ++f)
+        g_.surface_names.push_back(n == 1 ? base : base + "." + kFaces[prim][f]);
     }
   }
 
@@ -289,8 +307,10 @@ class Parser {
 std::pair<int, int> line_column(const std::string& text, size_t byte) {
   int line = 1, col = 1;
   for (size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') ++line, col = 1;
-    else ++col;
+    if (text[i] == '\n')
+      ++line, col = 1;
+    else
+      ++col;
   }
   return {line, col};
 }
@@ -306,7 +326,8 @@ Geometry parse_geometry(const std::string& text, const std::string& origin) {
     std::string what = e.what();
     const size_t cut = what.find(": syntax error");
     if (cut != std::string::npos) what = what.substr(cut + 2);
-    throw InputError(origin + ":" + std::to_string(line) + ":" + std::to_string(col) + ": malformed JSON (" + what + ")");
+    throw InputError(origin + ":" + std::to_string(line) + ":" + std::to_string(col) +
+                     ": malformed JSON (" + what + ")");
   }
   Geometry g;
   Parser p(origin, g);
@@ -321,11 +342,14 @@ Geometry parse_geometry(const std::string& text, const std::string& origin) {
   for (int a = 0; a < 3; ++a) {
     if (!std::isfinite(lo[a]) || !std::isfinite(hi[a]))
       p.fail("/geometry", "the volume is unbounded (intersect half-spaces with a bounded shape)");
-    if (!(hi[a] > lo[a])) p.fail("/geometry", "the volume is empty (its bounding box has no extent)");
+    if (!(hi[a] > lo[a]))
+      p.fail("/geometry", "the volume is empty (its bounding box has no extent)");
     g.lo[a] = lo[a], g.hi[a] = hi[a];
   }
-  if (doc.contains("volume")) g.volume = p.positive(doc["volume"], "/volume");
-  else if (p.primitives == 1) g.volume = p.single_volume;
+  if (doc.contains("volume"))
+    g.volume = p.positive(doc["volume"], "/volume");
+  else if (p.primitives == 1)
+    g.volume = p.single_volume;
   return g;
 }
 

@@ -11,8 +11,8 @@ namespace hexsmooth {
 
 struct Geometry {
   std::string name;
-  std::vector<double> program;  // HS_GEOM_STRIDE doubles per instruction
-  int count = 0;                // instructions
+  std::vector<double> program;             // HS_GEOM_STRIDE doubles per instruction
+  int count = 0;                           // instructions
   std::vector<std::string> surface_names;  // by surface id
   std::array<double, 3> lo{}, hi{};        // bounding box of the volume
   double volume = -1;  // analytic volume where known (one primitive, or "volume" in the file)

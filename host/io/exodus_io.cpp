@@ -1,5 +1,5 @@
-// Exodus II (libexodusii, Debian's Exodus 6.02): one element block of HEX8, named node sets and side
-// sets, global ids as the node and element id maps (id = global id + 1), double coordinates. A
+// Exodus II (libexodusii, Debian's Exodus 6.02): one element block of HEX8, named node sets and
+// side sets, global ids as the node and element id maps (id = global id + 1), double coordinates. A
 // node set named "fixed" carries the fixed flags.
 #include <exodusII.h>
 
@@ -16,10 +16,12 @@ namespace {
 constexpr int kNameLength = 80;
 
 void check(int status, const std::string& path, const char* what) {
-  if (status < 0) throw InputError(path + ": Exodus " + what + " failed (error " + std::to_string(status) + ")");
+  if (status < 0)
+    throw InputError(path + ": Exodus " + what + " failed (error " + std::to_string(status) + ")");
 }
 
-void put_names(int exo, ex_entity_type type, const std::vector<std::string>& names, const std::string& path) {
+void put_names(int exo, ex_entity_type type, const std::vector<std::string>& names,
+               const std::string& path) {
   if (names.empty()) return;
   std::vector<std::vector<char>> storage;
   std::vector<char*> ptrs;
@@ -61,7 +63,8 @@ void write_exodus(const std::string& path, const HexMesh& m) {
     check(ex_put_coord(exo, m.x.data(), m.y.data(), m.z.data()), path, "ex_put_coord");
     const char* coord_names[3] = {"x", "y", "z"};
     check(ex_put_coord_names(exo, const_cast<char**>(coord_names)), path, "ex_put_coord_names");
-    check(ex_put_block(exo, EX_ELEM_BLOCK, 1, "HEX8", m.num_hexes(), 8, 0, 0, 0), path, "ex_put_block");
+    check(ex_put_block(exo, EX_ELEM_BLOCK, 1, "HEX8", m.num_hexes(), 8, 0, 0, 0), path,
+          "ex_put_block");
     std::vector<int> conn(m.hex_nodes.begin(), m.hex_nodes.end());
     for (int& c : conn) ++c;
     check(ex_put_conn(exo, EX_ELEM_BLOCK, 1, conn.data(), nullptr, nullptr), path, "ex_put_conn");
@@ -77,17 +80,21 @@ void write_exodus(const std::string& path, const HexMesh& m) {
       std::vector<int> nodes(node_sets[s].nodes.begin(), node_sets[s].nodes.end());
       for (int& n : nodes) ++n;
       check(ex_put_set_param(exo, EX_NODE_SET, int(s + 1), int(nodes.size()), 0), path, "node set");
-      if (!nodes.empty()) check(ex_put_set(exo, EX_NODE_SET, int(s + 1), nodes.data(), nullptr), path, "node set");
+      if (!nodes.empty())
+        check(ex_put_set(exo, EX_NODE_SET, int(s + 1), nodes.data(), nullptr), path, "node set");
       names.push_back(node_sets[s].name);
     }
     put_names(exo, EX_NODE_SET, names, path);
     names.clear();
     for (size_t s = 0; s < m.sets.side_sets.size(); ++s) {
       const SideSet& ss = m.sets.side_sets[s];
-      std::vector<int> elems(ss.hexes.begin(), ss.hexes.end()), sides(ss.sides.begin(), ss.sides.end());
+      std::vector<int> elems(ss.hexes.begin(), ss.hexes.end()),
+          sides(ss.sides.begin(), ss.sides.end());
       for (int& e : elems) ++e;
       check(ex_put_set_param(exo, EX_SIDE_SET, int(s + 1), int(elems.size()), 0), path, "side set");
-      if (!elems.empty()) check(ex_put_set(exo, EX_SIDE_SET, int(s + 1), elems.data(), sides.data()), path, "side set");
+      if (!elems.empty())
+        check(ex_put_set(exo, EX_SIDE_SET, int(s + 1), elems.data(), sides.data()), path,
+              "side set");
       names.push_back(ss.name);
     }
     put_names(exo, EX_SIDE_SET, names, path);
@@ -102,14 +109,18 @@ HexMesh read_exodus(const std::string& path) {
   int cpu_ws = sizeof(double), io_ws = 0;
   float version = 0;
   const int exo = ex_open(path.c_str(), EX_READ, &cpu_ws, &io_ws, &version);
-  if (exo < 0) throw InputError(path + ": cannot open as an Exodus II file (missing, truncated or not Exodus)");
+  if (exo < 0)
+    throw InputError(path +
+                     ": cannot open as an Exodus II file (missing, truncated or not Exodus)");
   HexMesh m;
   try {
     ex_set_max_name_length(exo, kNameLength);
     char title[MAX_LINE_LENGTH + 1] = {0};
     int dim, nn, ne, nblocks, nns, nss;
     check(ex_get_init(exo, title, &dim, &nn, &ne, &nblocks, &nns, &nss), path, "ex_get_init");
-    if (dim != 3) throw InputError(path + ": the mesh is " + std::to_string(dim) + "-dimensional; hexsmooth needs 3");
+    if (dim != 3)
+      throw InputError(path + ": the mesh is " + std::to_string(dim) +
+                       "-dimensional; hexsmooth needs 3");
     if (nn <= 0 || ne <= 0) throw InputError(path + ": the file has no nodes or no elements");
     m.x.resize(nn), m.y.resize(nn), m.z.resize(nn);
     check(ex_get_coord(exo, m.x.data(), m.y.data(), m.z.data()), path, "ex_get_coord");
@@ -121,14 +132,21 @@ HexMesh read_exodus(const std::string& path) {
     for (int b = 0; b < nblocks; ++b) {
       char type[MAX_STR_LENGTH + 1] = {0};
       int count, per, edges, faces, attrs;
-      check(ex_get_block(exo, EX_ELEM_BLOCK, block_ids[b], type, &count, &per, &edges, &faces, &attrs), path, "ex_get_block");
+      check(ex_get_block(exo, EX_ELEM_BLOCK, block_ids[b], type, &count, &per, &edges, &faces,
+                         &attrs),
+            path, "ex_get_block");
       if (per != 8 || std::strncmp(type, "HEX", 3) != 0)
-        throw InputError(path + ": element block " + std::to_string(block_ids[b]) + " is " + type + " with " +
-                         std::to_string(per) + " nodes; only 8-node hexahedra are supported");
+        throw InputError(path + ": element block " + std::to_string(block_ids[b]) + " is " + type +
+                         " with " + std::to_string(per) +
+                         " nodes; only 8-node hexahedra are supported");
       std::vector<int> conn(size_t(count) * 8);
-      if (count) check(ex_get_conn(exo, EX_ELEM_BLOCK, block_ids[b], conn.data(), nullptr, nullptr), path, "ex_get_conn");
+      if (count)
+        check(ex_get_conn(exo, EX_ELEM_BLOCK, block_ids[b], conn.data(), nullptr, nullptr), path,
+              "ex_get_conn");
       for (int c : conn) {
-        if (c < 1 || c > nn) throw InputError(path + ": an element refers to node " + std::to_string(c) + " of " + std::to_string(nn));
+        if (c < 1 || c > nn)
+          throw InputError(path + ": an element refers to node " + std::to_string(c) + " of " +
+                           std::to_string(nn));
         m.hex_nodes.push_back(c - 1);
       }
       if (b == 0) m.sets.block_name = get_names(exo, EX_ELEM_BLOCK, nblocks)[0];
@@ -148,7 +166,8 @@ HexMesh read_exodus(const std::string& path) {
         int count, df;
         check(ex_get_set_param(exo, EX_NODE_SET, set_ids[s], &count, &df), path, "node set");
         std::vector<int> nodes(count);
-        if (count) check(ex_get_set(exo, EX_NODE_SET, set_ids[s], nodes.data(), nullptr), path, "node set");
+        if (count)
+          check(ex_get_set(exo, EX_NODE_SET, set_ids[s], nodes.data(), nullptr), path, "node set");
         NodeSet set{names[s], {}};
         for (int n : nodes) set.nodes.push_back(n - 1);
         if (set.name == "fixed") {
@@ -167,9 +186,12 @@ HexMesh read_exodus(const std::string& path) {
         int count, df;
         check(ex_get_set_param(exo, EX_SIDE_SET, set_ids[s], &count, &df), path, "side set");
         std::vector<int> elems(count), sides(count);
-        if (count) check(ex_get_set(exo, EX_SIDE_SET, set_ids[s], elems.data(), sides.data()), path, "side set");
+        if (count)
+          check(ex_get_set(exo, EX_SIDE_SET, set_ids[s], elems.data(), sides.data()), path,
+                "side set");
         SideSet set{names[s], {}, {}};
-        for (int i = 0; i < count; ++i) set.hexes.push_back(elems[i] - 1), set.sides.push_back(uint8_t(sides[i]));
+        for (int i = 0; i < count; ++i)
+          set.hexes.push_back(elems[i] - 1), set.sides.push_back(uint8_t(sides[i]));
         m.sets.side_sets.push_back(std::move(set));
       }
     }

@@ -202,7 +202,8 @@ HexMesh read_mesh(const std::string& path) {
     if (!mesh.has_fixed_array) mesh.fixed = boundary_nodes(mesh);
     return mesh;
   }
-  throw InputError(path + ": unknown input format '" + ext + "' (hexsmooth reads .vtk, .exo and .e)");
+  throw InputError(path + ": unknown input format '" + ext +
+                   "' (hexsmooth reads .vtk, .exo and .e)");
 }
 
 }  // namespace hexsmooth

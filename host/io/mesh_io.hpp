@@ -1,6 +1,7 @@
 // host/io: reading and writing hex meshes. Legacy VTK (ASCII and binary) and Exodus II (.exo, .e)
-// in; legacy VTK, VTK XML (.vtu) and Exodus II out; the format follows the file extension. Every writer goes through a temporary file in
-// the target folder that is renamed at the end, so an output is never left half-written.
+// in; legacy VTK, VTK XML (.vtu) and Exodus II out; the format follows the file extension. Every
+// writer goes through a temporary file in the target folder that is renamed at the end, so an
+// output is never left half-written.
 #pragma once
 
 #include <string>

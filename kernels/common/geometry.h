@@ -61,14 +61,16 @@ HS_INLINE double hs_slab2(double a, double b, double *wa, double *wb, int *which
 }
 
 /* phi_local, its gradient g (local) and the local face index of a primitive at local point q. */
-HS_INLINE double hs_prim_eval(int kind, HS_GLOBAL const double *par, const double q[3],
-                              double g[3], int *face) {
+HS_INLINE double hs_prim_eval(int kind, HS_GLOBAL const double *par, const double q[3], double g[3],
+                              int *face) {
   g[0] = g[1] = g[2] = 0.0;
   *face = 0;
   if (kind == HS_PRIM_SPHERE) {
     const double len = hs_sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
-    if (len > 0.0) g[0] = q[0] / len, g[1] = q[1] / len, g[2] = q[2] / len;
-    else g[2] = 1.0;
+    if (len > 0.0)
+      g[0] = q[0] / len, g[1] = q[1] / len, g[2] = q[2] / len;
+    else
+      g[2] = 1.0;
     return len - par[0];
   }
   if (kind == HS_PRIM_BOX) {
@@ -82,8 +84,7 @@ HS_INLINE double hs_prim_eval(int kind, HS_GLOBAL const double *par, const doubl
     *face = 2 * best + (q[best] > 0.0);
     if (outside2 > 0.0) {
       const double len = hs_sqrt(outside2);
-      for (int a = 0; a < 3; ++a)
-        g[a] = d[a] > 0.0 ? (q[a] < 0.0 ? -d[a] : d[a]) / len : 0.0;
+      for (int a = 0; a < 3; ++a) g[a] = d[a] > 0.0 ? (q[a] < 0.0 ? -d[a] : d[a]) / len : 0.0;
       return len;
     }
     g[best] = q[best] < 0.0 ? -1.0 : 1.0;
@@ -174,8 +175,7 @@ HS_INLINE void hs_geom_to_local(HS_GLOBAL const double *ins, const double p[3], 
 }
 
 HS_INLINE void hs_geom_to_world(HS_GLOBAL const double *ins, const double gl[3], double g[3]) {
-  for (int c = 0; c < 3; ++c)
-    g[c] = ins[3 + c] * gl[0] + ins[6 + c] * gl[1] + ins[9 + c] * gl[2];
+  for (int c = 0; c < 3; ++c) g[c] = ins[3 + c] * gl[0] + ins[6 + c] * gl[1] + ins[9 + c] * gl[2];
 }
 
 /* phi, gradient and active surface id of the whole program at world point p. */

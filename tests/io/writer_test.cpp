@@ -51,7 +51,8 @@ TEST(Writers, UnknownExtensionAndUnwritableFolderAreInputErrors) {
     write_mesh("/tmp/out.stl", m, {});
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "/tmp/out.stl: unknown output format '.stl' (use .vtk, .vtu, .exo or .e)");
+    EXPECT_STREQ(e.what(),
+                 "/tmp/out.stl: unknown output format '.stl' (use .vtk, .vtu, .exo or .e)");
   }
   try {
     write_mesh("/nonexistent-dir/out.vtk", m, {});

@@ -1,0 +1,93 @@
+// `hexsmooth mesh` end to end: the built-in default, an example, and bad input (exit 2, one line).
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <fstream>
+
+#include "test_support.hpp"
+
+namespace hexsmooth {
+namespace {
+
+using test::run_cli;
+
+bool exists(const std::string& path) {
+  struct stat st;
+  return stat(path.c_str(), &st) == 0;
+}
+
+std::string dir_for(const std::string& name) {
+  const std::string d = ::testing::TempDir() + "mesh_" + name;
+  std::system(("rm -rf '" + d + "' && mkdir -p '" + d + "'").c_str());
+  return d;
+}
+
+TEST(MeshCli, DefaultPartWritesExodusAndVtu) {
+  const std::string d = dir_for("default");
+  const auto r = run_cli("mesh -q --cells 16 --backend reference", "cd " + d + " &&");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(exists(d + "/hexsmooth-demo.exo"));
+  EXPECT_TRUE(exists(d + "/hexsmooth-demo.vtu"));
+  EXPECT_NE(r.output.find("block with a rimmed hole"), std::string::npos) << r.output;
+  const auto q = run_cli("quality " + d + "/hexsmooth-demo.exo --json");
+  EXPECT_EQ(q.exit_code, 0) << q.output;
+  const auto s =
+      run_cli("smooth -q " + d + "/hexsmooth-demo.exo -o " + d + "/again.exo --backend reference");
+  EXPECT_EQ(s.exit_code, 0) << s.output;
+}
+
+TEST(MeshCli, NoSmoothWritesTheGeneratedMesh) {
+  const std::string d = dir_for("nosmooth");
+  const auto r = run_cli("mesh " + std::string(HEXSMOOTH_SOURCE_DIR) +
+                         "/examples/sphere.json --cells 12 --no-smooth -o " + d + "/s.vtk");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("laplace"), std::string::npos) << "smoothed although --no-smooth";
+  const auto q = run_cli("quality " + d + "/s.vtk");
+  EXPECT_EQ(q.output.find("inverted (Js <= 0): 0 "), std::string::npos)
+      << "the raw mesh should have inverted hexes";
+}
+
+struct BadMesh {
+  const char* name;
+  const char* json;  // written to geo.json
+  const char* args;
+  const char* must_say;
+};
+
+void PrintTo(const BadMesh& b, std::ostream* os) { *os << b.name; }
+
+class BadMeshInput : public ::testing::TestWithParam<BadMesh> {};
+
+TEST_P(BadMeshInput, ExitTwoWithOneLine) {
+  const BadMesh& c = GetParam();
+  const std::string d = dir_for(c.name);
+  std::ofstream(d + "/geo.json") << c.json;
+  const auto r = run_cli("mesh -q " + d + "/geo.json -o " + d + "/out.exo " + c.args);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  EXPECT_NE(r.output.find(c.must_say), std::string::npos) << r.output;
+  EXPECT_FALSE(exists(d + "/out.exo"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cli, BadMeshInput,
+    ::testing::Values(
+        BadMesh{"malformed", "{\"geometry\": {\"sphere\": {\"radius\": 1}}", "",
+                "geo.json:1:39: malformed JSON"},
+        BadMesh{"unknown_primitive", R"({"geometry": {"pyramid": {"size": 1}}})", "",
+                "unknown key 'pyramid'"},
+        BadMesh{
+            "empty",
+            R"({"geometry": {"difference": [{"sphere": {"radius": 1}}, {"sphere": {"radius": 2}}]}})",
+            "--cells 8", "no cell is inside the geometry"},
+        BadMesh{"cell_too_big", R"({"geometry": {"sphere": {"radius": 1}}})", "--cell-size 3",
+                "--cell-size 3.000000 is larger than the geometry"},
+        BadMesh{"too_many_cells", R"({"geometry": {"sphere": {"radius": 1}}})", "--cells 50000",
+                "would need about"},
+        BadMesh{"both_sizes", R"({"geometry": {"sphere": {"radius": 1}}})",
+                "--cells 8 --cell-size 0.1", "give --cell-size or --cells, not both"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace hexsmooth
