@@ -1,9 +1,13 @@
 // Helpers shared by the tests: paths of the shared meshes and of the CLI, running a command.
 #pragma once
 
+#include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
+#include <cctype>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 
@@ -33,6 +37,26 @@ inline CommandResult run_cli(const std::string& args, const std::string& env = "
   const int status = pclose(p);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
+}
+
+// A gtest parameter name from a file name: "pave2.e.vtk" -> "pave2_e".
+inline std::string test_name(std::string file) {
+  file = file.substr(0, file.find(".vtk"));
+  for (char& ch : file)
+    if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return file;
+}
+
+inline bool path_exists(const std::string& path) {
+  struct stat st;
+  return stat(path.c_str(), &st) == 0;
+}
+
+// A fresh, empty folder under the test temp dir.
+inline std::string fresh_dir(const std::string& name) {
+  const std::string d = ::testing::TempDir() + name;
+  std::system(("rm -rf '" + d + "' && mkdir -p '" + d + "'").c_str());
+  return d;
 }
 
 inline bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {

@@ -21,17 +21,8 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-bool exists(const std::string& path) {
-  struct stat st;
-  return stat(path.c_str(), &st) == 0;
-}
-
-// A fresh, empty folder per test.
-std::string fresh_dir(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "cli_" + name;
-  std::system(("rm -rf '" + d + "' && mkdir -p '" + d + "'").c_str());
-  return d;
-}
+bool exists(const std::string& path) { return test::path_exists(path); }
+std::string fresh_dir(const std::string& name) { return test::fresh_dir("cli_" + name); }
 
 int entries(const std::string& dir) {
   int n = 0;

@@ -12,16 +12,8 @@ namespace {
 
 using test::run_cli;
 
-bool exists(const std::string& path) {
-  struct stat st;
-  return stat(path.c_str(), &st) == 0;
-}
-
-std::string dir_for(const std::string& name) {
-  const std::string d = ::testing::TempDir() + "mesh_" + name;
-  std::system(("rm -rf '" + d + "' && mkdir -p '" + d + "'").c_str());
-  return d;
-}
+bool exists(const std::string& path) { return test::path_exists(path); }
+std::string dir_for(const std::string& name) { return test::fresh_dir("mesh_" + name); }
 
 TEST(MeshCli, DefaultPartWritesExodusAndVtu) {
   const std::string d = dir_for("default");

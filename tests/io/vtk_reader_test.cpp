@@ -47,13 +47,7 @@ INSTANTIATE_TEST_SUITE_P(
                       SharedMesh{"par_original_hex_mesh.1.0.vtk", 216, 125, 152, 0.980, 0},
                       SharedMesh{"1000hex-block-internal-bias.vtk", 1331, 1000, 602, 0.126, 0},
                       SharedMesh{"large_box_hex_1000.vtk", 1331, 1000, 602, 0.882, 0}),
-    [](const auto& info) {
-      std::string n = info.param.file;
-      n = n.substr(0, n.find(".vtk"));
-      for (char& ch : n)
-        if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
-      return n;
-    });
+    [](const auto& info) { return test::test_name(info.param.file); });
 
 TEST(VtkReader, GlobalIdsComeFromTheFile) {
   const HexMesh m = read_mesh(test::mesquite("par_original_hex_mesh.1.0.vtk"));

@@ -56,13 +56,7 @@ INSTANTIATE_TEST_SUITE_P(Shared, MesquiteTargets,
                                            Target{"1000hex-block-internal-bias.vtk", 0.9999},
                                            Target{"large_box_hex_1000.vtk", 0.974},
                                            Target{"par_original_hex_mesh.1.0.vtk", 0.980}),
-                         [](const auto& info) {
-                           std::string n = info.param.file;
-                           n = n.substr(0, n.find(".vtk"));
-                           for (char& ch : n)
-                             if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return n;
-                         });
+                         [](const auto& info) { return test::test_name(info.param.file); });
 
 TEST(PaperMethod, UntanglesTheTangledMeshes) {
   for (const char* f : {"hex_5_tangled.vtk", "pave2.e.vtk"}) {
