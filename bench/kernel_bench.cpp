@@ -36,6 +36,7 @@ struct BenchMesh {
   HexMesh mesh;
   MeshAdjacency adj;
   std::vector<std::vector<int32_t>> all_free;
+  std::unique_ptr<SmoothProblem> problem;  // all free nodes, one set, volume kinds
 };
 
 std::map<std::string, std::unique_ptr<BenchMesh>> g_meshes;
@@ -59,7 +60,11 @@ BenchMesh& mesh_named(const std::string& name) {
 }
 
 std::unique_ptr<SmoothBackend> backend_for(BenchMesh& m, BackendKind kind) {
-  return make_backend({kind}, m.mesh, m.adj, m.all_free, NodeOpSettings{}, nullptr);
+  if (!m.problem) {
+    m.problem = std::make_unique<SmoothProblem>(SmoothProblem{m.mesh, m.adj, m.all_free, m.all_free, {}, {}, {}, {}});
+    prepare_problem(*m.problem);
+  }
+  return make_backend({kind}, *m.problem, nullptr);
 }
 
 void report(benchmark::State& state, const bench::PassSize& size, double seconds, int passes,

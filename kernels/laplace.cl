@@ -2,8 +2,10 @@
  *
  * hs_laplace_plain: one work-item per node of a node set (set_nodes[set_begin .. +set_count)).
  *   Reads  x, y, z (old positions), the edge-neighbour CSR, edge2 (the node's mean squared edge
- *          length from the input, the scale of the convergence measure).
- *   Writes nx, ny, nz at the set's nodes: the mean of the neighbours' old positions;
+ *          length from the input, the scale of the convergence measure); for boundary nodes
+ *          (kind, sa, sb) their entity-neighbour CSR (gn) and the geometry program.
+ *   Writes nx, ny, nz at the set's nodes: the mean of the neighbours' old positions (boundary
+ *          nodes: of their entity neighbours, relaxed onto the entity);
  *          group_moved / group_max_rel2: per work-group count of moved nodes and largest squared
  *          relative move, at entry group_base + group id. x, y, z must not alias nx, ny, nz.
  * hs_laplace_smart: the same, but a node keeps its old position where hs_laplace_accept refuses
@@ -11,7 +13,7 @@
  * hs_commit: one work-item per node of the set; copies nx, ny, nz into x, y, z at those nodes,
  *   ending the Jacobi pass. */
 #pragma OPENCL FP_CONTRACT OFF
-#include "common/node_ops.h"
+#include "common/boundary_ops.h"
 #include "common/reduce.h"
 
 __kernel void hs_laplace_plain(__global const double *x, __global const double *y,
@@ -21,14 +23,18 @@ __kernel void hs_laplace_plain(__global const double *x, __global const double *
                                __global const int *set_nodes, int set_begin, int set_count,
                                __global int *group_moved, __global double *group_max_rel2,
                                __local int *scratch_int, __local double *scratch_double,
-                               int group_base) {
+                               int group_base, __global const int *gn_offsets,
+                               __global const int *gn_nodes, __global const double *prog,
+                               int geom_count, __global const unsigned char *kind,
+                               __global const int *sa, __global const int *sb) {
   const int i = (int)get_global_id(0);
   int moved = 0;
   double rel2 = 0.0;
   if (i < set_count) {
     const int node = set_nodes[set_begin + i];
     double p[3];
-    hs_laplace_target(x, y, z, nn_offsets, nn_nodes, node, p);
+    hs_any_laplace_target(x, y, z, nn_offsets, nn_nodes, gn_offsets, gn_nodes, prog, geom_count,
+                          kind, sa, sb, edge2, node, p);
     moved = 1;
     rel2 = hs_relative_move2(x[node], y[node], z[node], p, edge2[node]);
     nx[node] = p[0];
@@ -48,14 +54,19 @@ __kernel void hs_laplace_smart(__global const double *x, __global const double *
                                __local int *scratch_int, __local double *scratch_double,
                                int group_base, __global const int *hex_nodes, __global const int *nh_offsets,
                                __global const int *nh_hexes,
-                               __global const unsigned char *nh_corner, int mode) {
+                               __global const unsigned char *nh_corner, int mode,
+                               __global const int *gn_offsets, __global const int *gn_nodes,
+                               __global const double *prog, int geom_count,
+                               __global const unsigned char *kind, __global const int *sa,
+                               __global const int *sb) {
   const int i = (int)get_global_id(0);
   int moved = 0;
   double rel2 = 0.0;
   if (i < set_count) {
     const int node = set_nodes[set_begin + i];
     double p[3];
-    hs_laplace_target(x, y, z, nn_offsets, nn_nodes, node, p);
+    hs_any_laplace_target(x, y, z, nn_offsets, nn_nodes, gn_offsets, gn_nodes, prog, geom_count,
+                          kind, sa, sb, edge2, node, p);
     if (hs_laplace_accept(HS_NODE_MESH_ARGS, node, p, 0.0, mode)) {
       moved = 1;
       rel2 = hs_relative_move2(x[node], y[node], z[node], p, edge2[node]);

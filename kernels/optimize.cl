@@ -1,7 +1,8 @@
 /* Targeted optimization (paper section 2), as two launches per node set:
  *
  * hs_gradient: one work-item per node of the set. For marked nodes, the objective f0 and its
- *   negative-corner count at the old position and the unit finite-difference gradient (eq. 7).
+ *   negative-corner count at the old position and the unit finite-difference gradient (eq. 7);
+ *   for surface and curve nodes in the tangent plane / along the curve (boundary_ops.h).
  *   Reads x, y, z, the hex CSR, marked, alpha (alpha_max per node), target (S_t per node).
  *   Writes f0, neg0, dir (3 per slot), has_dir (0: node stays) at the set slot i.
  * hs_line_search: one work-item per node of the set. Binary-chop trials along dir; writes the best
@@ -11,7 +12,7 @@
  * hs_begin_optimization: one work-item per node: alpha = mean edge length at the node, target =
  *   the constant S_t, the node's alpha, or 0 (no size factor). */
 #pragma OPENCL FP_CONTRACT OFF
-#include "common/node_ops.h"
+#include "common/boundary_ops.h"
 #include "common/reduce.h"
 
 __kernel void hs_gradient(__global const double *x, __global const double *y,
@@ -21,16 +22,22 @@ __kernel void hs_gradient(__global const double *x, __global const double *y,
                           int set_begin, int set_count, __global const unsigned char *marked,
                           __global const double *alpha, __global const double *target,
                           double eps_rel, int mode, __global double *f0, __global int *neg0,
-                          __global double *dir, __global unsigned char *has_dir) {
+                          __global double *dir, __global unsigned char *has_dir,
+                          __global const double *prog, int geom_count,
+                          __global const unsigned char *kind, __global const int *sa,
+                          __global const int *sb) {
   const int i = (int)get_global_id(0);
   if (i >= set_count) return;
   const int node = set_nodes[set_begin + i];
   int ok = 0;
   double f = 0.0, d[3] = {0.0, 0.0, 0.0};
   int neg = 0;
-  if (marked[node])
+  if (marked[node] && kind[node] == HS_KIND_VOLUME)
     ok = hs_node_gradient(HS_NODE_MESH_ARGS, node, target[node], alpha[node], eps_rel, mode, &f,
                           &neg, d);
+  else if (marked[node])
+    ok = hs_boundary_gradient(HS_NODE_MESH_ARGS, prog, geom_count, kind[node], sa[node], sb[node],
+                              node, target[node], alpha[node], eps_rel, mode, &f, &neg, d);
   f0[i] = f;
   neg0[i] = neg;
   dir[3 * i + 0] = d[0];
@@ -49,7 +56,10 @@ __kernel void hs_line_search(__global const double *x, __global const double *y,
                              __global const int *neg0, __global const double *dir,
                              __global const unsigned char *has_dir, __global double *nx,
                              __global double *ny, __global double *nz, __global int *group_moved,
-                             __local int *scratch_int, int group_base) {
+                             __local int *scratch_int, int group_base,
+                             __global const double *prog, int geom_count,
+                             __global const unsigned char *kind, __global const int *sa,
+                             __global const int *sb) {
   const int i = (int)get_global_id(0);
   int moved = 0;
   if (i < set_count) {
@@ -57,8 +67,12 @@ __kernel void hs_line_search(__global const double *x, __global const double *y,
     double p[3] = {x[node], y[node], z[node]};
     if (has_dir[i]) {
       const double d[3] = {dir[3 * i + 0], dir[3 * i + 1], dir[3 * i + 2]};
-      moved = hs_node_line_search(HS_NODE_MESH_ARGS, node, target[node], alpha[node], steps, mode,
-                                  f0[i], neg0[i], d, p);
+      moved = kind[node] == HS_KIND_VOLUME
+                  ? hs_node_line_search(HS_NODE_MESH_ARGS, node, target[node], alpha[node], steps,
+                                        mode, f0[i], neg0[i], d, p)
+                  : hs_boundary_line_search(HS_NODE_MESH_ARGS, prog, geom_count, kind[node],
+                                            sa[node], sb[node], node, target[node], alpha[node],
+                                            steps, mode, f0[i], neg0[i], d, p);
     }
     nx[node] = p[0];
     ny[node] = p[1];

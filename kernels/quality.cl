@@ -6,7 +6,7 @@
  * hs_mark_targets: one work-item per node: marked[n] = 1 for free nodes of any hex that holds a
  *   touching node (the paper's one extra layer); per work-group count of marked nodes. */
 #pragma OPENCL FP_CONTRACT OFF
-#include "common/node_ops.h"
+#include "common/boundary_ops.h"
 #include "common/reduce.h"
 
 __kernel void hs_hex_quality(__global const double *x, __global const double *y,
@@ -37,11 +37,13 @@ __kernel void hs_mark_targets(__global const int *hex_nodes, __global const int 
                               __global const int *nh_hexes, __global const unsigned char *touches,
                               __global const unsigned char *fixed, int num_nodes,
                               __global unsigned char *marked, __global int *group_count,
-                              __local int *scratch_int) {
+                              __local int *scratch_int, __global const unsigned char *kind,
+                              int surface_opt) {
   const int n = (int)get_global_id(0);
   int mark = 0;
   if (n < num_nodes) {
-    mark = !fixed[n] && hs_node_near_bad_hex(hex_nodes, nh_offsets, nh_hexes, touches, n);
+    mark = !fixed[n] && hs_may_optimize(kind[n], surface_opt) &&
+           hs_node_near_bad_hex(hex_nodes, nh_offsets, nh_hexes, touches, n);
     marked[n] = (unsigned char)mark;
   }
   hs_group_sum(scratch_int, mark, group_count, 0);

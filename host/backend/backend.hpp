@@ -33,7 +33,33 @@ struct NodeOpSettings {
   double target_size = 0;   // constant S_t, or 0 for each node's mean edge length
   double eps_rel = 1e-6;
   int line_search_steps = 6;
+  bool surface_opt = true;  // optimize surface and curve nodes too (where a geometry is given)
 };
+
+// The geometry the boundary nodes of a generated mesh live on (kernels/common/boundary_ops.h).
+// Without one every free node is a volume node.
+struct BoundaryModel {
+  std::vector<double> program;  // the CSG program of kernels/common/geometry.h
+  int count = 0;                 // its instructions
+  std::vector<uint8_t> kind;     // HS_KIND_* per node
+  std::vector<int32_t> sa, sb;   // the surface(s) of surface / curve nodes, -1 otherwise
+};
+
+// Everything a backend needs, fixed for a smoothing run.
+struct SmoothProblem {
+  const HexMesh& mesh;
+  const MeshAdjacency& adj;
+  std::vector<std::vector<int32_t>> plain_sets;     // the Jacobi sub-passes of a plain pass
+  std::vector<std::vector<int32_t>> coloured_sets;  // sub-passes of smart and optimization passes
+  NodeOpSettings settings;
+  BoundaryModel model;                    // kind all volume and no program when there is none
+  std::vector<int32_t> gn_offsets, gn_nodes;  // neighbours on the same entity, boundary nodes
+};
+
+// Builds the problem's neighbour lists on entities (gn CSR) and fills an empty model with volume
+// kinds: a surface node's neighbours on the boundary, a curve node's on its curve or a vertex
+// (none unless exactly two: the node then keeps its place in Laplacian passes).
+void prepare_problem(SmoothProblem& problem);
 
 // Runs the passes of the schedule on one device. The node sets (colours) are given once; every
 // pass reads old positions and commits all its moves at its end.
@@ -41,16 +67,17 @@ class SmoothBackend {
  public:
   virtual ~SmoothBackend() = default;
   virtual const char* name() const = 0;
-  // One Laplacian pass. Plain: one Jacobi pass over every free node (the paper's). Smart: a
-  // sub-pass over each node set (colour) in turn, keeping a move only where hs_laplace_accept
-  // allows it. Every (sub-)pass reads old positions and commits at its end.
+  // One Laplacian pass. Plain: the Jacobi sub-passes of plain_sets (all free nodes at once; with a
+  // geometry curve nodes, then surface nodes, then volume nodes). Smart: the coloured sub-passes,
+  // keeping a move only where hs_laplace_accept allows it. Every sub-pass reads old positions and
+  // commits at its end; boundary nodes move to the mean of their entity neighbours, relaxed.
   virtual PassResult laplace_pass(bool smart) = 0;
   // Fixes alpha_max and S_t per node from the current positions (the optimization's start).
   virtual void begin_optimization() = 0;
   // Marks the free nodes of hexes with Js <= threshold plus one layer of hexes; returns their
   // count.
   virtual int64_t mark_targets(double threshold) = 0;
-  // One optimization pass: a sub-pass over the marked nodes of each set in turn.
+  // One optimization pass: a sub-pass over the marked nodes of each coloured set in turn.
   virtual PassResult optimize_pass() = 0;
   virtual std::vector<double> hex_quality() = 0;
   virtual QualityStats quality_stats() = 0;
@@ -83,18 +110,12 @@ std::vector<double> mean_edge2(const HexMesh& mesh, const MeshAdjacency& adj);
 
 // Builds the chosen backend; for kAuto without an fp64 device, the reference one, and *notice says
 // so.
-std::unique_ptr<SmoothBackend> make_backend(const BackendChoice& choice, const HexMesh& mesh,
-                                            const MeshAdjacency& adj,
-                                            const std::vector<std::vector<int32_t>>& sets,
-                                            const NodeOpSettings& settings, std::string* notice);
+std::unique_ptr<SmoothBackend> make_backend(const BackendChoice& choice, const SmoothProblem& problem,
+                                            std::string* notice);
 
 std::unique_ptr<SmoothBackend> make_opencl_backend(int device, int work_group_size,
-                                                   const HexMesh& mesh, const MeshAdjacency& adj,
-                                                   const std::vector<std::vector<int32_t>>& sets,
-                                                   const NodeOpSettings& settings);
+                                                   const SmoothProblem& problem);
 
-std::unique_ptr<SmoothBackend> make_reference_backend(const HexMesh& mesh, const MeshAdjacency& adj,
-                                                      std::vector<std::vector<int32_t>> sets,
-                                                      const NodeOpSettings& settings);
+std::unique_ptr<SmoothBackend> make_reference_backend(const SmoothProblem& problem);
 
 }  // namespace hexsmooth

@@ -4,10 +4,9 @@
 #include <cmath>
 
 #include "backend/backend.hpp"
-#include "smooth/colouring.hpp"
 
 extern "C" {
-#include "common/node_ops.h"
+#include "common/boundary_ops.h"
 }
 
 namespace hexsmooth {
@@ -21,10 +20,10 @@ namespace {
 
 class ReferenceBackend final : public SmoothBackend {
  public:
-  ReferenceBackend(const HexMesh& mesh, const MeshAdjacency& adj,
-                   std::vector<std::vector<int32_t>> sets, const NodeOpSettings& s)
-      : mesh_(mesh), adj_(adj), sets_(std::move(sets)), s_(s), x_(mesh.x), y_(mesh.y), z_(mesh.z) {
-    all_free_ = single_free_set(mesh)[0];
+  explicit ReferenceBackend(const SmoothProblem& p)
+      : p_(p), mesh_(p.mesh), adj_(p.adj), s_(p.settings), x_(p.mesh.x), y_(p.mesh.y), z_(p.mesh.z) {
+    const HexMesh& mesh = p.mesh;
+    const MeshAdjacency& adj = p.adj;
     alpha_.assign(mesh.num_nodes(), 0.0);
     target_.assign(mesh.num_nodes(), 0.0);
     marked_.assign(mesh.num_nodes(), 0);
@@ -35,17 +34,13 @@ class ReferenceBackend final : public SmoothBackend {
 
   PassResult laplace_pass(bool smart) override {
     PassResult r;
-    if (smart) {
-      for (const auto& set : sets_) laplace_sub_pass(set, true, r);
-    } else {
-      laplace_sub_pass(all_free_, false, r);
-    }
+    for (const auto& set : smart ? p_.coloured_sets : p_.plain_sets) laplace_sub_pass(set, smart, r);
     return r;
   }
 
   PassResult optimize_pass() override {
     PassResult r;
-    for (const auto& set : sets_) optimize_sub_pass(set, r);
+    for (const auto& set : p_.coloured_sets) optimize_sub_pass(set, r);
     return r;
   }
 
@@ -53,8 +48,11 @@ class ReferenceBackend final : public SmoothBackend {
     moves_.clear();
     for (int32_t n : set) {
       double p[3];
-      hs_laplace_target(x_.data(), y_.data(), z_.data(), adj_.nn_offsets.data(),
-                        adj_.nn_nodes.data(), n, p);
+      const BoundaryModel& m = p_.model;
+      hs_any_laplace_target(x_.data(), y_.data(), z_.data(), adj_.nn_offsets.data(),
+                            adj_.nn_nodes.data(), p_.gn_offsets.data(), p_.gn_nodes.data(),
+                            m.program.data(), m.count, m.kind.data(), m.sa.data(), m.sb.data(),
+                            edge2_.data(), n, p);
       if (smart && !hs_laplace_accept(ARGS, n, p, 0.0, s_.objective_mode)) continue;
       record(n, p, hs_relative_move2(x_[n], y_[n], z_[n], p, edge2_[n]), r);
     }
@@ -78,7 +76,8 @@ class ReferenceBackend final : public SmoothBackend {
     int64_t count = 0;
     for (int32_t n = 0; n < mesh_.num_nodes(); ++n) {
       marked_[n] =
-          !mesh_.fixed[n] && hs_node_near_bad_hex(mesh_.hex_nodes.data(), adj_.nh_offsets.data(),
+          !mesh_.fixed[n] && hs_may_optimize(p_.model.kind[n], s_.surface_opt) &&
+          hs_node_near_bad_hex(mesh_.hex_nodes.data(), adj_.nh_offsets.data(),
                                                   adj_.nh_hexes.data(), touches_bad.data(), n);
       count += marked_[n];
     }
@@ -89,12 +88,11 @@ class ReferenceBackend final : public SmoothBackend {
     moves_.clear();
     for (int32_t n : set) {
       if (!marked_[n]) continue;
-      double f0, d[3], p[3] = {0, 0, 0};
-      int neg0;
-      if (hs_node_gradient(ARGS, n, target_[n], alpha_[n], s_.eps_rel, s_.objective_mode, &f0,
-                           &neg0, d) &&
-          hs_node_line_search(ARGS, n, target_[n], alpha_[n], s_.line_search_steps,
-                              s_.objective_mode, f0, neg0, d, p))
+      double p[3] = {0, 0, 0};
+      const BoundaryModel& m = p_.model;
+      if (hs_any_optimize(ARGS, m.program.data(), m.count, m.kind[n], m.sa[n], m.sb[n], n,
+                          target_[n], alpha_[n], s_.eps_rel, s_.line_search_steps,
+                          s_.objective_mode, p))
         record(n, p, 0.0, r);
     }
     commit();
@@ -135,10 +133,9 @@ class ReferenceBackend final : public SmoothBackend {
     for (const Move& m : moves_) x_[m.node] = m.p[0], y_[m.node] = m.p[1], z_[m.node] = m.p[2];
   }
 
+  const SmoothProblem& p_;
   const HexMesh& mesh_;
   const MeshAdjacency& adj_;
-  std::vector<std::vector<int32_t>> sets_;
-  std::vector<int32_t> all_free_;
   NodeOpSettings s_;
   std::vector<double> x_, y_, z_;
   std::vector<double> saved_x_, saved_y_, saved_z_;
@@ -151,10 +148,8 @@ class ReferenceBackend final : public SmoothBackend {
 
 }  // namespace
 
-std::unique_ptr<SmoothBackend> make_reference_backend(const HexMesh& mesh, const MeshAdjacency& adj,
-                                                      std::vector<std::vector<int32_t>> sets,
-                                                      const NodeOpSettings& settings) {
-  return std::make_unique<ReferenceBackend>(mesh, adj, std::move(sets), settings);
+std::unique_ptr<SmoothBackend> make_reference_backend(const SmoothProblem& problem) {
+  return std::make_unique<ReferenceBackend>(problem);
 }
 
 }  // namespace hexsmooth

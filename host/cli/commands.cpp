@@ -54,7 +54,8 @@ void print_phases(const std::vector<std::pair<std::string, double>>& before,
   for (const auto& [name, s] : after) std::printf("%-15s %7s %9s %9.4f\n", name.c_str(), "", "", s);
 }
 
-SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const SmoothArgs& a) {
+SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const SmoothArgs& a,
+                                  const BoundaryModel* model) {
   Progress progress(!a.quiet);
   std::string phase;
   const auto on_pass = [&](const std::string& line) {
@@ -63,7 +64,7 @@ SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const S
     phase = p;
     progress.update(line);
   };
-  const SmoothReport rep = smooth_mesh(mesh, o, on_pass, a.choice);
+  const SmoothReport rep = smooth_mesh(mesh, o, on_pass, a.choice, model);
   progress.finish();
   if (!rep.notice.empty()) std::fprintf(stderr, "hexsmooth: %s\n", rep.notice.c_str());
   if (!rep.guards_intact)

@@ -38,12 +38,15 @@ struct MeshArgs {
   double cell_size = 0;
   int cells = 0;
   bool no_smooth = false;
+  bool fix_boundary = false;         // the boundary stays where generation put it
+  std::string surface_opt = "on";
   SmoothArgs smooth;  // the smoothing options (input/output unused)
 };
 
 // Shared by the commands that smooth: option checks, the run with a progress line, the phase table.
 void resolve_smooth_args(SmoothArgs& a);
-SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const SmoothArgs& a);
+SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const SmoothArgs& a,
+                                  const BoundaryModel* model = nullptr);
 void print_phases(const std::vector<std::pair<std::string, double>>& before,
                   const SmoothReport& rep,
                   const std::vector<std::pair<std::string, double>>& after);

@@ -6,6 +6,7 @@
 #include "cli/commands.hpp"
 #include "generate/hex_generator.hpp"
 #include "io/mesh_io.hpp"
+#include "mesh/checksum.hpp"
 #include "quality/quality.hpp"
 #include "util/errors.hpp"
 
@@ -25,6 +26,9 @@ std::string stem(const std::string& path) {
 
 int run_mesh(MeshArgs a) {
   resolve_smooth_args(a.smooth);
+  if (a.surface_opt != "on" && a.surface_opt != "off")
+    throw InputError("--surface-opt " + a.surface_opt + ": use on or off");
+  a.smooth.options.surface_opt = a.surface_opt == "on";
   const bool builtin = a.geometry.empty();
   std::vector<std::string> outputs;
   if (!a.output.empty())
@@ -61,7 +65,10 @@ int run_mesh(MeshArgs a) {
       (long long)counts[1], (long long)counts[2], (long long)counts[3], gen.curves.size(),
       gen.vertices.size(), g.surfaces());
   SmoothReport rep;
-  if (!a.no_smooth) rep = smooth_with_progress(mesh, o, a.smooth);
+  if (!a.no_smooth) {
+    const BoundaryModel model = boundary_model(g, gen, a.fix_boundary);
+    rep = smooth_with_progress(mesh, o, a.smooth, &model);
+  }
   const std::vector<double> js = hex_scaled_jacobians(mesh);
   const QualitySummary after = summarize(mesh, js, o.threshold);
   t0 = std::chrono::steady_clock::now();
@@ -70,6 +77,7 @@ int run_mesh(MeshArgs a) {
   std::printf("%s", format_before_after(before, after).c_str());
   print_phases({{"geometry", parse_s}, {"generate", generate_s}}, rep, {{"write", write_s}});
   for (const std::string& out : outputs) std::printf("wrote %s\n", out.c_str());
+  if (a.smooth.checksum) std::printf("checksum %s\n", checksum_hex(coordinate_checksum(mesh)).c_str());
   return 0;
 }
 

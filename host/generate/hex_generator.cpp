@@ -8,7 +8,7 @@
 #include "util/errors.hpp"
 
 extern "C" {
-#include "common/hex_topology.h"
+#include "common/boundary_ops.h"
 }
 
 namespace hexsmooth {
@@ -287,6 +287,28 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size) {
         kept.push_back(n);
     }
   }
+  // A boundary quad must not wrap around a curve: with three of its nodes on one curve it would fold
+  // across the edge once projected. The middle one of such a run (both quad neighbours on the same
+  // curve) becomes a surface node.
+  auto pair_of = [&](int32_t n) {
+    const auto r = ranked(n);
+    return std::array<int, 2>{std::min(r[0].second, r[1].second), std::max(r[0].second, r[1].second)};
+  };
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& f : faces) {
+      int32_t q[4];
+      for (int a = 0; a < 4; ++a) q[a] = outer[f[a]];
+      for (int a = 0; a < 4; ++a) {
+        const int32_t mid = q[a], prev = q[(a + 3) % 4], next = q[(a + 1) % 4];
+        if (level[mid] != 2 || level[prev] < 2 || level[next] < 2) continue;
+        const auto key = pair_of(mid);
+        const bool prev_on = level[prev] == 3 || pair_of(prev) == key;
+        const bool next_on = level[next] == 3 || pair_of(next) == key;
+        if (prev_on && next_on) level[mid] = 1, ++out.projection_fallbacks, changed = true;
+      }
+    }
+  }
   std::vector<std::array<double, 3>> placed(m.num_nodes());
   for (int32_t n = grid_nodes; n < m.num_nodes(); ++n) {
     double p[3];
@@ -371,6 +393,30 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size) {
     m.sets.node_sets.push_back(std::move(nodes));
   }
   return out;
+}
+
+BoundaryModel boundary_model(const Geometry& g, GeneratedMesh& gen, bool fix_boundary) {
+  BoundaryModel model;
+  model.program = g.program;
+  model.count = g.count;
+  const int32_t nn = gen.mesh.num_nodes();
+  model.kind.assign(nn, HS_KIND_VOLUME);
+  model.sa.assign(nn, -1), model.sb.assign(nn, -1);
+  for (int32_t n = 0; n < nn; ++n) {
+    switch (gen.kind[n]) {
+      case NodeKind::kVolume: break;
+      case NodeKind::kSurface:
+        model.kind[n] = HS_KIND_SURFACE, model.sa[n] = gen.entity[n];
+        break;
+      case NodeKind::kCurve:
+        model.kind[n] = HS_KIND_CURVE;
+        model.sa[n] = gen.curves[gen.entity[n]][0], model.sb[n] = gen.curves[gen.entity[n]][1];
+        break;
+      case NodeKind::kVertex: model.kind[n] = HS_KIND_VERTEX; break;
+    }
+    gen.mesh.fixed[n] = fix_boundary ? gen.kind[n] != NodeKind::kVolume : gen.kind[n] == NodeKind::kVertex;
+  }
+  return model;
 }
 
 }  // namespace hexsmooth

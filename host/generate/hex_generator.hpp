@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "generate/overlay_grid.hpp"
+#include "backend/backend.hpp"
 #include "mesh/hex_mesh.hpp"
 
 namespace hexsmooth {
@@ -26,6 +27,10 @@ struct GeneratedMesh {
   int manifold_fixes = 0;
   int projection_fallbacks = 0;  // curve/vertex nodes that had to be projected as less
 };
+
+// The geometry model for geometry-aware smoothing (kinds and surfaces per node) of a generated
+// mesh; fixes its vertex nodes (or, with fix_boundary, every boundary node) in the mesh.
+BoundaryModel boundary_model(const Geometry& g, GeneratedMesh& gen, bool fix_boundary);
 
 // Overlay grid -> kept cells -> hexes -> one pillow layer along the whole boundary -> outer
 // nodes projected onto their surface, curve or vertex. Throws InputError for an empty volume.

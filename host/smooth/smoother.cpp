@@ -9,7 +9,7 @@
 #include "smooth/colouring.hpp"
 
 extern "C" {
-#include "common/node_ops.h"
+#include "common/boundary_ops.h"
 }
 
 namespace hexsmooth {
@@ -34,22 +34,39 @@ void report(const ProgressFn& progress, const char* phase, int pass, int of, int
 }  // namespace
 
 SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const ProgressFn& progress,
-                         const BackendChoice& choice) {
+                         const BackendChoice& choice, const BoundaryModel* model) {
   const SmoothOptions o = options.resolved();
   const bool paper = o.method == Method::kPaper;
   SmoothReport rep;
 
   auto t0 = std::chrono::steady_clock::now();
   const MeshAdjacency adj = MeshAdjacency::build(mesh);
-  auto sets = paper ? single_free_set(mesh) : colour_free_nodes(mesh, adj);
-  rep.colours = static_cast<int>(sets.size());
-  NodeOpSettings s;
+  SmoothProblem problem{mesh, adj, {}, {}, {}, model ? *model : BoundaryModel{}, {}, {}};
+  prepare_problem(problem);
+  // Sub-passes: with a geometry, curve nodes, then surface nodes, then volume nodes (paper Fig. 2);
+  // the guarded method splits each of those by colour for its smart and optimization passes.
+  const auto colours = paper ? single_free_set(mesh) : colour_free_nodes(mesh, adj);
+  rep.colours = static_cast<int>(colours.size());
+  for (int kind : {HS_KIND_CURVE, HS_KIND_SURFACE, HS_KIND_VOLUME}) {
+    std::vector<int32_t> all;
+    for (const auto& colour : colours) {
+      std::vector<int32_t> part;
+      for (int32_t n : colour)
+        if (problem.model.kind[n] == kind) part.push_back(n);
+      all.insert(all.end(), part.begin(), part.end());
+      if (!part.empty()) problem.coloured_sets.push_back(std::move(part));
+    }
+    std::sort(all.begin(), all.end());
+    if (!all.empty()) problem.plain_sets.push_back(std::move(all));
+  }
+  NodeOpSettings& s = problem.settings;
   s.objective_mode = paper ? HS_OBJECTIVE_NODE_CORNERS : HS_OBJECTIVE_AFFECTED_CORNERS;
   s.size_factor = o.size_factor == 1;
   s.target_size = o.target_size;
   s.eps_rel = o.eps_rel;
   s.line_search_steps = o.line_search_steps;
-  auto backend = make_backend(choice, mesh, adj, sets, s, &rep.notice);
+  s.surface_opt = o.surface_opt;
+  auto backend = make_backend(choice, problem, &rep.notice);
   rep.backend = backend->name();
   rep.phases.push_back({"setup", 0, 0, seconds_since(t0)});
 

@@ -30,8 +30,9 @@ using ProgressFn = std::function<void(const std::string&)>;
 
 // Runs the schedule of paper Fig. 2 (volume nodes; fixed nodes never move) on the mesh in place.
 // The backend defaults to the reference one; the CLI passes the user's choice.
-SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options,
-                         const ProgressFn& progress = {},
-                         const BackendChoice& backend = {BackendKind::kReference});
+// With a model (a generated mesh's geometry), curve and surface nodes slide on their entities.
+SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const ProgressFn& progress = {},
+                         const BackendChoice& backend = {BackendKind::kReference},
+                         const BoundaryModel* model = nullptr);
 
 }  // namespace hexsmooth

@@ -8,7 +8,6 @@
 
 #include "backend/backend.hpp"
 #include "backend/opencl/devices.hpp"
-#include "smooth/colouring.hpp"
 #include "util/errors.hpp"
 
 extern "C" {
@@ -23,15 +22,15 @@ constexpr unsigned char kGuardByte = 0xA5;
 
 class OpenClBackend final : public SmoothBackend {
  public:
-  OpenClBackend(std::shared_ptr<ClRuntime> rt, const HexMesh& mesh, const MeshAdjacency& adj,
-                const std::vector<std::vector<int32_t>>& sets, const NodeOpSettings& s,
-                int work_group_size)
-      : rt_(std::move(rt)), q_(rt_->queue), s_(s), nn_(mesh.num_nodes()), nh_(mesh.num_hexes()) {
+  OpenClBackend(std::shared_ptr<ClRuntime> rt, const SmoothProblem& p, int work_group_size)
+      : rt_(std::move(rt)), q_(rt_->queue), s_(p.settings), nn_(p.mesh.num_nodes()),
+        nh_(p.mesh.num_hexes()) {
+    const HexMesh& mesh = p.mesh;
+    const MeshAdjacency& adj = p.adj;
     const int64_t free_nodes = std::count(mesh.fixed.begin(), mesh.fixed.end(), 0);
-    std::vector<std::vector<int32_t>> all =
-        sets;  // the colours, then every free node (plain passes)
-    all.push_back(single_free_set(mesh)[0]);
-    colours_ = sets.size();
+    std::vector<std::vector<int32_t>> all = p.coloured_sets;  // then the plain passes' sets
+    all.insert(all.end(), p.plain_sets.begin(), p.plain_sets.end());
+    colours_ = p.coloured_sets.size();
     for (const auto& set : all) {
       covers_all_free_.push_back(static_cast<int64_t>(set.size()) == free_nodes);
       set_begin_.push_back(static_cast<int>(set_nodes_host_.size()));
@@ -50,6 +49,10 @@ class OpenClBackend final : public SmoothBackend {
     set_nodes_ = input(set_nodes_host_);
     fixed_ = input(mesh.fixed);
     edge2_ = input(mean_edge2(mesh, adj));
+    gn_offsets_ = input(p.gn_offsets), gn_nodes_ = input(p.gn_nodes);
+    prog_ = input(p.model.program), kind_ = input(p.model.kind);
+    sa_ = input(p.model.sa), sb_ = input(p.model.sb);
+    geom_count_ = p.model.count;
     marked_ = output(nn_), touches_ = output(nn_);
     alpha_ = output(8 * size_t(nn_)), target_ = output(8 * size_t(nn_));
     hex_js_ = output(8 * size_t(nh_));
@@ -80,19 +83,20 @@ class OpenClBackend final : public SmoothBackend {
   PassResult laplace_pass(bool smart) override {
     cl::Kernel& k = kernels_[smart ? "hs_laplace_smart" : "hs_laplace_plain"];
     size_t base = 0;
-    const size_t first = smart ? 0 : colours_, end = smart ? colours_ : colours_ + 1;
+    const size_t first = smart ? 0 : colours_, end = smart ? colours_ : set_count_.size();
     for (size_t set = first; set < end; ++set) {
       const int count = set_count_[set];
       if (count == 0) continue;
       set_args(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, edge2_, set_nodes_,
                set_begin_[set], count, group_int_, group_double_, cl::Local(4 * wg_),
                cl::Local(8 * wg_), int(base));
+      cl_uint i = 17;
       if (smart) {
-        cl_uint i = 17;
         for (const cl::Buffer* b : {&hex_nodes_, &nh_offsets_, &nh_hexes_, &nh_corner_})
           k.setArg(i++, *b);
-        k.setArg(i, s_.objective_mode);
+        k.setArg(i++, s_.objective_mode);
       }
+      set_geometry_args(k, i, true);
       base += launch(k, count);
       commit(set);
     }
@@ -117,7 +121,7 @@ class OpenClBackend final : public SmoothBackend {
     launch(touch, nn_);
     cl::Kernel& mark = kernels_["hs_mark_targets"];
     set_args(mark, hex_nodes_, nh_offsets_, nh_hexes_, touches_, fixed_, nn_, marked_, group_int_,
-             cl::Local(4 * wg_));
+             cl::Local(4 * wg_), kind_, int(s_.surface_opt));
     int64_t total = 0;
     for (int v : read<int>(group_int_, launch(mark, nn_))) total += v;
     return total;
@@ -133,11 +137,13 @@ class OpenClBackend final : public SmoothBackend {
       set_args(g, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
                set_begin_[set], count, marked_, alpha_, target_, s_.eps_rel, s_.objective_mode, f0_,
                neg0_, dir_, has_dir_);
+      set_geometry_args(g, 19, false);
       launch(g, count);
       set_args(ls, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
                set_begin_[set], count, alpha_, target_, s_.line_search_steps, s_.objective_mode,
                f0_, neg0_, dir_, has_dir_, nx_, ny_, nz_, group_int_, cl::Local(4 * wg_),
                int(base));
+      set_geometry_args(ls, 24, false);
       base += launch(ls, count);
       commit(set);
     }
@@ -224,6 +230,14 @@ class OpenClBackend final : public SmoothBackend {
     q_.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(groups * wg_), cl::NDRange(wg_));
     return groups;
   }
+  // The geometry arguments at the end of a kernel's list, from index i: (gn CSR,) program, its
+  // instruction count, kind, sa, sb.
+  void set_geometry_args(cl::Kernel& k, cl_uint i, bool with_neighbours) {
+    if (with_neighbours) k.setArg(i++, gn_offsets_), k.setArg(i++, gn_nodes_);
+    k.setArg(i++, prog_), k.setArg(i++, geom_count_), k.setArg(i++, kind_), k.setArg(i++, sa_);
+    k.setArg(i, sb_);
+  }
+
   // Ends a pass. x/y/z always hold the positions; nx/ny/nz hold the fixed nodes too (they never
   // move), so a pass that wrote every free node can swap the buffers instead of copying back.
   void commit(int set) {
@@ -252,6 +266,8 @@ class OpenClBackend final : public SmoothBackend {
   std::vector<int> set_begin_, set_count_;
   std::vector<bool> covers_all_free_;  // the set holds every free node (the paper's Jacobi pass)
   cl::Buffer x_, y_, z_, nx_, ny_, nz_, sx_, sy_, sz_;
+  cl::Buffer gn_offsets_, gn_nodes_, prog_, kind_, sa_, sb_;
+  int geom_count_ = 0;
   cl::Buffer edge2_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, nn_offsets_, nn_nodes_,
       set_nodes_, fixed_;
   cl::Buffer marked_, touches_, alpha_, target_, hex_js_, f0_, neg0_, dir_, has_dir_;
@@ -264,11 +280,8 @@ class OpenClBackend final : public SmoothBackend {
 }  // namespace
 
 std::unique_ptr<SmoothBackend> make_opencl_backend(int device, int work_group_size,
-                                                   const HexMesh& mesh, const MeshAdjacency& adj,
-                                                   const std::vector<std::vector<int32_t>>& sets,
-                                                   const NodeOpSettings& settings) {
-  return std::make_unique<OpenClBackend>(open_device(device), mesh, adj, sets, settings,
-                                         work_group_size);
+                                                   const SmoothProblem& problem) {
+  return std::make_unique<OpenClBackend>(open_device(device), problem, work_group_size);
 }
 
 }  // namespace hexsmooth
