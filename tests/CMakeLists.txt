@@ -23,3 +23,4 @@ hexsmooth_add_test(test_cli cli/cli_test.cpp cli/devices_test.cpp cli/mesh_cli_t
 hexsmooth_add_test(test_backend backend/opencl_test.cpp)
 hexsmooth_add_test(test_geometry geometry/geometry_test.cpp)
 hexsmooth_add_test(test_generate generate/generate_test.cpp io/exodus_test.cpp)
+hexsmooth_add_test(test_geometry_smoothing smooth/geometry_smoothing_test.cpp)

@@ -43,10 +43,11 @@ void prepare_problem(SmoothProblem& p) {
     if (m.kind[n] == HS_KIND_SURFACE || m.kind[n] == HS_KIND_CURVE) {
       for (int32_t i = p.adj.nn_offsets[n]; i < p.adj.nn_offsets[n + 1]; ++i) {
         const int32_t o = p.adj.nn_nodes[i];  // canonical order kept
-        const bool on = m.kind[n] == HS_KIND_SURFACE
-                            ? m.kind[o] != HS_KIND_VOLUME
-                            : m.kind[o] == HS_KIND_VERTEX ||
-                                  (m.kind[o] == HS_KIND_CURVE && m.sa[o] == m.sa[n] && m.sb[o] == m.sb[n]);
+        const bool on =
+            m.kind[n] == HS_KIND_SURFACE
+                ? m.kind[o] != HS_KIND_VOLUME
+                : m.kind[o] == HS_KIND_VERTEX ||
+                      (m.kind[o] == HS_KIND_CURVE && m.sa[o] == m.sa[n] && m.sb[o] == m.sb[n]);
         if (on) p.gn_nodes.push_back(o);
       }
       // A curve node smooths along its curve only between exactly two curve neighbours; at a
@@ -58,8 +59,8 @@ void prepare_problem(SmoothProblem& p) {
   }
 }
 
-std::unique_ptr<SmoothBackend> make_backend(const BackendChoice& choice, const SmoothProblem& problem,
-                                            std::string* notice) {
+std::unique_ptr<SmoothBackend> make_backend(const BackendChoice& choice,
+                                            const SmoothProblem& problem, std::string* notice) {
   BackendKind kind = choice.kind;
   if (kind == BackendKind::kAuto) {
     const bool device_asked = choice.device >= 0 || std::getenv("HEXSMOOTH_DEVICE");

@@ -21,7 +21,13 @@ namespace {
 class ReferenceBackend final : public SmoothBackend {
  public:
   explicit ReferenceBackend(const SmoothProblem& p)
-      : p_(p), mesh_(p.mesh), adj_(p.adj), s_(p.settings), x_(p.mesh.x), y_(p.mesh.y), z_(p.mesh.z) {
+      : p_(p),
+        mesh_(p.mesh),
+        adj_(p.adj),
+        s_(p.settings),
+        x_(p.mesh.x),
+        y_(p.mesh.y),
+        z_(p.mesh.z) {
     const HexMesh& mesh = p.mesh;
     const MeshAdjacency& adj = p.adj;
     alpha_.assign(mesh.num_nodes(), 0.0);
@@ -34,7 +40,8 @@ class ReferenceBackend final : public SmoothBackend {
 
   PassResult laplace_pass(bool smart) override {
     PassResult r;
-    for (const auto& set : smart ? p_.coloured_sets : p_.plain_sets) laplace_sub_pass(set, smart, r);
+    for (const auto& set : smart ? p_.coloured_sets : p_.plain_sets)
+      laplace_sub_pass(set, smart, r);
     return r;
   }
 
@@ -75,10 +82,9 @@ class ReferenceBackend final : public SmoothBackend {
           adj_.nh_offsets.data(), adj_.nh_hexes.data(), js.data(), threshold, n));
     int64_t count = 0;
     for (int32_t n = 0; n < mesh_.num_nodes(); ++n) {
-      marked_[n] =
-          !mesh_.fixed[n] && hs_may_optimize(p_.model.kind[n], s_.surface_opt) &&
-          hs_node_near_bad_hex(mesh_.hex_nodes.data(), adj_.nh_offsets.data(),
-                                                  adj_.nh_hexes.data(), touches_bad.data(), n);
+      marked_[n] = !mesh_.fixed[n] && hs_may_optimize(p_.model.kind[n], s_.surface_opt) &&
+                   hs_node_near_bad_hex(mesh_.hex_nodes.data(), adj_.nh_offsets.data(),
+                                        adj_.nh_hexes.data(), touches_bad.data(), n);
       count += marked_[n];
     }
     return count;

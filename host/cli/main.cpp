@@ -54,8 +54,9 @@ void add_mesh(CLI::App& app, MeshArgs& a) {
   cmd->add_option("--cells", a.cells, "Cells along the longest axis (default 32)")
       ->check(CLI::Range(1, 100000));
   cmd->add_flag("--no-smooth", a.no_smooth, "Write the mesh as generated (it has inverted hexes)");
-  cmd->add_flag("--fix-boundary", a.fix_boundary,
-                "Keep boundary nodes where generation put them (default: they slide on the geometry)");
+  cmd->add_flag(
+      "--fix-boundary", a.fix_boundary,
+      "Keep boundary nodes where generation put them (default: they slide on the geometry)");
   cmd->add_option("--surface-opt", a.surface_opt,
                   "on: optimize surface and curve nodes in their tangent space too (default); off: "
                   "volume nodes only")

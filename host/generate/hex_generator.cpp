@@ -287,12 +287,13 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size) {
         kept.push_back(n);
     }
   }
-  // A boundary quad must not wrap around a curve: with three of its nodes on one curve it would fold
-  // across the edge once projected. The middle one of such a run (both quad neighbours on the same
-  // curve) becomes a surface node.
+  // A boundary quad must not wrap around a curve: with three of its nodes on one curve it would
+  // fold across the edge once projected. The middle one of such a run (both quad neighbours on the
+  // same curve) becomes a surface node.
   auto pair_of = [&](int32_t n) {
     const auto r = ranked(n);
-    return std::array<int, 2>{std::min(r[0].second, r[1].second), std::max(r[0].second, r[1].second)};
+    return std::array<int, 2>{std::min(r[0].second, r[1].second),
+                              std::max(r[0].second, r[1].second)};
   };
   for (bool changed = true; changed;) {
     changed = false;
@@ -404,7 +405,8 @@ BoundaryModel boundary_model(const Geometry& g, GeneratedMesh& gen, bool fix_bou
   model.sa.assign(nn, -1), model.sb.assign(nn, -1);
   for (int32_t n = 0; n < nn; ++n) {
     switch (gen.kind[n]) {
-      case NodeKind::kVolume: break;
+      case NodeKind::kVolume:
+        break;
       case NodeKind::kSurface:
         model.kind[n] = HS_KIND_SURFACE, model.sa[n] = gen.entity[n];
         break;
@@ -412,9 +414,12 @@ BoundaryModel boundary_model(const Geometry& g, GeneratedMesh& gen, bool fix_bou
         model.kind[n] = HS_KIND_CURVE;
         model.sa[n] = gen.curves[gen.entity[n]][0], model.sb[n] = gen.curves[gen.entity[n]][1];
         break;
-      case NodeKind::kVertex: model.kind[n] = HS_KIND_VERTEX; break;
+      case NodeKind::kVertex:
+        model.kind[n] = HS_KIND_VERTEX;
+        break;
     }
-    gen.mesh.fixed[n] = fix_boundary ? gen.kind[n] != NodeKind::kVolume : gen.kind[n] == NodeKind::kVertex;
+    gen.mesh.fixed[n] =
+        fix_boundary ? gen.kind[n] != NodeKind::kVolume : gen.kind[n] == NodeKind::kVertex;
   }
   return model;
 }

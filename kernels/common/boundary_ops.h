@@ -55,16 +55,18 @@ HS_INLINE void hs_relax(HS_GLOBAL const double *prog, int count, int kind, int s
 /* Laplacian target of a boundary node: the mean of its neighbours on the same entity (gn CSR,
  * canonical order), relaxed onto the entity. Volume nodes use hs_laplace_target. */
 HS_INLINE void hs_boundary_laplace_target(HS_GLOBAL const double *x, HS_GLOBAL const double *y,
-                                          HS_GLOBAL const double *z, HS_GLOBAL const int *gn_offsets,
-                                          HS_GLOBAL const int *gn_nodes, HS_GLOBAL const double *prog,
-                                          int count, int kind, int sa, int sb, double scale,
-                                          int node, double p[3]) {
+                                          HS_GLOBAL const double *z,
+                                          HS_GLOBAL const int *gn_offsets,
+                                          HS_GLOBAL const int *gn_nodes,
+                                          HS_GLOBAL const double *prog, int count, int kind, int sa,
+                                          int sb, double scale, int node, double p[3]) {
   hs_laplace_target(x, y, z, gn_offsets, gn_nodes, node, p);
   hs_relax(prog, count, kind, sa, sb, scale, p);
 }
 
 /* Unit tangents of a boundary node at p: for a surface node two orthogonal ones (t1, t2) of the
- * plane normal to grad phi; for a curve node one (t1), along grad f_a x grad f_b. Returns how many. */
+ * plane normal to grad phi; for a curve node one (t1), along grad f_a x grad f_b. Returns how many.
+ */
 HS_INLINE int hs_tangents(HS_GLOBAL const double *prog, int count, int kind, int sa, int sb,
                           const double p[3], double t1[3], double t2[3]) {
   double n[3];
@@ -86,11 +88,15 @@ HS_INLINE int hs_tangents(HS_GLOBAL const double *prog, int count, int kind, int
   if (!(len > 0.0)) return 0;
   n[0] /= len, n[1] /= len, n[2] /= len;
   /* t1: the coordinate axis least aligned with n, made orthogonal to it */
-  const double ax = n[0] < 0 ? -n[0] : n[0], ay = n[1] < 0 ? -n[1] : n[1], az = n[2] < 0 ? -n[2] : n[2];
+  const double ax = n[0] < 0 ? -n[0] : n[0], ay = n[1] < 0 ? -n[1] : n[1],
+               az = n[2] < 0 ? -n[2] : n[2];
   double e[3] = {0.0, 0.0, 0.0};
-  if (ax <= ay && ax <= az) e[0] = 1.0;
-  else if (ay <= az) e[1] = 1.0;
-  else e[2] = 1.0;
+  if (ax <= ay && ax <= az)
+    e[0] = 1.0;
+  else if (ay <= az)
+    e[1] = 1.0;
+  else
+    e[2] = 1.0;
   const double d = e[0] * n[0] + e[1] * n[1] + e[2] * n[2];
   t1[0] = e[0] - d * n[0], t1[1] = e[1] - d * n[1], t1[2] = e[2] - d * n[2];
   const double l1 = hs_sqrt(t1[0] * t1[0] + t1[1] * t1[1] + t1[2] * t1[2]);
@@ -174,8 +180,10 @@ HS_INLINE int hs_any_optimize(HS_NODE_MESH_PARAMS, HS_GLOBAL const double *prog,
   double f0, d[3];
   int neg0;
   if (kind == HS_KIND_VOLUME)
-    return hs_node_gradient(HS_NODE_MESH_ARGS, node, s_t, alpha_max, eps_rel, mode, &f0, &neg0, d) &&
-           hs_node_line_search(HS_NODE_MESH_ARGS, node, s_t, alpha_max, steps, mode, f0, neg0, d, p);
+    return hs_node_gradient(HS_NODE_MESH_ARGS, node, s_t, alpha_max, eps_rel, mode, &f0, &neg0,
+                            d) &&
+           hs_node_line_search(HS_NODE_MESH_ARGS, node, s_t, alpha_max, steps, mode, f0, neg0, d,
+                               p);
   return hs_boundary_gradient(HS_NODE_MESH_ARGS, prog, count, kind, sa, sb, node, s_t, alpha_max,
                               eps_rel, mode, &f0, &neg0, d) &&
          hs_boundary_line_search(HS_NODE_MESH_ARGS, prog, count, kind, sa, sb, node, s_t, alpha_max,

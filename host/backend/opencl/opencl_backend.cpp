@@ -23,7 +23,10 @@ constexpr unsigned char kGuardByte = 0xA5;
 class OpenClBackend final : public SmoothBackend {
  public:
   OpenClBackend(std::shared_ptr<ClRuntime> rt, const SmoothProblem& p, int work_group_size)
-      : rt_(std::move(rt)), q_(rt_->queue), s_(p.settings), nn_(p.mesh.num_nodes()),
+      : rt_(std::move(rt)),
+        q_(rt_->queue),
+        s_(p.settings),
+        nn_(p.mesh.num_nodes()),
         nh_(p.mesh.num_hexes()) {
     const HexMesh& mesh = p.mesh;
     const MeshAdjacency& adj = p.adj;

@@ -1,0 +1,135 @@
+// Geometry-aware smoothing of generated meshes (paper Fig. 2): boundary nodes stay on their
+// entities, the backends agree bit for bit, the volume is kept, and the quality reached.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "generate/hex_generator.hpp"
+#include "quality/quality.hpp"
+#include "smooth/smoother.hpp"
+#include "test_support.hpp"
+
+namespace hexsmooth {
+namespace {
+
+Geometry example(const std::string& name) {
+  return load_geometry(std::string(HEXSMOOTH_SOURCE_DIR) + "/examples/" + name + ".json");
+}
+
+struct Smoothed {
+  Geometry g;
+  GeneratedMesh before, after;
+};
+
+Smoothed smooth_example(const std::string& name, int cells, BackendKind backend) {
+  Smoothed s{example(name), {}, {}};
+  s.before = generate_hex_mesh(s.g, size_grid(s.g, 0, cells));
+  s.after = s.before;
+  const BoundaryModel model = boundary_model(s.g, s.after, false);
+  smooth_mesh(s.after.mesh, SmoothOptions{}, {}, {backend}, &model);
+  return s;
+}
+
+// Volume enclosed by the outer faces of the pillow hexes (VTK top face, outward), triangulated.
+double meshed_volume(const GeneratedMesh& gen) {
+  const HexMesh& m = gen.mesh;
+  double v = 0;
+  for (int32_t h : gen.boundary_hex) {
+    const int32_t* n = &m.hex_nodes[8 * size_t(h)];
+    const int tri[2][3] = {{4, 5, 6}, {4, 6, 7}};
+    for (const auto& t : tri) {
+      double p[3][3];
+      for (int k = 0; k < 3; ++k)
+        p[k][0] = m.x[n[t[k]]], p[k][1] = m.y[n[t[k]]], p[k][2] = m.z[n[t[k]]];
+      v += (p[0][0] * (p[1][1] * p[2][2] - p[1][2] * p[2][1]) -
+            p[0][1] * (p[1][0] * p[2][2] - p[1][2] * p[2][0]) +
+            p[0][2] * (p[1][0] * p[2][1] - p[1][1] * p[2][0])) /
+           6.0;
+    }
+  }
+  return v;
+}
+
+struct Case {
+  std::string name;
+  int cells;
+  double volume_tol = 0.01;  // relative, where the geometry has an analytic volume
+};
+void PrintTo(const Case& c, std::ostream* os) { *os << c.name << " " << c.cells; }
+
+class GeometrySmoothing : public ::testing::TestWithParam<Case> {};
+
+TEST_P(GeometrySmoothing, StaysOnTheGeometryAndBackendsAgree) {
+  const Case& c = GetParam();
+  const Smoothed ref = smooth_example(c.name, c.cells, BackendKind::kReference);
+  const HexMesh& m = ref.after.mesh;
+  const double tol = 1e-6 * ref.after.grid.h;
+  int moved_boundary = 0;
+  for (int32_t n = 0; n < m.num_nodes(); ++n) {
+    const double p[3] = {m.x[n], m.y[n], m.z[n]};
+    double grad[3];
+    int active;
+    const double phi = ref.g.eval(p, grad, &active);
+    const NodeKind k = ref.after.kind[n];
+    if (k == NodeKind::kSurface || k == NodeKind::kCurve) {
+      ASSERT_LE(std::fabs(phi), tol) << "node " << n;
+      moved_boundary += p[0] != ref.before.mesh.x[n] || p[1] != ref.before.mesh.y[n];
+    }
+    if (k == NodeKind::kCurve) {
+      for (int s : ref.after.curves[ref.after.entity[n]])
+        ASSERT_LE(std::fabs(ref.g.face(s, p, grad)), tol);
+    }
+    if (k == NodeKind::kVertex) {
+      ASSERT_EQ(p[0], ref.before.mesh.x[n]);
+      ASSERT_EQ(p[1], ref.before.mesh.y[n]);
+      ASSERT_EQ(p[2], ref.before.mesh.z[n]);
+    }
+  }
+  EXPECT_GT(moved_boundary, 0) << "the boundary did not slide";
+  const Smoothed dev = smooth_example(c.name, c.cells, BackendKind::kOpenCl);
+  EXPECT_TRUE(test::same_bits(m.x, dev.after.mesh.x) && test::same_bits(m.y, dev.after.mesh.y) &&
+              test::same_bits(m.z, dev.after.mesh.z))
+      << "opencl and reference differ";
+  if (ref.g.volume > 0) {
+    EXPECT_NEAR(meshed_volume(ref.after) / ref.g.volume, 1.0, c.volume_tol);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, GeometrySmoothing,
+                         // The torus at 16 cells has two cells across its tube: its faceted
+                         // surface holds 3.3% less volume (measured); 0.8% at 32 cells.
+                         ::testing::Values(Case{"sphere", 16}, Case{"tube", 16},
+                                           Case{"torus", 16, 0.035}, Case{"bracket", 16},
+                                           Case{"rimmed-hole", 16}, Case{"sphere", 32},
+                                           Case{"torus", 32}, Case{"bracket", 32}),
+                         [](const auto& info) {
+                           std::string n = info.param.name + "_" + std::to_string(info.param.cells);
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+// The cases where the full procedure reaches the bar today (0 inverted, min Js >= 0.2);
+// bracket at 16 cells and rimmed-hole at 32 do not yet (docs/geometry-smoothing.md).
+class ReachesTheBar : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ReachesTheBar, NoInvertedAndMinJsAtLeast02) {
+  const Smoothed s = smooth_example(GetParam().name, GetParam().cells, BackendKind::kReference);
+  const QualitySummary q = summarize(s.after.mesh, hex_scaled_jacobians(s.after.mesh), 0.2);
+  EXPECT_EQ(q.inverted, 0);
+  EXPECT_GE(q.min_js, 0.2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Examples, ReachesTheBar,
+                         ::testing::Values(Case{"sphere", 16}, Case{"tube", 16}, Case{"torus", 16},
+                                           Case{"rimmed-hole", 16}, Case{"sphere", 32},
+                                           Case{"tube", 32}, Case{"torus", 32},
+                                           Case{"bracket", 32}),
+                         [](const auto& info) {
+                           std::string n = info.param.name + "_" + std::to_string(info.param.cells);
+                           std::replace(n.begin(), n.end(), '-', '_');
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace hexsmooth
