@@ -84,7 +84,7 @@ void bench_pass(benchmark::State& state, const std::string& mesh_name, BackendKi
   auto backend = backend_for(m, kind);
   const int64_t free_nodes = static_cast<int64_t>(m.all_free[0].size());
   backend->begin_optimization();
-  backend->mark_targets(1.0);  // every free node targeted
+  backend->mark_targets(1.0, false);  // every free node targeted
   auto run = [&] {
     switch (pass) {
       case Pass::kLaplace:

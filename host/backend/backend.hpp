@@ -33,16 +33,15 @@ struct NodeOpSettings {
   double target_size = 0;   // constant S_t, or 0 for each node's mean edge length
   double eps_rel = 1e-6;
   int line_search_steps = 6;
-  bool surface_opt = true;  // optimize surface and curve nodes too (where a geometry is given)
 };
 
 // The geometry the boundary nodes of a generated mesh live on (kernels/common/boundary_ops.h).
 // Without one every free node is a volume node.
 struct BoundaryModel {
   std::vector<double> program;  // the CSG program of kernels/common/geometry.h
-  int count = 0;                 // its instructions
-  std::vector<uint8_t> kind;     // HS_KIND_* per node
-  std::vector<int32_t> sa, sb;   // the surface(s) of surface / curve nodes, -1 otherwise
+  int count = 0;                // its instructions
+  std::vector<uint8_t> kind;    // HS_KIND_* per node
+  std::vector<int32_t> sa, sb;  // the surface(s) of surface / curve nodes, -1 otherwise
 };
 
 // Everything a backend needs, fixed for a smoothing run.
@@ -52,7 +51,7 @@ struct SmoothProblem {
   std::vector<std::vector<int32_t>> plain_sets;     // the Jacobi sub-passes of a plain pass
   std::vector<std::vector<int32_t>> coloured_sets;  // sub-passes of smart and optimization passes
   NodeOpSettings settings;
-  BoundaryModel model;                    // kind all volume and no program when there is none
+  BoundaryModel model;                        // kind all volume and no program when there is none
   std::vector<int32_t> gn_offsets, gn_nodes;  // neighbours on the same entity, boundary nodes
 };
 
@@ -76,7 +75,8 @@ class SmoothBackend {
   virtual void begin_optimization() = 0;
   // Marks the free nodes of hexes with Js <= threshold plus one layer of hexes; returns their
   // count.
-  virtual int64_t mark_targets(double threshold) = 0;
+  // boundary_nodes: surface and curve nodes too (with a geometry); else volume nodes only.
+  virtual int64_t mark_targets(double threshold, bool boundary_nodes) = 0;
   // One optimization pass: a sub-pass over the marked nodes of each coloured set in turn.
   virtual PassResult optimize_pass() = 0;
   virtual std::vector<double> hex_quality() = 0;
@@ -110,8 +110,8 @@ std::vector<double> mean_edge2(const HexMesh& mesh, const MeshAdjacency& adj);
 
 // Builds the chosen backend; for kAuto without an fp64 device, the reference one, and *notice says
 // so.
-std::unique_ptr<SmoothBackend> make_backend(const BackendChoice& choice, const SmoothProblem& problem,
-                                            std::string* notice);
+std::unique_ptr<SmoothBackend> make_backend(const BackendChoice& choice,
+                                            const SmoothProblem& problem, std::string* notice);
 
 std::unique_ptr<SmoothBackend> make_opencl_backend(int device, int work_group_size,
                                                    const SmoothProblem& problem);

@@ -74,7 +74,7 @@ class ReferenceBackend final : public SmoothBackend {
     }
   }
 
-  int64_t mark_targets(double threshold) override {
+  int64_t mark_targets(double threshold, bool boundary_nodes) override {
     const std::vector<double> js = hex_quality();
     std::vector<uint8_t> touches_bad(mesh_.num_nodes());
     for (int32_t n = 0; n < mesh_.num_nodes(); ++n)
@@ -82,7 +82,7 @@ class ReferenceBackend final : public SmoothBackend {
           adj_.nh_offsets.data(), adj_.nh_hexes.data(), js.data(), threshold, n));
     int64_t count = 0;
     for (int32_t n = 0; n < mesh_.num_nodes(); ++n) {
-      marked_[n] = !mesh_.fixed[n] && hs_may_optimize(p_.model.kind[n], s_.surface_opt) &&
+      marked_[n] = !mesh_.fixed[n] && hs_may_optimize(p_.model.kind[n], boundary_nodes) &&
                    hs_node_near_bad_hex(mesh_.hex_nodes.data(), adj_.nh_offsets.data(),
                                         adj_.nh_hexes.data(), touches_bad.data(), n);
       count += marked_[n];

@@ -65,7 +65,6 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
   s.target_size = o.target_size;
   s.eps_rel = o.eps_rel;
   s.line_search_steps = o.line_search_steps;
-  s.surface_opt = o.surface_opt;
   auto backend = make_backend(choice, problem, &rep.notice);
   rep.backend = backend->name();
   rep.phases.push_back({"setup", 0, 0, seconds_since(t0)});
@@ -120,18 +119,28 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
   rep.phases.push_back(lap);
   if (!paper) rep.phases.push_back(smart);
 
-  // Targeted optimization of the nodes near hexes at or below the threshold.
+  // Targeted optimization of the nodes near hexes at or below the threshold: volume nodes first,
+  // until they stop moving; then, with a geometry and --surface-opt on, surface and curve nodes
+  // too. Starting the boundary moves from the volume optimum matters: optimizing both from the
+  // start left 5-10 hexes slightly inverted on bracket and rimmed-hole, and no accepted move
+  // ever turns a corner negative, so from an untangled state the mesh stays untangled.
   t0 = std::chrono::steady_clock::now();
   PhaseReport opt{"optimize"};
   backend->begin_optimization();
-  for (int it = 0; it < o.opt_iters; ++it) {
-    const int64_t targets = backend->mark_targets(o.threshold);
-    if (targets == 0) break;
-    const int64_t moved = backend->optimize_pass().moved;
-    ++opt.passes;
-    opt.moves += moved;
-    report(progress, "optimize", it + 1, o.opt_iters, moved, "targeted nodes", double(targets));
-    if (moved == 0) break;
+  bool has_boundary = false;
+  for (uint8_t k : problem.model.kind) has_boundary |= k == HS_KIND_SURFACE || k == HS_KIND_CURVE;
+  const int stages = has_boundary && o.surface_opt ? 2 : 1;
+  for (int stage = 0; stage < stages; ++stage) {
+    for (int it = 0; it < o.opt_iters; ++it) {
+      const int64_t targets = backend->mark_targets(o.threshold, stage == 1);
+      if (targets == 0) break;
+      const int64_t moved = backend->optimize_pass().moved;
+      ++opt.passes;
+      opt.moves += moved;
+      report(progress, stage ? "optimize(surface)" : "optimize", it + 1, o.opt_iters, moved,
+             "targeted nodes", double(targets));
+      if (moved == 0) break;
+    }
   }
   opt.seconds = seconds_since(t0);
   rep.phases.push_back(opt);

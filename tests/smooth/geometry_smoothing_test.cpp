@@ -102,29 +102,30 @@ INSTANTIATE_TEST_SUITE_P(Examples, GeometrySmoothing,
                          ::testing::Values(Case{"sphere", 16}, Case{"tube", 16},
                                            Case{"torus", 16, 0.035}, Case{"bracket", 16},
                                            Case{"rimmed-hole", 16}, Case{"sphere", 32},
-                                           Case{"torus", 32}, Case{"bracket", 32}),
+                                           Case{"tube", 32}, Case{"torus", 32}, Case{"bracket", 32},
+                                           Case{"rimmed-hole", 32}),
                          [](const auto& info) {
                            std::string n = info.param.name + "_" + std::to_string(info.param.cells);
                            std::replace(n.begin(), n.end(), '-', '_');
                            return n;
                          });
 
-// The cases where the full procedure reaches the bar today (0 inverted, min Js >= 0.2);
-// bracket at 16 cells and rimmed-hole at 32 do not yet (docs/geometry-smoothing.md).
+// The full procedure on every example: no inverted hex and min Js >= 0.2 at 16 and 32 cells, and
+// >= 0.3 at 32 cells (the target; measured minimum 0.314, bracket).
 class ReachesTheBar : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ReachesTheBar, NoInvertedAndMinJsAtLeast02) {
   const Smoothed s = smooth_example(GetParam().name, GetParam().cells, BackendKind::kReference);
   const QualitySummary q = summarize(s.after.mesh, hex_scaled_jacobians(s.after.mesh), 0.2);
   EXPECT_EQ(q.inverted, 0);
-  EXPECT_GE(q.min_js, 0.2);
+  EXPECT_GE(q.min_js, GetParam().cells >= 32 ? 0.3 : 0.2);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, ReachesTheBar,
                          ::testing::Values(Case{"sphere", 16}, Case{"tube", 16}, Case{"torus", 16},
-                                           Case{"rimmed-hole", 16}, Case{"sphere", 32},
-                                           Case{"tube", 32}, Case{"torus", 32},
-                                           Case{"bracket", 32}),
+                                           Case{"bracket", 16}, Case{"rimmed-hole", 16},
+                                           Case{"sphere", 32}, Case{"tube", 32}, Case{"torus", 32},
+                                           Case{"bracket", 32}, Case{"rimmed-hole", 32}),
                          [](const auto& info) {
                            std::string n = info.param.name + "_" + std::to_string(info.param.cells);
                            std::replace(n.begin(), n.end(), '-', '_');

@@ -117,14 +117,14 @@ class OpenClBackend final : public SmoothBackend {
     launch(k, nn_);
   }
 
-  int64_t mark_targets(double threshold) override {
+  int64_t mark_targets(double threshold, bool boundary_nodes) override {
     run_quality();
     cl::Kernel& touch = kernels_["hs_mark_touching"];
     set_args(touch, nh_offsets_, nh_hexes_, hex_js_, threshold, nn_, touches_);
     launch(touch, nn_);
     cl::Kernel& mark = kernels_["hs_mark_targets"];
     set_args(mark, hex_nodes_, nh_offsets_, nh_hexes_, touches_, fixed_, nn_, marked_, group_int_,
-             cl::Local(4 * wg_), kind_, int(s_.surface_opt));
+             cl::Local(4 * wg_), kind_, int(boundary_nodes));
     int64_t total = 0;
     for (int v : read<int>(group_int_, launch(mark, nn_))) total += v;
     return total;
