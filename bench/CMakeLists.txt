@@ -12,3 +12,10 @@ target_link_libraries(hexsmooth-bench PRIVATE hexsmooth_core benchmark::benchmar
 target_compile_definitions(hexsmooth-bench PRIVATE HEXSMOOTH_DATA_DIR="${HEXSMOOTH_DATA_DIR}")
 hexsmooth_set_flags(hexsmooth-bench)
 set_target_properties(hexsmooth-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# hexsmooth-bench-examples: generation + geometry-aware smoothing of the example geometries.
+add_executable(hexsmooth-bench-examples mesh_examples.cpp)
+target_link_libraries(hexsmooth-bench-examples PRIVATE hexsmooth_core)
+target_compile_definitions(hexsmooth-bench-examples PRIVATE HEXSMOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+hexsmooth_set_flags(hexsmooth-bench-examples)
+set_target_properties(hexsmooth-bench-examples PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -21,6 +21,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+}  // namespace
+
 void write_text_atomically(const std::string& path, const std::string& text) {
   const std::string temp = path + ".tmp";
   {
@@ -35,6 +37,8 @@ void write_text_atomically(const std::string& path, const std::string& text) {
     throw InputError(path + ": cannot write the histogram picture");
   }
 }
+
+namespace {
 
 std::string base_name(const std::string& path) {
   const size_t slash = path.find_last_of('/');

@@ -51,6 +51,9 @@ void print_phases(const std::vector<std::pair<std::string, double>>& before,
                   const SmoothReport& rep,
                   const std::vector<std::pair<std::string, double>>& after);
 
+// Writes a small text file (an SVG picture) through a temporary file and a rename.
+void write_text_atomically(const std::string& path, const std::string& text);
+
 // Each returns the process exit code; bad input surfaces as InputError.
 int run_quality(const QualityArgs& args);
 int run_smooth(SmoothArgs args);

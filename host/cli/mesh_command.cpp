@@ -77,6 +77,8 @@ int run_mesh(MeshArgs a) {
   std::printf("%s", format_before_after(before, after).c_str());
   print_phases({{"geometry", parse_s}, {"generate", generate_s}}, rep, {{"write", write_s}});
   for (const std::string& out : outputs) std::printf("wrote %s\n", out.c_str());
+  if (!a.smooth.histogram_svg.empty())
+    write_text_atomically(a.smooth.histogram_svg, histogram_svg(g.name, before, &after));
   if (a.smooth.checksum)
     std::printf("checksum %s\n", checksum_hex(coordinate_checksum(mesh)).c_str());
   return 0;

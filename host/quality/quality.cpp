@@ -129,6 +129,25 @@ std::string quality_json(const QualitySummary& q) {
   return s + "]}";
 }
 
+namespace {
+std::string xml_escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
+  }
+  return out;
+}
+}  // namespace
+
 std::string histogram_svg(const std::string& title, const QualitySummary& first,
                           const QualitySummary* second) {
   const int width = 640, height = 360, left = 60, bottom = 300, plot_h = 240;
@@ -145,7 +164,7 @@ std::string histogram_svg(const std::string& title, const QualitySummary& first,
                 "height=\"100%%\" fill=\"white\"/>\n",
                 width, height);
   s += buf;
-  s += "<text x=\"" + std::to_string(left) + "\" y=\"24\" font-size=\"14\">" + title +
+  s += "<text x=\"" + std::to_string(left) + "\" y=\"24\" font-size=\"14\">" + xml_escape(title) +
        " (hexes per scaled Jacobian bin)</text>\n";
   const QualitySummary* sets[2] = {&first, second};
   const char* colours[2] = {"#d62728", "#1f77b4"};
@@ -171,7 +190,7 @@ std::string histogram_svg(const std::string& title, const QualitySummary& first,
   for (int b = 0; b < kHistogramBins; ++b) {
     std::snprintf(buf, sizeof buf,
                   "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\" font-size=\"9\">%s</text>\n",
-                  left + b * slot + slot / 2, bottom + 16, histogram_label(b).c_str());
+                  left + b * slot + slot / 2, bottom + 16, xml_escape(histogram_label(b)).c_str());
     s += buf;
   }
   std::snprintf(buf, sizeof buf,

@@ -51,7 +51,9 @@ TEST(QualitySummary, JsonAndSvgCarryTheFigures) {
   const std::string json = quality_json(q);
   EXPECT_NE(json.find("\"hexes\": 27"), std::string::npos) << json;
   EXPECT_NE(json.find("\"inverted\": " + std::to_string(q.inverted)), std::string::npos) << json;
-  const std::string svg = histogram_svg("t", q, &q);
+  const std::string svg = histogram_svg("a & b", q, &q);
+  EXPECT_NE(svg.find(">&lt;= 0</text>"), std::string::npos) << "labels must be XML-escaped";
+  EXPECT_NE(svg.find("a &amp; b"), std::string::npos);
   EXPECT_EQ(svg.rfind("<svg", 0), 0u);
   EXPECT_NE(svg.find("</svg>"), std::string::npos);
   EXPECT_EQ(std::count(svg.begin(), svg.end(), '\n') > 20, true);
