@@ -365,6 +365,7 @@ const char* default_geometry_json() {
   return R"({
   "name": "block with a rimmed hole",
   "description": "built-in default: a block with a cylindrical hole and a torus rim around it",
+  "volume": 12.0140397931,
   "geometry": {
     "difference": [
       {"union": [
