@@ -22,6 +22,8 @@ find_package(nlohmann_json REQUIRED)
 find_path(EXODUS_INCLUDE_DIR exodusII.h REQUIRED)
 find_library(EXODUS_LIBRARY exoIIv2c REQUIRED)
 find_library(NETCDF_LIBRARY netcdf REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
+find_package(MPI COMPONENTS CXX)
 
 # Kernel sources, includes inlined, embedded as one string (cmake/EmbedKernels.cmake).
 set(HEXSMOOTH_KERNELS laplace.cl optimize.cl quality.cl triad.cl)
@@ -48,6 +50,7 @@ add_library(hexsmooth_core STATIC
   host/geometry/geometry.cpp
   host/generate/overlay_grid.cpp
   host/generate/hex_generator.cpp
+  host/parallel/local_part.cpp
   host/smooth/smooth_options.cpp
   host/smooth/colouring.cpp
   host/backend/reference_backend.cpp
@@ -59,12 +62,17 @@ add_library(hexsmooth_core STATIC
 target_include_directories(hexsmooth_core PUBLIC host kernels)
 target_include_directories(hexsmooth_core PRIVATE ${EXODUS_INCLUDE_DIR})
 target_link_libraries(hexsmooth_core PUBLIC OpenCL::OpenCL nlohmann_json::nlohmann_json
-                      ${EXODUS_LIBRARY} ${NETCDF_LIBRARY})
+                      ${EXODUS_LIBRARY} ${NETCDF_LIBRARY} ${METIS_LIBRARY})
 hexsmooth_set_flags(hexsmooth_core)
 
 add_executable(hexsmooth host/cli/main.cpp host/cli/commands.cpp host/cli/mesh_command.cpp
                host/cli/progress.cpp)
 target_link_libraries(hexsmooth PRIVATE hexsmooth_core CLI11::CLI11)
+if(MPI_CXX_FOUND)
+  target_sources(hexsmooth PRIVATE host/parallel/mpi_smooth.cpp)
+  target_link_libraries(hexsmooth PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(hexsmooth PRIVATE HEXSMOOTH_HAVE_MPI)
+endif()
 hexsmooth_set_flags(hexsmooth)
 set_target_properties(hexsmooth PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 

@@ -61,7 +61,8 @@ BenchMesh& mesh_named(const std::string& name) {
 
 std::unique_ptr<SmoothBackend> backend_for(BenchMesh& m, BackendKind kind) {
   if (!m.problem) {
-    m.problem = std::make_unique<SmoothProblem>(SmoothProblem{m.mesh, m.adj, m.all_free, m.all_free, {}, {}, {}, {}});
+    m.problem = std::make_unique<SmoothProblem>(
+        SmoothProblem{m.mesh, m.adj, m.all_free, m.all_free, {}, {}, {}, {}, nullptr, {}, {}});
     prepare_problem(*m.problem);
   }
   return make_backend({kind}, *m.problem, nullptr);

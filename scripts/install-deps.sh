@@ -12,6 +12,8 @@ packages=(
   pocl-opencl-icd           # the OpenCL CPU device the tests run on
   nlohmann-json3-dev        # geometry specs
   libexodusii-dev           # Exodus II meshes
+  libmetis-dev              # graph partitions for distributed runs
+  openmpi-bin libopenmpi-dev   # distributed runs (mpirun)
   python3-meshio python3-netcdf4   # a test opens our Exodus output in meshio (/usr/bin/python3)
 )
 

@@ -24,3 +24,11 @@ hexsmooth_add_test(test_backend backend/opencl_test.cpp)
 hexsmooth_add_test(test_geometry geometry/geometry_test.cpp)
 hexsmooth_add_test(test_generate generate/generate_test.cpp io/exodus_test.cpp)
 hexsmooth_add_test(test_geometry_smoothing smooth/geometry_smoothing_test.cpp)
+
+# Distributed runs under mpirun (label mpi): same bits as the serial run at 1, 2, 3, 4 and 6 ranks.
+if(MPI_CXX_FOUND)
+  add_test(NAME mpi_same_bits_any_rank_count
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/run_mpi_tests.sh $<TARGET_FILE:hexsmooth>
+                   ${HEXSMOOTH_DATA_DIR})
+  set_tests_properties(mpi_same_bits_any_rank_count PROPERTIES LABELS mpi TIMEOUT 600 RUN_SERIAL TRUE)
+endif()

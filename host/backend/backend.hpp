@@ -44,6 +44,16 @@ struct BoundaryModel {
   std::vector<int32_t> sa, sb;  // the surface(s) of surface / curve nodes, -1 otherwise
 };
 
+// What a distributed run adds (host/parallel): ghost exchange after every sub-pass and global
+// reductions; counts and minima stay exact whatever the order ranks combine them in.
+struct ParallelHooks {
+  virtual ~ParallelHooks() = default;
+  virtual void exchange(std::vector<double>& x, std::vector<double>& y, std::vector<double>& z) = 0;
+  virtual int64_t sum(int64_t v) = 0;
+  virtual double max(double v) = 0;
+  virtual double min(double v) = 0;
+};
+
 // Everything a backend needs, fixed for a smoothing run.
 struct SmoothProblem {
   const HexMesh& mesh;
@@ -51,8 +61,10 @@ struct SmoothProblem {
   std::vector<std::vector<int32_t>> plain_sets;     // the Jacobi sub-passes of a plain pass
   std::vector<std::vector<int32_t>> coloured_sets;  // sub-passes of smart and optimization passes
   NodeOpSettings settings;
-  BoundaryModel model;                        // kind all volume and no program when there is none
-  std::vector<int32_t> gn_offsets, gn_nodes;  // neighbours on the same entity, boundary nodes
+  BoundaryModel model;                         // kind all volume and no program when there is none
+  std::vector<int32_t> gn_offsets, gn_nodes;   // neighbours on the same entity, boundary nodes
+  ParallelHooks* parallel = nullptr;           // distributed run: exchange after each sub-pass
+  std::vector<uint8_t> owned_node, owned_hex;  // distributed run: what this rank counts
 };
 
 // Builds the problem's neighbour lists on entities (gn CSR) and fills an empty model with volume

@@ -85,7 +85,7 @@ class ReferenceBackend final : public SmoothBackend {
       marked_[n] = !mesh_.fixed[n] && hs_may_optimize(p_.model.kind[n], boundary_nodes) &&
                    hs_node_near_bad_hex(mesh_.hex_nodes.data(), adj_.nh_offsets.data(),
                                         adj_.nh_hexes.data(), touches_bad.data(), n);
-      count += marked_[n];
+      count += marked_[n] && (p_.owned_node.empty() || p_.owned_node[n]);
     }
     return count;
   }
@@ -113,9 +113,11 @@ class ReferenceBackend final : public SmoothBackend {
 
   QualityStats quality_stats() override {
     QualityStats q;
-    for (double v : hex_quality()) {
-      q.min_js = std::min(q.min_js, v);
-      q.inverted += v <= 0.0;
+    const std::vector<double> js = hex_quality();
+    for (size_t h = 0; h < js.size(); ++h) {
+      if (!p_.owned_hex.empty() && !p_.owned_hex[h]) continue;  // another rank counts it
+      q.min_js = std::min(q.min_js, js[h]);
+      q.inverted += js[h] <= 0.0;
     }
     return q;
   }
@@ -137,6 +139,7 @@ class ReferenceBackend final : public SmoothBackend {
   }
   void commit() {
     for (const Move& m : moves_) x_[m.node] = m.p[0], y_[m.node] = m.p[1], z_[m.node] = m.p[2];
+    if (p_.parallel) p_.parallel->exchange(x_, y_, z_);  // ghosts take their owners' new positions
   }
 
   const SmoothProblem& p_;

@@ -11,6 +11,11 @@
 #include <exception>
 
 #include "cli/commands.hpp"
+#ifdef HEXSMOOTH_HAVE_MPI
+#include <mpi.h>
+
+#include "parallel/mpi_smooth.hpp"
+#endif
 #include "util/errors.hpp"
 
 using namespace hexsmooth;
@@ -146,6 +151,28 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "hexsmooth: %s (see hexsmooth --help)\n", e.what());
     return 2;
   }
+#ifdef HEXSMOOTH_HAVE_MPI
+  if (launched_by_mpirun()) {
+    // Any rank's failure ends every rank at once (MPI_Abort), with that rank's message.
+    MPI_Init(&argc, &argv);
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    int code = 0;
+    try {
+      if (!app.got_subcommand("smooth"))
+        throw InputError("under mpirun only `smooth` runs distributed");
+      code = run_smooth_mpi(sa);
+    } catch (const InputError& e) {
+      std::fprintf(stderr, "hexsmooth: rank %d: %s\n", rank, e.what());
+      MPI_Abort(MPI_COMM_WORLD, 2);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "hexsmooth: rank %d: failed: %s\n", rank, e.what());
+      MPI_Abort(MPI_COMM_WORLD, 1);
+    }
+    MPI_Finalize();
+    return code;
+  }
+#endif
   try {
     if (app.got_subcommand("quality")) return run_quality(qa);
     if (app.got_subcommand("devices")) return run_devices(da);

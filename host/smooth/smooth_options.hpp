@@ -23,9 +23,9 @@ struct SmoothOptions {
   int line_search_steps = 6;  // binary-chop trials per node and pass
   double target_size =
       0;  // S_t of eq. 5; 0: each node's mean edge length at the optimization's start
-  int size_factor = -1;       // 1: S_f (eq. 4) in the optimization objective, 0: not; -1: method's
-  double eps_rel = 1e-6;      // gradient offset relative to the node's mean edge length
-  bool surface_opt = true;     // optimize surface/curve nodes in their tangent space (with a geometry)
+  int size_factor = -1;     // 1: S_f (eq. 4) in the optimization objective, 0: not; -1: method's
+  double eps_rel = 1e-6;    // gradient offset relative to the node's mean edge length
+  bool surface_opt = true;  // optimize surface/curve nodes in their tangent space (with a geometry)
   double laplace_tol = 1e-4;  // smart Laplacian stops when no node moves further (relative)
 
   // Fills every -1 with the method's value.

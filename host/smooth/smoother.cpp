@@ -34,18 +34,25 @@ void report(const ProgressFn& progress, const char* phase, int pass, int of, int
 }  // namespace
 
 SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const ProgressFn& progress,
-                         const BackendChoice& choice, const BoundaryModel* model) {
+                         const BackendChoice& choice, const BoundaryModel* model,
+                         const ParallelSetup* par) {
   const SmoothOptions o = options.resolved();
   const bool paper = o.method == Method::kPaper;
   SmoothReport rep;
 
   auto t0 = std::chrono::steady_clock::now();
   const MeshAdjacency adj = MeshAdjacency::build(mesh);
-  SmoothProblem problem{mesh, adj, {}, {}, {}, model ? *model : BoundaryModel{}, {}, {}};
+  SmoothProblem problem{mesh, adj, {},      {}, {}, model ? *model : BoundaryModel{},
+                        {},   {},  nullptr, {}, {}};
   prepare_problem(problem);
   // Sub-passes: with a geometry, curve nodes, then surface nodes, then volume nodes (paper Fig. 2);
   // the guarded method splits each of those by colour for its smart and optimization passes.
-  const auto colours = paper ? single_free_set(mesh) : colour_free_nodes(mesh, adj);
+  auto colours = par ? par->colours : paper ? single_free_set(mesh) : colour_free_nodes(mesh, adj);
+  if (par) {
+    problem.parallel = par->hooks;
+    problem.owned_node = par->owned_node;
+    problem.owned_hex = par->owned_hex;
+  }
   rep.colours = static_cast<int>(colours.size());
   for (int kind : {HS_KIND_CURVE, HS_KIND_SURFACE, HS_KIND_VOLUME}) {
     std::vector<int32_t> all;
@@ -54,10 +61,11 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
       for (int32_t n : colour)
         if (problem.model.kind[n] == kind) part.push_back(n);
       all.insert(all.end(), part.begin(), part.end());
-      if (!part.empty()) problem.coloured_sets.push_back(std::move(part));
+      // Distributed: every rank runs the same sub-passes (each ends in an exchange), empty or not.
+      if (!part.empty() || par) problem.coloured_sets.push_back(std::move(part));
     }
     std::sort(all.begin(), all.end());
-    if (!all.empty()) problem.plain_sets.push_back(std::move(all));
+    if (!all.empty() || par) problem.plain_sets.push_back(std::move(all));
   }
   NodeOpSettings& s = problem.settings;
   s.objective_mode = paper ? HS_OBJECTIVE_NODE_CORNERS : HS_OBJECTIVE_AFFECTED_CORNERS;
@@ -66,6 +74,17 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
   s.eps_rel = o.eps_rel;
   s.line_search_steps = o.line_search_steps;
   auto backend = make_backend(choice, problem, &rep.notice);
+  // Global figures in a distributed run, the local ones otherwise.
+  ParallelHooks* hooks = par ? par->hooks : nullptr;
+  auto global_pass = [&](PassResult r) {
+    if (hooks) r.moved = hooks->sum(r.moved), r.max_rel_move2 = hooks->max(r.max_rel_move2);
+    return r;
+  };
+  auto global_quality = [&](QualityStats q) {
+    if (hooks) q.min_js = hooks->min(q.min_js), q.inverted = hooks->sum(q.inverted);
+    return q;
+  };
+  auto global_count = [&](int64_t c) { return hooks ? hooks->sum(c) : c; };
   rep.backend = backend->name();
   rep.phases.push_back({"setup", 0, 0, seconds_since(t0)});
 
@@ -78,7 +97,7 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
     return !paper && (p.moved == 0 || p.max_rel_move2 < tol2);
   };
   bool plain = true;
-  QualityStats best = paper ? QualityStats{} : backend->quality_stats();
+  QualityStats best = paper ? QualityStats{} : global_quality(backend->quality_stats());
   int it = 0;
   bool done = false;
   while (it < o.laplace_iters && !done) {
@@ -89,10 +108,10 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
       backend->save_positions();
       std::vector<PassResult> block;
       while (int(block.size()) < kGuardBlock && it + int(block.size()) < o.laplace_iters) {
-        block.push_back(backend->laplace_pass(false));
+        block.push_back(global_pass(backend->laplace_pass(false)));
         if (converged(block.back())) break;
       }
-      const QualityStats now = backend->quality_stats();
+      const QualityStats now = global_quality(backend->quality_stats());
       lap.seconds += seconds_since(t0);
       if (worse_than(now, best)) {
         backend->restore_positions();
@@ -108,7 +127,7 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
       done = converged(block.back());
       continue;
     }
-    const PassResult pass = backend->laplace_pass(!plain && !paper);
+    const PassResult pass = global_pass(backend->laplace_pass(!plain && !paper));
     PhaseReport& phase = paper ? lap : smart;
     ++phase.passes, phase.moves += pass.moved, ++it;
     phase.seconds += seconds_since(t0);
@@ -132,9 +151,9 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
   const int stages = has_boundary && o.surface_opt ? 2 : 1;
   for (int stage = 0; stage < stages; ++stage) {
     for (int it = 0; it < o.opt_iters; ++it) {
-      const int64_t targets = backend->mark_targets(o.threshold, stage == 1);
+      const int64_t targets = global_count(backend->mark_targets(o.threshold, stage == 1));
       if (targets == 0) break;
-      const int64_t moved = backend->optimize_pass().moved;
+      const int64_t moved = global_pass(backend->optimize_pass()).moved;
       ++opt.passes;
       opt.moves += moved;
       report(progress, stage ? "optimize(surface)" : "optimize", it + 1, o.opt_iters, moved,

@@ -30,9 +30,20 @@ using ProgressFn = std::function<void(const std::string&)>;
 
 // Runs the schedule of paper Fig. 2 (volume nodes; fixed nodes never move) on the mesh in place.
 // The backend defaults to the reference one; the CLI passes the user's choice.
+// A rank's share of a distributed run (host/parallel): the hooks, what it owns, and the global
+// colouring restricted to its nodes (local indices).
+struct ParallelSetup {
+  ParallelHooks* hooks = nullptr;
+  std::vector<uint8_t> owned_node, owned_hex;
+  std::vector<std::vector<int32_t>> colours;
+};
+
 // With a model (a generated mesh's geometry), curve and surface nodes slide on their entities.
-SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const ProgressFn& progress = {},
+// With a parallel setup, the mesh is a rank's local part; only owned nodes move.
+SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options,
+                         const ProgressFn& progress = {},
                          const BackendChoice& backend = {BackendKind::kReference},
-                         const BoundaryModel* model = nullptr);
+                         const BoundaryModel* model = nullptr,
+                         const ParallelSetup* parallel = nullptr);
 
 }  // namespace hexsmooth

@@ -1,0 +1,147 @@
+#include "parallel/mpi_smooth.hpp"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#include "io/mesh_io.hpp"
+#include "mesh/checksum.hpp"
+#include "parallel/local_part.hpp"
+#include "quality/quality.hpp"
+#include "smooth/colouring.hpp"
+#include "util/errors.hpp"
+
+namespace hexsmooth {
+namespace {
+
+void check(int status, const char* call) {
+  if (status != MPI_SUCCESS)
+    throw std::runtime_error(std::string(call) + " failed (" + std::to_string(status) + ")");
+}
+
+class MpiHooks final : public ParallelHooks {
+ public:
+  explicit MpiHooks(const LocalPart& lp) : lp_(lp) {}
+
+  void exchange(std::vector<double>& x, std::vector<double>& y, std::vector<double>& z) override {
+    const size_t k = lp_.neighbours.size();
+    std::vector<std::vector<double>> out(k), in(k);
+    std::vector<MPI_Request> requests(2 * k);
+    for (size_t i = 0; i < k; ++i) {
+      in[i].resize(3 * lp_.recv[i].size());
+      check(MPI_Irecv(in[i].data(), int(in[i].size()), MPI_DOUBLE, lp_.neighbours[i], 7,
+                      MPI_COMM_WORLD, &requests[i]),
+            "MPI_Irecv");
+      for (int32_t n : lp_.send[i]) out[i].insert(out[i].end(), {x[n], y[n], z[n]});
+      check(MPI_Isend(out[i].data(), int(out[i].size()), MPI_DOUBLE, lp_.neighbours[i], 7,
+                      MPI_COMM_WORLD, &requests[k + i]),
+            "MPI_Isend");
+    }
+    check(MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
+    for (size_t i = 0; i < k; ++i)
+      for (size_t j = 0; j < lp_.recv[i].size(); ++j) {
+        const int32_t n = lp_.recv[i][j];
+        x[n] = in[i][3 * j], y[n] = in[i][3 * j + 1], z[n] = in[i][3 * j + 2];
+      }
+  }
+  int64_t sum(int64_t v) override {
+    long long in = v, out = 0;
+    check(MPI_Allreduce(&in, &out, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
+    return out;
+  }
+  double max(double v) override { return reduce(v, MPI_MAX); }
+  double min(double v) override { return reduce(v, MPI_MIN); }
+
+ private:
+  double reduce(double v, MPI_Op op) {
+    double out = 0;
+    check(MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, op, MPI_COMM_WORLD), "MPI_Allreduce");
+    return out;
+  }
+  const LocalPart& lp_;
+};
+
+}  // namespace
+
+bool launched_by_mpirun() { return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr; }
+
+int run_smooth_mpi(SmoothArgs a) {
+  int rank = 0, ranks = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+  resolve_smooth_args(a);
+  if (a.choice.kind == BackendKind::kOpenCl)
+    throw InputError("--backend opencl: MPI runs use the reference backend for now");
+  if (a.input.empty()) throw InputError("smooth under mpirun needs an input mesh");
+  if (a.output.empty())
+    throw InputError("smooth " + a.input + ": no output given (-o OUT.vtk or OUT.vtu)");
+  if (rank == 0) check_output_path(a.output);
+  const SmoothOptions o = a.options.resolved();
+
+  HexMesh mesh = read_mesh(a.input);  // every rank reads it: same partition, same colouring
+  const MeshAdjacency adj = MeshAdjacency::build(mesh);
+  const std::vector<int32_t> part = partition_hexes_metis(mesh, ranks);
+  const LocalPart lp = build_local_part(mesh, adj, part, rank, ranks);
+
+  // The global colouring (or, for the paper's method, all free nodes) restricted to owned nodes.
+  ParallelSetup setup;
+  MpiHooks hooks(lp);
+  setup.hooks = &hooks;
+  setup.owned_node = lp.owned_node;
+  setup.owned_hex = lp.owned_hex;
+  const auto global_sets =
+      o.method == Method::kPaper ? single_free_set(mesh) : colour_free_nodes(mesh, adj);
+  std::vector<int32_t> local_of(mesh.num_nodes(), -1);
+  for (size_t i = 0; i < lp.global_node.size(); ++i) local_of[lp.global_node[i]] = int32_t(i);
+  for (const auto& set : global_sets) {
+    std::vector<int32_t> mine;
+    for (int32_t n : set)
+      if (local_of[n] >= 0 && lp.owned_node[local_of[n]]) mine.push_back(local_of[n]);
+    std::sort(mine.begin(), mine.end());
+    setup.colours.push_back(std::move(mine));
+  }
+
+  // Fault injection for the tests: this rank fails in the middle of the run.
+  if (const char* fail = std::getenv("HEXSMOOTH_FAIL_RANK"))
+    if (std::atoi(fail) == rank) throw std::runtime_error("injected failure (HEXSMOOTH_FAIL_RANK)");
+  const QualitySummary before = summarize(mesh, hex_scaled_jacobians(mesh), o.threshold);
+  HexMesh local = lp.mesh;
+  const SmoothReport rep = smooth_mesh(local, o, {}, {BackendKind::kReference}, nullptr, &setup);
+
+  // Rank 0 gathers every owned node (global index, x, y, z) and writes the merged mesh.
+  std::vector<double> mine;
+  for (size_t i = 0; i < lp.global_node.size(); ++i)
+    if (lp.owned_node[i])
+      mine.insert(mine.end(), {double(lp.global_node[i]), local.x[i], local.y[i], local.z[i]});
+  int count = int(mine.size());
+  std::vector<int> counts(ranks), offsets(ranks, 0);
+  check(MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Gather");
+  std::vector<double> all;
+  if (rank == 0) {
+    for (int r = 1; r < ranks; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+    all.resize(offsets[ranks - 1] + counts[ranks - 1]);
+  }
+  check(MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                    MPI_DOUBLE, 0, MPI_COMM_WORLD),
+        "MPI_Gatherv");
+  if (rank != 0) return 0;
+  for (size_t i = 0; i < all.size(); i += 4) {
+    const size_t n = size_t(all[i]);
+    mesh.x[n] = all[i + 1], mesh.y[n] = all[i + 2], mesh.z[n] = all[i + 3];
+  }
+  const std::vector<double> js = hex_scaled_jacobians(mesh);
+  const QualitySummary after = summarize(mesh, js, o.threshold);
+  write_mesh(a.output, mesh, js);
+  std::printf("%s -> %s  (method %s, %d ranks, METIS decomposition, backend reference)\n",
+              a.input.c_str(), a.output.c_str(), method_name(o.method), ranks);
+  std::printf("%s", format_before_after(before, after).c_str());
+  print_phases({}, rep, {});
+  if (a.checksum) std::printf("checksum %s\n", checksum_hex(coordinate_checksum(mesh)).c_str());
+  return 0;
+}
+
+}  // namespace hexsmooth

@@ -1,0 +1,15 @@
+#pragma once
+
+#include "cli/commands.hpp"
+
+namespace hexsmooth {
+
+// Launched by mpirun (Open MPI sets OMPI_COMM_WORLD_SIZE): the CLI then runs under MPI.
+bool launched_by_mpirun();
+
+// `hexsmooth smooth` on every rank of MPI_COMM_WORLD: METIS decomposition, owned nodes and two
+// ghost layers per rank, ghost exchange after every sub-pass, global reductions; rank 0 writes
+// the merged mesh in global-id order. The reference backend (OpenCL ghost exchange: not yet).
+int run_smooth_mpi(SmoothArgs args);
+
+}  // namespace hexsmooth
