@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "backend/opencl/devices.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/checksum.hpp"
 #include "parallel/local_part.hpp"
@@ -74,8 +75,6 @@ int run_smooth_mpi(SmoothArgs a) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   resolve_smooth_args(a);
-  if (a.choice.kind == BackendKind::kOpenCl)
-    throw InputError("--backend opencl: MPI runs use the reference backend for now");
   if (a.input.empty()) throw InputError("smooth under mpirun needs an input mesh");
   if (a.output.empty())
     throw InputError("smooth " + a.input + ": no output given (-o OUT.vtk or OUT.vtu)");
@@ -110,7 +109,13 @@ int run_smooth_mpi(SmoothArgs a) {
     if (std::atoi(fail) == rank) throw std::runtime_error("injected failure (HEXSMOOTH_FAIL_RANK)");
   const QualitySummary before = summarize(mesh, hex_scaled_jacobians(mesh), o.threshold);
   HexMesh local = lp.mesh;
-  const SmoothReport rep = smooth_mesh(local, o, {}, {BackendKind::kReference}, nullptr, &setup);
+  // One OpenCL device per rank where there are several (rank modulo the device count).
+  BackendChoice choice = a.choice;
+  if (choice.device < 0 && !std::getenv("HEXSMOOTH_DEVICE")) {
+    const size_t devices = list_devices().size();
+    if (devices > 1) choice.device = int(rank % devices);
+  }
+  const SmoothReport rep = smooth_mesh(local, o, {}, choice, nullptr, &setup);
 
   // Rank 0 gathers every owned node (global index, x, y, z) and writes the merged mesh.
   std::vector<double> mine;
@@ -136,8 +141,9 @@ int run_smooth_mpi(SmoothArgs a) {
   const std::vector<double> js = hex_scaled_jacobians(mesh);
   const QualitySummary after = summarize(mesh, js, o.threshold);
   write_mesh(a.output, mesh, js);
-  std::printf("%s -> %s  (method %s, %d ranks, METIS decomposition, backend reference)\n",
-              a.input.c_str(), a.output.c_str(), method_name(o.method), ranks);
+  std::printf("%s -> %s  (method %s, %d ranks, METIS decomposition, backend %s)\n", a.input.c_str(),
+              a.output.c_str(), method_name(o.method), ranks, rep.backend.c_str());
+  if (!rep.notice.empty()) std::fprintf(stderr, "hexsmooth: %s\n", rep.notice.c_str());
   std::printf("%s", format_before_after(before, after).c_str());
   print_phases({}, rep, {});
   if (a.checksum) std::printf("checksum %s\n", checksum_hex(coordinate_checksum(mesh)).c_str());

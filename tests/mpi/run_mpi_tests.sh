@@ -29,6 +29,18 @@ for mesh in pave2.e hex_5_tangled; do
   done
 done
 
+# The OpenCL backend under mpirun (PoCL on every rank): the same bits again.
+"$exe" smooth "$data/pave2.e.vtk" -o "$work/serial.vtk" -q --checksum --backend reference > "$work/serial.txt"
+for np in 1 2 3; do
+  timeout 300 mpirun --oversubscribe -np "$np" "$exe" smooth "$data/pave2.e.vtk" -o "$work/mpi.vtk" -q \
+    --checksum --backend opencl > "$work/mpi.txt" 2>&1
+  rc=$?
+  same=1
+  [ $rc = 0 ] && grep -q "backend opencl" "$work/mpi.txt" && [ "$(sum_of "$work/serial.txt")" = "$(sum_of "$work/mpi.txt")" ] &&
+    cmp -s "$work/serial.vtk" "$work/mpi.vtk" && same=0
+  check "pave2.e opencl np=$np: equal to the serial reference run" $same
+done
+
 # One rank fails mid-run: every rank exits non-zero within seconds, with that rank's message.
 start=$(date +%s)
 HEXSMOOTH_FAIL_RANK=1 timeout 60 mpirun --oversubscribe -np 3 "$exe" smooth "$data/pave2.e.vtk" \

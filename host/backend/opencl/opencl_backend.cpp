@@ -23,7 +23,10 @@ constexpr unsigned char kGuardByte = 0xA5;
 class OpenClBackend final : public SmoothBackend {
  public:
   OpenClBackend(std::shared_ptr<ClRuntime> rt, const SmoothProblem& p, int work_group_size)
-      : rt_(std::move(rt)),
+      : parallel_(p.parallel),
+        owned_node_(p.owned_node),
+        owned_hex_(p.owned_hex),
+        rt_(std::move(rt)),
         q_(rt_->queue),
         s_(p.settings),
         nn_(p.mesh.num_nodes()),
@@ -89,7 +92,10 @@ class OpenClBackend final : public SmoothBackend {
     const size_t first = smart ? 0 : colours_, end = smart ? colours_ : set_count_.size();
     for (size_t set = first; set < end; ++set) {
       const int count = set_count_[set];
-      if (count == 0) continue;
+      if (count == 0) {
+        exchange();  // every rank runs every sub-pass's exchange
+        continue;
+      }
       set_args(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, edge2_, set_nodes_,
                set_begin_[set], count, group_int_, group_double_, cl::Local(4 * wg_),
                cl::Local(8 * wg_), int(base));
@@ -126,7 +132,13 @@ class OpenClBackend final : public SmoothBackend {
     set_args(mark, hex_nodes_, nh_offsets_, nh_hexes_, touches_, fixed_, nn_, marked_, group_int_,
              cl::Local(4 * wg_), kind_, int(boundary_nodes));
     int64_t total = 0;
-    for (int v : read<int>(group_int_, launch(mark, nn_))) total += v;
+    const size_t groups = launch(mark, nn_);
+    if (!owned_node_.empty()) {  // distributed: count the owned nodes only
+      const std::vector<uint8_t> marked = read<uint8_t>(marked_, nn_);
+      for (int32_t n = 0; n < nn_; ++n) total += marked[n] && owned_node_[n];
+      return total;
+    }
+    for (int v : read<int>(group_int_, groups)) total += v;
     return total;
   }
 
@@ -136,7 +148,10 @@ class OpenClBackend final : public SmoothBackend {
     size_t base = 0;
     for (size_t set = 0; set < colours_; ++set) {
       const int count = set_count_[set];
-      if (count == 0) continue;
+      if (count == 0) {
+        exchange();
+        continue;
+      }
       set_args(g, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
                set_begin_[set], count, marked_, alpha_, target_, s_.eps_rel, s_.objective_mode, f0_,
                neg0_, dir_, has_dir_);
@@ -161,6 +176,13 @@ class OpenClBackend final : public SmoothBackend {
   }
 
   QualityStats quality_stats() override {
+    if (!owned_hex_.empty()) {  // distributed: only the hexes this rank owns count
+      QualityStats q;
+      const std::vector<double> js = hex_quality();
+      for (size_t h = 0; h < js.size(); ++h)
+        if (owned_hex_[h]) q.min_js = std::min(q.min_js, js[h]), q.inverted += js[h] <= 0.0;
+      return q;
+    }
     const size_t groups = run_quality();
     QualityStats q;
     for (double v : read<double>(group_double_, groups)) q.min_js = std::min(q.min_js, v);
@@ -246,11 +268,23 @@ class OpenClBackend final : public SmoothBackend {
   void commit(int set) {
     if (covers_all_free_[set]) {
       std::swap(x_, nx_), std::swap(y_, ny_), std::swap(z_, nz_);
-      return;
+    } else {
+      cl::Kernel& k = kernels_["hs_commit"];
+      set_args(k, x_, y_, z_, nx_, ny_, nz_, set_nodes_, set_begin_[set], set_count_[set]);
+      launch(k, set_count_[set]);
     }
-    cl::Kernel& k = kernels_["hs_commit"];
-    set_args(k, x_, y_, z_, nx_, ny_, nz_, set_nodes_, set_begin_[set], set_count_[set]);
-    launch(k, set_count_[set]);
+    exchange();
+  }
+  // Distributed run: ghosts take their owners' new positions (through the host; the whole
+  // arrays, simple before fast), in both buffers so that they agree outside a pass.
+  void exchange() {
+    if (!parallel_) return;
+    std::vector<double> x = read<double>(x_, nn_), y = read<double>(y_, nn_),
+                        z = read<double>(z_, nn_);
+    parallel_->exchange(x, y, z);
+    for (const auto& [buffer, host] :
+         {std::pair{x_, &x}, {y_, &y}, {z_, &z}, {nx_, &x}, {ny_, &y}, {nz_, &z}})
+      q_.enqueueWriteBuffer(buffer, CL_TRUE, 0, 8 * size_t(nn_), host->data());
   }
   size_t run_quality() {
     cl::Kernel& k = kernels_["hs_hex_quality"];
@@ -259,6 +293,8 @@ class OpenClBackend final : public SmoothBackend {
     return launch(k, nh_);
   }
 
+  ParallelHooks* parallel_;
+  std::vector<uint8_t> owned_node_, owned_hex_;
   std::shared_ptr<ClRuntime> rt_;
   cl::CommandQueue q_;
   NodeOpSettings s_;
