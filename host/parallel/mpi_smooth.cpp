@@ -43,6 +43,8 @@ class MpiHooks final : public ParallelHooks {
             "MPI_Isend");
     }
     check(MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
+    ++exchanges;
+    for (size_t i = 0; i < k; ++i) messages += 1, bytes += 8 * int64_t(out[i].size());
     for (size_t i = 0; i < k; ++i)
       for (size_t j = 0; j < lp_.recv[i].size(); ++j) {
         const int32_t n = lp_.recv[i][j];
@@ -55,6 +57,7 @@ class MpiHooks final : public ParallelHooks {
     return out;
   }
   double max(double v) override { return reduce(v, MPI_MAX); }
+  int64_t exchanges = 0, messages = 0, bytes = 0;  // sent by this rank
   double min(double v) override { return reduce(v, MPI_MIN); }
 
  private:
@@ -117,6 +120,8 @@ int run_smooth_mpi(SmoothArgs a) {
   }
   const SmoothReport rep = smooth_mesh(local, o, {}, choice, nullptr, &setup);
 
+  const int64_t messages = hooks.sum(hooks.messages), bytes = hooks.sum(hooks.bytes);
+  const int64_t exchanges = hooks.exchanges;  // the same on every rank
   // Rank 0 gathers every owned node (global index, x, y, z) and writes the merged mesh.
   std::vector<double> mine;
   for (size_t i = 0; i < lp.global_node.size(); ++i)
@@ -146,6 +151,9 @@ int run_smooth_mpi(SmoothArgs a) {
   if (!rep.notice.empty()) std::fprintf(stderr, "hexsmooth: %s\n", rep.notice.c_str());
   std::printf("%s", format_before_after(before, after).c_str());
   print_phases({}, rep, {});
+  if (exchanges > 0)
+    std::printf("ghost exchange: %lld exchanges (one per sub-pass), %.1f messages and %.1f KiB each\n",
+                (long long)exchanges, double(messages) / exchanges, double(bytes) / exchanges / 1024);
   if (a.checksum) std::printf("checksum %s\n", checksum_hex(coordinate_checksum(mesh)).c_str());
   return 0;
 }
