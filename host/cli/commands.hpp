@@ -38,7 +38,7 @@ struct MeshArgs {
   double cell_size = 0;
   int cells = 0;
   bool no_smooth = false;
-  bool fix_boundary = false;         // the boundary stays where generation put it
+  bool fix_boundary = false;  // the boundary stays where generation put it
   std::string surface_opt = "on";
   SmoothArgs smooth;  // the smoothing options (input/output unused)
 };

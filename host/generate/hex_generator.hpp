@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "generate/overlay_grid.hpp"
 #include "backend/backend.hpp"
+#include "generate/overlay_grid.hpp"
 #include "mesh/hex_mesh.hpp"
 
 namespace hexsmooth {

@@ -152,8 +152,9 @@ int run_smooth_mpi(SmoothArgs a) {
   std::printf("%s", format_before_after(before, after).c_str());
   print_phases({}, rep, {});
   if (exchanges > 0)
-    std::printf("ghost exchange: %lld exchanges (one per sub-pass), %.1f messages and %.1f KiB each\n",
-                (long long)exchanges, double(messages) / exchanges, double(bytes) / exchanges / 1024);
+    std::printf(
+        "ghost exchange: %lld exchanges (one per sub-pass), %.1f messages and %.1f KiB each\n",
+        (long long)exchanges, double(messages) / exchanges, double(bytes) / exchanges / 1024);
   if (a.checksum) std::printf("checksum %s\n", checksum_hex(coordinate_checksum(mesh)).c_str());
   return 0;
 }

@@ -9,7 +9,8 @@ bool launched_by_mpirun();
 
 // `hexsmooth smooth` on every rank of MPI_COMM_WORLD: METIS decomposition, owned nodes and two
 // ghost layers per rank, ghost exchange after every sub-pass, global reductions; rank 0 writes
-// the merged mesh in global-id order. Either backend; with OpenCL the exchange goes through the host.
+// the merged mesh in global-id order. Either backend; with OpenCL the exchange goes through the
+// host.
 int run_smooth_mpi(SmoothArgs args);
 
 }  // namespace hexsmooth
