@@ -159,9 +159,12 @@ int main(int argc, char** argv) {
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     int code = 0;
     try {
-      if (!app.got_subcommand("smooth"))
-        throw InputError("under mpirun only `smooth` runs distributed");
-      code = run_smooth_mpi(sa);
+      if (app.got_subcommand("smooth"))
+        code = run_smooth_mpi(sa);
+      else if (app.got_subcommand("mesh"))
+        code = run_mesh_mpi(ma);
+      else
+        throw InputError("under mpirun only `smooth` and `mesh` run distributed");
     } catch (const InputError& e) {
       std::fprintf(stderr, "hexsmooth: rank %d: %s\n", rank, e.what());
       MPI_Abort(MPI_COMM_WORLD, 2);

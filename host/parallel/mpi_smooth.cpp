@@ -9,6 +9,7 @@
 #include <string>
 
 #include "backend/opencl/devices.hpp"
+#include "generate/hex_generator.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/checksum.hpp"
 #include "parallel/local_part.hpp"
@@ -73,18 +74,22 @@ class MpiHooks final : public ParallelHooks {
 
 bool launched_by_mpirun() { return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr; }
 
-int run_smooth_mpi(SmoothArgs a) {
-  int rank = 0, ranks = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  resolve_smooth_args(a);
-  if (a.input.empty()) throw InputError("smooth under mpirun needs an input mesh");
-  if (a.output.empty())
-    throw InputError("smooth " + a.input + ": no output given (-o OUT.vtk or OUT.vtu)");
-  if (rank == 0) check_output_path(a.output);
-  const SmoothOptions o = a.options.resolved();
+namespace {
 
-  HexMesh mesh = read_mesh(a.input);  // every rank reads it: same partition, same colouring
+struct DistributedRun {
+  SmoothReport report;
+  int rank = 0, ranks = 1;
+  int64_t exchanges = 0, messages = 0, bytes = 0;
+};
+
+// Smooths `mesh` (the whole mesh, on every rank) across MPI_COMM_WORLD; on rank 0 the mesh then
+// holds the smoothed coordinates of every node.
+DistributedRun distributed_smooth(HexMesh& mesh, const SmoothOptions& o, BackendChoice choice,
+                                  const BoundaryModel* model) {
+  DistributedRun run;
+  MPI_Comm_rank(MPI_COMM_WORLD, &run.rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &run.ranks);
+  const int rank = run.rank, ranks = run.ranks;
   const MeshAdjacency adj = MeshAdjacency::build(mesh);
   const std::vector<int32_t> part = partition_hexes_metis(mesh, ranks);
   const LocalPart lp = build_local_part(mesh, adj, part, rank, ranks);
@@ -106,23 +111,29 @@ int run_smooth_mpi(SmoothArgs a) {
     std::sort(mine.begin(), mine.end());
     setup.colours.push_back(std::move(mine));
   }
+  BoundaryModel local_model;  // the geometry model on this rank's nodes
+  if (model) {
+    local_model.program = model->program, local_model.count = model->count;
+    for (int32_t n : lp.global_node) {
+      local_model.kind.push_back(model->kind[n]);
+      local_model.sa.push_back(model->sa[n]), local_model.sb.push_back(model->sb[n]);
+    }
+  }
 
   // Fault injection for the tests: this rank fails in the middle of the run.
   if (const char* fail = std::getenv("HEXSMOOTH_FAIL_RANK"))
     if (std::atoi(fail) == rank) throw std::runtime_error("injected failure (HEXSMOOTH_FAIL_RANK)");
-  const QualitySummary before = summarize(mesh, hex_scaled_jacobians(mesh), o.threshold);
-  HexMesh local = lp.mesh;
   // One OpenCL device per rank where there are several (rank modulo the device count).
-  BackendChoice choice = a.choice;
   if (choice.device < 0 && !std::getenv("HEXSMOOTH_DEVICE")) {
     const size_t devices = list_devices().size();
     if (devices > 1) choice.device = int(rank % devices);
   }
-  const SmoothReport rep = smooth_mesh(local, o, {}, choice, nullptr, &setup);
+  HexMesh local = lp.mesh;
+  run.report = smooth_mesh(local, o, {}, choice, model ? &local_model : nullptr, &setup);
+  run.messages = hooks.sum(hooks.messages), run.bytes = hooks.sum(hooks.bytes);
+  run.exchanges = hooks.exchanges;  // the same on every rank
 
-  const int64_t messages = hooks.sum(hooks.messages), bytes = hooks.sum(hooks.bytes);
-  const int64_t exchanges = hooks.exchanges;  // the same on every rank
-  // Rank 0 gathers every owned node (global index, x, y, z) and writes the merged mesh.
+  // Rank 0 gathers every owned node (global index, x, y, z).
   std::vector<double> mine;
   for (size_t i = 0; i < lp.global_node.size(); ++i)
     if (lp.owned_node[i])
@@ -138,24 +149,76 @@ int run_smooth_mpi(SmoothArgs a) {
   check(MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
                     MPI_DOUBLE, 0, MPI_COMM_WORLD),
         "MPI_Gatherv");
-  if (rank != 0) return 0;
   for (size_t i = 0; i < all.size(); i += 4) {
     const size_t n = size_t(all[i]);
     mesh.x[n] = all[i + 1], mesh.y[n] = all[i + 2], mesh.z[n] = all[i + 3];
   }
-  const std::vector<double> js = hex_scaled_jacobians(mesh);
-  const QualitySummary after = summarize(mesh, js, o.threshold);
-  write_mesh(a.output, mesh, js);
-  std::printf("%s -> %s  (method %s, %d ranks, METIS decomposition, backend %s)\n", a.input.c_str(),
-              a.output.c_str(), method_name(o.method), ranks, rep.backend.c_str());
-  if (!rep.notice.empty()) std::fprintf(stderr, "hexsmooth: %s\n", rep.notice.c_str());
+  return run;
+}
+
+void print_run(const DistributedRun& run, const std::string& what, const SmoothOptions& o,
+               const QualitySummary& before, const QualitySummary& after, bool checksum,
+               const HexMesh& mesh) {
+  std::printf("%s  (method %s, %d ranks, METIS decomposition, backend %s)\n", what.c_str(),
+              method_name(o.method), run.ranks, run.report.backend.c_str());
+  if (!run.report.notice.empty())
+    std::fprintf(stderr, "hexsmooth: %s\n", run.report.notice.c_str());
   std::printf("%s", format_before_after(before, after).c_str());
-  print_phases({}, rep, {});
-  if (exchanges > 0)
+  print_phases({}, run.report, {});
+  if (run.exchanges > 0)
     std::printf(
         "ghost exchange: %lld exchanges (one per sub-pass), %.1f messages and %.1f KiB each\n",
-        (long long)exchanges, double(messages) / exchanges, double(bytes) / exchanges / 1024);
-  if (a.checksum) std::printf("checksum %s\n", checksum_hex(coordinate_checksum(mesh)).c_str());
+        (long long)run.exchanges, double(run.messages) / run.exchanges,
+        double(run.bytes) / run.exchanges / 1024);
+  if (checksum) std::printf("checksum %s\n", checksum_hex(coordinate_checksum(mesh)).c_str());
+}
+
+}  // namespace
+
+int run_smooth_mpi(SmoothArgs a) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  resolve_smooth_args(a);
+  if (a.input.empty()) throw InputError("smooth under mpirun needs an input mesh");
+  if (a.output.empty())
+    throw InputError("smooth " + a.input + ": no output given (-o OUT.vtk or OUT.vtu)");
+  if (rank == 0) check_output_path(a.output);
+  const SmoothOptions o = a.options.resolved();
+  HexMesh mesh = read_mesh(a.input);  // every rank reads it: same partition, same colouring
+  const QualitySummary before = summarize(mesh, hex_scaled_jacobians(mesh), o.threshold);
+  const DistributedRun run = distributed_smooth(mesh, o, a.choice, nullptr);
+  if (rank != 0) return 0;
+  const std::vector<double> js = hex_scaled_jacobians(mesh);
+  write_mesh(a.output, mesh, js);
+  print_run(run, a.input + " -> " + a.output, o, before, summarize(mesh, js, o.threshold),
+            a.checksum, mesh);
+  return 0;
+}
+
+int run_mesh_mpi(MeshArgs a) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  resolve_smooth_args(a.smooth);
+  a.smooth.options.surface_opt = a.surface_opt != "off";
+  if (a.output.empty()) throw InputError("mesh under mpirun needs -o OUT (.exo, .e, .vtu or .vtk)");
+  if (rank == 0) check_output_path(a.output);
+  if (a.cell_size <= 0 && a.cells <= 0) a.cells = 32;
+  // Every rank generates the whole mesh (the same bits everywhere): distributed generation of
+  // each rank's own part of the grid is not implemented yet.
+  const Geometry g = a.geometry.empty()
+                         ? parse_geometry(default_geometry_json(), "built-in geometry")
+                         : load_geometry(a.geometry);
+  GeneratedMesh gen = generate_hex_mesh(g, size_grid(g, a.cell_size, a.cells));
+  const SmoothOptions o = a.smooth.options.resolved();
+  const QualitySummary before = summarize(gen.mesh, hex_scaled_jacobians(gen.mesh), o.threshold);
+  const BoundaryModel model = boundary_model(g, gen, a.fix_boundary);
+  const DistributedRun run =
+      distributed_smooth(gen.mesh, o, a.smooth.choice, a.no_smooth ? nullptr : &model);
+  if (rank != 0) return 0;
+  const std::vector<double> js = hex_scaled_jacobians(gen.mesh);
+  write_mesh(a.output, gen.mesh, js);
+  print_run(run, g.name + " -> " + a.output, o, before, summarize(gen.mesh, js, o.threshold),
+            a.smooth.checksum, gen.mesh);
   return 0;
 }
 

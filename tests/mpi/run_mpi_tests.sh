@@ -29,6 +29,22 @@ for mesh in pave2.e hex_5_tangled; do
   done
 done
 
+# Generated meshes with geometry-aware smoothing (curve and surface nodes sliding): mesh under
+# mpirun (every rank generates, the smoothing is distributed) against the serial mesh command.
+examples=$(dirname "$0")/../../examples
+for geometry in sphere bracket rimmed-hole; do
+  "$exe" mesh "$examples/$geometry.json" --cells 16 -q --checksum --backend reference -o "$work/serial.vtk" > "$work/serial.txt"
+  for np in 1 2 3 4 6; do
+    timeout 120 mpirun --oversubscribe -np "$np" "$exe" mesh "$examples/$geometry.json" --cells 16 -q --checksum \
+      -o "$work/mpi.vtk" > "$work/mpi.txt" 2>&1
+    rc=$?
+    same=1
+    [ $rc = 0 ] && [ -n "$(sum_of "$work/serial.txt")" ] && [ "$(sum_of "$work/serial.txt")" = "$(sum_of "$work/mpi.txt")" ] &&
+      cmp -s "$work/serial.vtk" "$work/mpi.vtk" && same=0
+    check "mesh $geometry np=$np: checksum and merged file equal the serial run" $same
+  done
+done
+
 # The OpenCL backend under mpirun (PoCL on every rank): the same bits again.
 "$exe" smooth "$data/pave2.e.vtk" -o "$work/serial.vtk" -q --checksum --backend reference > "$work/serial.txt"
 for np in 1 2 3; do
