@@ -40,7 +40,9 @@ struct MeshArgs {
   bool no_smooth = false;
   bool fix_boundary = false;  // the boundary stays where generation put it
   std::string surface_opt = "on";
-  SmoothArgs smooth;  // the smoothing options (input/output unused)
+  std::string decomp = "grid";  // under mpirun: grid blocks or metis
+  int procs[3] = {0, 0, 0};     // grid blocks per axis (0: from the rank count)
+  SmoothArgs smooth;            // the smoothing options (input/output unused)
 };
 
 // Shared by the commands that smooth: option checks, the run with a progress line, the phase table.

@@ -66,6 +66,14 @@ void add_mesh(CLI::App& app, MeshArgs& a) {
                   "on: optimize surface and curve nodes in their tangent space too (default); off: "
                   "volume nodes only")
       ->capture_default_str();
+  cmd->add_option(
+         "--decomp", a.decomp,
+         "Under mpirun: grid (blocks of the overlay grid's cells) or metis (graph partition)")
+      ->capture_default_str();
+  cmd->add_option("--procs-i", a.procs[0],
+                  "Grid blocks along x (with -j and -k; default from the rank count)");
+  cmd->add_option("--procs-j", a.procs[1], "Grid blocks along y");
+  cmd->add_option("--procs-k", a.procs[2], "Grid blocks along z");
   add_smooth_options(cmd, a.smooth);
 }
 

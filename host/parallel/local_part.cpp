@@ -48,6 +48,32 @@ std::vector<int32_t> partition_hexes_metis(const HexMesh& mesh, int parts) {
   return part;
 }
 
+std::vector<int32_t> partition_hexes_grid(const HexMesh& mesh, int nx, int ny, int nz, int pi,
+                                          int pj, int pk) {
+  const int64_t cells = int64_t(nx) * ny * nz;
+  std::vector<int32_t> part(mesh.num_hexes());
+  for (int32_t h = 0; h < mesh.num_hexes(); ++h) {
+    const int64_t gid = mesh.hex_gid[h];
+    const int64_t cell = gid < cells ? gid : (gid - cells) / 6;  // pillow hex: its face's cell
+    const int i = int(cell % nx), j = int(cell / nx % ny), k = int(cell / (int64_t(nx) * ny));
+    part[h] =
+        int32_t((int64_t(k) * pk / nz * pj + int64_t(j) * pj / ny) * pi + int64_t(i) * pi / nx);
+  }
+  return part;
+}
+
+void grid_factors(int ranks, int& pi, int& pj, int& pk) {
+  pi = ranks, pj = 1, pk = 1;
+  int best = ranks + 2;
+  for (int a = 1; a <= ranks; ++a)
+    for (int b = 1; a * b <= ranks; ++b)
+      if (ranks % (a * b) == 0) {
+        const int c = ranks / (a * b);
+        const int spread = std::max({a, b, c}) - std::min({a, b, c});
+        if (spread < best) best = spread, pi = a, pj = b, pk = c;
+      }
+}
+
 std::vector<int32_t> node_owners(const HexMesh& mesh, const std::vector<int32_t>& hex_part) {
   std::vector<int32_t> owner(mesh.num_nodes(), INT32_MAX);
   for (int32_t h = 0; h < mesh.num_hexes(); ++h)

@@ -15,6 +15,14 @@ namespace hexsmooth {
 // METIS k-way partition of the hexes' face-neighbour graph: the part of each hex.
 std::vector<int32_t> partition_hexes_metis(const HexMesh& mesh, int parts);
 
+// Blocks of the overlay grid's cell index space, pi x pj x pk of them, for a generated mesh (hex
+// global ids are cell indices; a pillow hex belongs to the cell its face came from).
+std::vector<int32_t> partition_hexes_grid(const HexMesh& mesh, int nx, int ny, int nz, int pi,
+                                          int pj, int pk);
+
+// Three factors of `ranks`, as even as possible (for the grid decomposition by default).
+void grid_factors(int ranks, int& pi, int& pj, int& pk);
+
 struct LocalPart {
   HexMesh mesh;                      // owned hexes and two ghost layers, global ids kept
   std::vector<int32_t> global_node;  // local node -> node of the whole mesh

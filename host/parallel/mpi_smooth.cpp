@@ -78,20 +78,42 @@ namespace {
 
 struct DistributedRun {
   SmoothReport report;
+  std::string decomposition = "METIS";
   int rank = 0, ranks = 1;
   int64_t exchanges = 0, messages = 0, bytes = 0;
 };
 
 // Smooths `mesh` (the whole mesh, on every rank) across MPI_COMM_WORLD; on rank 0 the mesh then
 // holds the smoothed coordinates of every node.
+// The hex partition: METIS, or grid blocks where a generated mesh's grid is given.
+struct Decomposition {
+  const GridSize* grid =
+      nullptr;  // set: blocks of the grid, procs[] of them (0: from the rank count)
+  int procs[3] = {0, 0, 0};
+};
+
 DistributedRun distributed_smooth(HexMesh& mesh, const SmoothOptions& o, BackendChoice choice,
-                                  const BoundaryModel* model) {
+                                  const BoundaryModel* model, const Decomposition& decomp = {}) {
   DistributedRun run;
   MPI_Comm_rank(MPI_COMM_WORLD, &run.rank);
   MPI_Comm_size(MPI_COMM_WORLD, &run.ranks);
   const int rank = run.rank, ranks = run.ranks;
   const MeshAdjacency adj = MeshAdjacency::build(mesh);
-  const std::vector<int32_t> part = partition_hexes_metis(mesh, ranks);
+  std::vector<int32_t> part;
+  if (decomp.grid) {
+    int p[3] = {decomp.procs[0], decomp.procs[1], decomp.procs[2]};
+    if (p[0] <= 0) grid_factors(ranks, p[0], p[1], p[2]);
+    if (p[0] * p[1] * p[2] != ranks)
+      throw InputError("--procs-i/-j/-k " + std::to_string(p[0]) + "x" + std::to_string(p[1]) +
+                       "x" + std::to_string(p[2]) + " does not make the " + std::to_string(ranks) +
+                       " ranks");
+    part = partition_hexes_grid(mesh, decomp.grid->nx, decomp.grid->ny, decomp.grid->nz, p[0], p[1],
+                                p[2]);
+    run.decomposition =
+        "grid " + std::to_string(p[0]) + "x" + std::to_string(p[1]) + "x" + std::to_string(p[2]);
+  } else {
+    part = partition_hexes_metis(mesh, ranks);
+  }
   const LocalPart lp = build_local_part(mesh, adj, part, rank, ranks);
 
   // The global colouring (or, for the paper's method, all free nodes) restricted to owned nodes.
@@ -159,8 +181,9 @@ DistributedRun distributed_smooth(HexMesh& mesh, const SmoothOptions& o, Backend
 void print_run(const DistributedRun& run, const std::string& what, const SmoothOptions& o,
                const QualitySummary& before, const QualitySummary& after, bool checksum,
                const HexMesh& mesh) {
-  std::printf("%s  (method %s, %d ranks, METIS decomposition, backend %s)\n", what.c_str(),
-              method_name(o.method), run.ranks, run.report.backend.c_str());
+  std::printf("%s  (method %s, %d ranks, %s decomposition, backend %s)\n", what.c_str(),
+              method_name(o.method), run.ranks, run.decomposition.c_str(),
+              run.report.backend.c_str());
   if (!run.report.notice.empty())
     std::fprintf(stderr, "hexsmooth: %s\n", run.report.notice.c_str());
   std::printf("%s", format_before_after(before, after).c_str());
@@ -208,12 +231,20 @@ int run_mesh_mpi(MeshArgs a) {
   const Geometry g = a.geometry.empty()
                          ? parse_geometry(default_geometry_json(), "built-in geometry")
                          : load_geometry(a.geometry);
-  GeneratedMesh gen = generate_hex_mesh(g, size_grid(g, a.cell_size, a.cells));
+  const GridSize size = size_grid(g, a.cell_size, a.cells);
+  GeneratedMesh gen = generate_hex_mesh(g, size);
+  if (a.decomp != "grid" && a.decomp != "metis")
+    throw InputError("--decomp " + a.decomp + ": use grid or metis");
+  Decomposition decomp;
+  if (a.decomp == "grid") {
+    decomp.grid = &size;
+    decomp.procs[0] = a.procs[0], decomp.procs[1] = a.procs[1], decomp.procs[2] = a.procs[2];
+  }
   const SmoothOptions o = a.smooth.options.resolved();
   const QualitySummary before = summarize(gen.mesh, hex_scaled_jacobians(gen.mesh), o.threshold);
   const BoundaryModel model = boundary_model(g, gen, a.fix_boundary);
   const DistributedRun run =
-      distributed_smooth(gen.mesh, o, a.smooth.choice, a.no_smooth ? nullptr : &model);
+      distributed_smooth(gen.mesh, o, a.smooth.choice, a.no_smooth ? nullptr : &model, decomp);
   if (rank != 0) return 0;
   const std::vector<double> js = hex_scaled_jacobians(gen.mesh);
   write_mesh(a.output, gen.mesh, js);

@@ -45,6 +45,20 @@ for geometry in sphere bracket rimmed-hole; do
   done
 done
 
+# The other decomposition for generated meshes, and explicit grid blocks.
+"$exe" mesh "$examples/rimmed-hole.json" --cells 16 -q --checksum --backend reference -o "$work/serial.vtk" > "$work/serial.txt"
+for args in "-np 2 --decomp metis" "-np 3 --decomp metis" "-np 4 --procs-i 4 --procs-j 1 --procs-k 1" "-np 6 --procs-i 1 --procs-j 3 --procs-k 2"; do
+  np=$(echo "$args" | cut -d' ' -f2)
+  rest=$(echo "$args" | cut -d' ' -f3-)
+  # shellcheck disable=SC2086
+  timeout 120 mpirun --oversubscribe -np "$np" "$exe" mesh "$examples/rimmed-hole.json" --cells 16 -q --checksum \
+    -o "$work/mpi.vtk" $rest > "$work/mpi.txt" 2>&1
+  rc=$?
+  same=1
+  [ $rc = 0 ] && [ "$(sum_of "$work/serial.txt")" = "$(sum_of "$work/mpi.txt")" ] && cmp -s "$work/serial.vtk" "$work/mpi.vtk" && same=0
+  check "mesh rimmed-hole $args: equal to the serial run" $same
+done
+
 # The OpenCL backend under mpirun (PoCL on every rank): the same bits again.
 "$exe" smooth "$data/pave2.e.vtk" -o "$work/serial.vtk" -q --checksum --backend reference > "$work/serial.txt"
 for np in 1 2 3; do
