@@ -149,18 +149,24 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
   bool has_boundary = false;
   for (uint8_t k : problem.model.kind) has_boundary |= k == HS_KIND_SURFACE || k == HS_KIND_CURVE;
   const int stages = has_boundary && o.surface_opt ? 2 : 1;
-  for (int stage = 0; stage < stages; ++stage) {
-    for (int it = 0; it < o.opt_iters; ++it) {
-      const int64_t targets = global_count(backend->mark_targets(o.threshold, stage == 1));
-      if (targets == 0) break;
-      const int64_t moved = global_pass(backend->optimize_pass()).moved;
-      ++opt.passes;
-      opt.moves += moved;
-      report(progress, stage ? "optimize(surface)" : "optimize", it + 1, o.opt_iters, moved,
-             "targeted nodes", double(targets));
-      if (moved == 0) break;
+  // With a geometry: first the hexes up to 0.3 only, then up to the threshold. Going straight to
+  // 0.6 moved so many nodes at once that the bracket at 64 cells stopped with 4 hexes at -0.004
+  // along its concave edge; worst-first ends at 0.52 there (docs/geometry-smoothing.md).
+  std::vector<double> ladder = {o.threshold};
+  if (has_boundary && !paper && o.threshold > 0.3) ladder = {0.3, o.threshold};
+  for (double threshold : ladder)
+    for (int stage = 0; stage < stages; ++stage) {
+      for (int it = 0; it < o.opt_iters; ++it) {
+        const int64_t targets = global_count(backend->mark_targets(threshold, stage == 1));
+        if (targets == 0) break;
+        const int64_t moved = global_pass(backend->optimize_pass()).moved;
+        ++opt.passes;
+        opt.moves += moved;
+        report(progress, stage ? "optimize(surface)" : "optimize", it + 1, o.opt_iters, moved,
+               "targeted nodes", double(targets));
+        if (moved == 0) break;
+      }
     }
-  }
   opt.seconds = seconds_since(t0);
   rep.phases.push_back(opt);
 
