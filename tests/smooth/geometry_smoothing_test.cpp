@@ -110,8 +110,8 @@ INSTANTIATE_TEST_SUITE_P(Examples, GeometrySmoothing,
                            return n;
                          });
 
-// The full procedure on every example: no inverted hex and min Js >= 0.2 at 16 and 32 cells, and
-// >= 0.3 at 32 cells (the target; measured minimum 0.314, bracket).
+// The full procedure on every example: no inverted hex and min Js >= 0.2 at 16 cells, >= 0.3 from
+// 32 cells on (measured minimum 0.314, bracket at 32; 0.52 at 64).
 class ReachesTheBar : public ::testing::TestWithParam<Case> {};
 
 TEST_P(ReachesTheBar, NoInvertedAndMinJsAtLeast02) {
@@ -125,7 +125,8 @@ INSTANTIATE_TEST_SUITE_P(Examples, ReachesTheBar,
                          ::testing::Values(Case{"sphere", 16}, Case{"tube", 16}, Case{"torus", 16},
                                            Case{"bracket", 16}, Case{"rimmed-hole", 16},
                                            Case{"sphere", 32}, Case{"tube", 32}, Case{"torus", 32},
-                                           Case{"bracket", 32}, Case{"rimmed-hole", 32}),
+                                           Case{"bracket", 32}, Case{"rimmed-hole", 32},
+                                           Case{"bracket", 64}),  // the benchmark's hardest
                          [](const auto& info) {
                            std::string n = info.param.name + "_" + std::to_string(info.param.cells);
                            std::replace(n.begin(), n.end(), '-', '_');
