@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "mesh/hex_mesh.hpp"
@@ -45,6 +47,13 @@ inline std::string test_name(std::string file) {
   for (char& ch : file)
     if (!isalnum(static_cast<unsigned char>(ch))) ch = '_';
   return file;
+}
+
+inline std::string slurp(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
 }
 
 inline bool path_exists(const std::string& path) {

@@ -13,15 +13,10 @@
 #include "quality/quality.hpp"
 #include "smooth/smoother.hpp"
 #include "util/errors.hpp"
+#include "util/timing.hpp"
 
 namespace hexsmooth {
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 void write_text_atomically(const std::string& path, const std::string& text) {
   const std::string temp = path + ".tmp";

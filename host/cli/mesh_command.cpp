@@ -9,13 +9,10 @@
 #include "mesh/checksum.hpp"
 #include "quality/quality.hpp"
 #include "util/errors.hpp"
+#include "util/timing.hpp"
 
 namespace hexsmooth {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::string stem(const std::string& path) {
   std::string s = path.substr(path.find_last_of('/') + 1);

@@ -7,6 +7,7 @@
 
 #include "backend/backend.hpp"
 #include "smooth/colouring.hpp"
+#include "util/timing.hpp"
 
 extern "C" {
 #include "common/boundary_ops.h"
@@ -17,10 +18,6 @@ namespace {
 
 // Plain Laplacian passes between two checks of the mesh-wide quality (guarded method).
 constexpr int kGuardBlock = 4;
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 void report(const ProgressFn& progress, const char* phase, int pass, int of, int64_t moved,
             const char* extra_name, double extra) {

@@ -14,12 +14,7 @@ namespace {
 
 using test::run_cli;
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using test::slurp;
 
 bool exists(const std::string& path) { return test::path_exists(path); }
 std::string fresh_dir(const std::string& name) { return test::fresh_dir("cli_" + name); }

@@ -12,12 +12,7 @@
 namespace hexsmooth {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using test::slurp;
 
 TEST(Writers, LegacyRoundTripIsBitwise) {
   HexMesh m = make_perturbed_grid(7, 3, 5, 0.7, 42);
