@@ -47,10 +47,12 @@ add_library(hexsmooth_core STATIC
   host/io/vtk_legacy_reader.cpp
   host/io/mesh_io.cpp
   host/io/exodus_io.cpp
+  host/io/mesh_pieces.cpp
   host/geometry/geometry.cpp
   host/generate/overlay_grid.cpp
   host/generate/hex_generator.cpp
   host/parallel/local_part.cpp
+  host/parallel/rank_piece.cpp
   host/smooth/smooth_options.cpp
   host/smooth/colouring.cpp
   host/backend/reference_backend.cpp
@@ -65,7 +67,7 @@ target_link_libraries(hexsmooth_core PUBLIC OpenCL::OpenCL nlohmann_json::nlohma
                       ${EXODUS_LIBRARY} ${NETCDF_LIBRARY} ${METIS_LIBRARY})
 hexsmooth_set_flags(hexsmooth_core)
 
-add_executable(hexsmooth host/cli/main.cpp host/cli/commands.cpp host/cli/mesh_command.cpp
+add_executable(hexsmooth host/cli/main.cpp host/cli/commands.cpp host/cli/mesh_command.cpp host/cli/merge_command.cpp
                host/cli/progress.cpp)
 target_link_libraries(hexsmooth PRIVATE hexsmooth_core CLI11::CLI11)
 if(MPI_CXX_FOUND)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 
 #include "backend/opencl/devices.hpp"
@@ -72,6 +73,11 @@ SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const S
 }
 
 void resolve_smooth_args(SmoothArgs& a) {
+#ifndef HEXSMOOTH_HAVE_MPI
+  if (a.per_rank) throw InputError("--per-rank: this build has no MPI");
+#endif
+  if (a.per_rank && !std::getenv("OMPI_COMM_WORLD_SIZE"))
+    throw InputError("--per-rank writes one piece per MPI rank: run under mpirun -np P");
   if (!parse_method(a.method, a.options.method))
     throw InputError("--method " + a.method + ": unknown method (use guarded or paper)");
   if (!parse_backend(a.backend, a.choice.kind))

@@ -17,6 +17,11 @@ struct QualityArgs {
   std::string histogram_svg;
 };
 
+struct MergeArgs {
+  std::string base, output;  // pieces BASE.P.R
+  bool checksum = false;
+};
+
 struct DevicesArgs {
   bool json = false;
 };
@@ -29,6 +34,7 @@ struct SmoothArgs {
   BackendChoice choice;
   bool checksum = false;
   bool quiet = false;
+  bool per_rank = false;  // under mpirun: one Exodus piece per rank instead of one merged file
   std::string histogram_svg;
 };
 
@@ -61,5 +67,6 @@ int run_quality(const QualityArgs& args);
 int run_smooth(SmoothArgs args);
 int run_devices(const DevicesArgs& args);
 int run_mesh(MeshArgs args);
+int run_merge(const MergeArgs& args);
 
 }  // namespace hexsmooth

@@ -32,6 +32,8 @@ const char* kExamples =
     "  hexsmooth smooth in.vtk -o out.vtk --method paper --opt-iters 5\n"
     "  hexsmooth smooth in.vtk -o out.vtk --backend reference --checksum\n"
     "  hexsmooth devices\n"
+    "  mpirun -np 4 hexsmooth mesh examples/torus.json -o torus.exo --per-rank\n"
+    "  hexsmooth merge torus.exo -o torus-merged.exo\n"
     "Exit codes: 0 success, 2 bad input (file, value or option), 1 failure.\n";
 
 void add_quality(CLI::App& app, QualityArgs& a) {
@@ -75,6 +77,15 @@ void add_mesh(CLI::App& app, MeshArgs& a) {
   cmd->add_option("--procs-j", a.procs[1], "Grid blocks along y");
   cmd->add_option("--procs-k", a.procs[2], "Grid blocks along z");
   add_smooth_options(cmd, a.smooth);
+}
+
+void add_merge(CLI::App& app, MergeArgs& a) {
+  auto* cmd = app.add_subcommand(
+      "merge", "Merge the per-rank pieces BASE.P.R of a distributed run into one mesh");
+  cmd->add_option("base", a.base, "The output name the run was given (pieces BASE.P.0 ...)")
+      ->required();
+  cmd->add_option("-o,--output", a.output, "Merged mesh (.exo, .e, .vtu or .vtk)")->required();
+  cmd->add_flag("--checksum", a.checksum, "Print a hash of the coordinates (global-id order)");
 }
 
 void add_devices(CLI::App& app, DevicesArgs& a) {
@@ -128,6 +139,9 @@ void add_smooth_options(CLI::App* cmd, SmoothArgs& a) {
   cmd->add_flag("--checksum", a.checksum,
                 "Print a hash of the output coordinates (global-id order)");
   cmd->add_flag("-q,--quiet", a.quiet, "No progress lines");
+  cmd->add_flag("--per-rank", a.per_rank,
+                "Under mpirun: each rank writes its own piece OUT.P.R (Exodus with Nemesis "
+                "communication maps) instead of rank 0 writing one merged file");
   cmd->add_option("--histogram-svg", a.histogram_svg,
                   "Draw the before/after histogram to this SVG");
 }
@@ -143,7 +157,9 @@ int main(int argc, char** argv) {
   SmoothArgs sa;
   DevicesArgs da;
   MeshArgs ma;
+  MergeArgs ga;
   add_quality(app, qa);
+  add_merge(app, ga);
   add_mesh(app, ma);
   add_smooth(app, sa);
   add_devices(app, da);
@@ -188,6 +204,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("quality")) return run_quality(qa);
     if (app.got_subcommand("devices")) return run_devices(da);
     if (app.got_subcommand("mesh")) return run_mesh(ma);
+    if (app.got_subcommand("merge")) return run_merge(ga);
     return run_smooth(sa);
   } catch (const InputError& e) {
     std::fprintf(stderr, "hexsmooth: %s\n", e.what());

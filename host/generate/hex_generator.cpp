@@ -152,14 +152,16 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size) {
 
   // Pillow layer: each boundary grid node gets an outer copy; each boundary face a hex between
   // the face (bottom) and the copies of its nodes (top, the new boundary).
+  // Copies are made in grid order, so every node is stored in global-id order.
   std::vector<int32_t> outer(grid_nodes, -1);
   for (const auto& f : faces)
-    for (int32_t n : f)
-      if (outer[n] < 0) {
-        outer[n] = m.num_nodes();
-        m.x.push_back(m.x[n]), m.y.push_back(m.y[n]), m.z.push_back(m.z[n]);
-        m.node_gid.push_back(s.points() + m.node_gid[n]);
-      }
+    for (int32_t n : f) outer[n] = 0;
+  for (int32_t n = 0; n < grid_nodes; ++n)
+    if (outer[n] == 0) {
+      outer[n] = m.num_nodes();
+      m.x.push_back(m.x[n]), m.y.push_back(m.y[n]), m.z.push_back(m.z[n]);
+      m.node_gid.push_back(s.points() + m.node_gid[n]);
+    }
   for (size_t b = 0; b < faces.size(); ++b) {
     const auto& f = faces[b];
     // VTK's bottom face (0,1,2,3) has its right-hand normal towards the top (4,5,6,7): here the

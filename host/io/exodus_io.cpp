@@ -46,7 +46,63 @@ std::vector<std::string> get_names(int exo, ex_entity_type type, int count) {
 
 }  // namespace
 
-void write_exodus(const std::string& path, const HexMesh& m) {
+namespace {
+
+// The Nemesis part of a piece: sizes of the whole mesh, internal and border nodes and hexes, and
+// one node communication map per neighbouring rank (map id = that rank).
+void put_nemesis(int exo, const std::string& path, const HexMesh& m, const NemesisMaps& nem) {
+  char ftype[2] = {'p', 0};
+  check(ex_put_init_info(exo, nem.ranks, 1, ftype), path, "ex_put_init_info");
+  check(ex_put_init_global(exo, nem.global_nodes, nem.global_hexes, 1,
+                           int64_t(m.sets.node_sets.size()) + 1, int64_t(m.sets.side_sets.size())),
+        path, "ex_put_init_global");
+  std::vector<int> block_ids{1}, block_counts{int(nem.global_hexes)};
+  check(ex_put_eb_info_global(exo, block_ids.data(), block_counts.data()), path,
+        "ex_put_eb_info_global");
+  auto put_set_sizes = [&](const std::vector<int64_t>& sizes, bool node_sets) {
+    if (sizes.empty()) return;
+    std::vector<int> ids(sizes.size()), counts(sizes.begin(), sizes.end()), df(sizes.size(), 0);
+    for (size_t i = 0; i < ids.size(); ++i) ids[i] = int(i + 1);
+    check(node_sets ? ex_put_ns_param_global(exo, ids.data(), counts.data(), df.data())
+                    : ex_put_ss_param_global(exo, ids.data(), counts.data(), df.data()),
+          path, "global set sizes");
+  };
+  put_set_sizes(nem.node_set_sizes, true);
+  put_set_sizes(nem.side_set_sizes, false);
+  std::vector<uint8_t> border(m.num_nodes(), 0);
+  for (const auto& list : nem.shared)
+    for (int32_t n : list) border[n] = 1;
+  std::vector<int> node_int, node_bor, node_ext, elem_int, elem_bor;
+  for (int32_t n = 0; n < m.num_nodes(); ++n) (border[n] ? node_bor : node_int).push_back(n + 1);
+  for (int32_t h = 0; h < m.num_hexes(); ++h) {
+    bool on_border = false;
+    for (int a = 0; a < 8; ++a) on_border |= border[m.hex_nodes[8 * size_t(h) + a]] != 0;
+    (on_border ? elem_bor : elem_int).push_back(h + 1);
+  }
+  const int k = int(nem.neighbours.size());
+  check(ex_put_loadbal_param(exo, int64_t(node_int.size()), int64_t(node_bor.size()), 0,
+                             int64_t(elem_int.size()), int64_t(elem_bor.size()), k, 0, nem.rank),
+        path, "ex_put_loadbal_param");
+  std::vector<int> ids(nem.neighbours.begin(), nem.neighbours.end()), counts;
+  for (const auto& list : nem.shared) counts.push_back(int(list.size()));
+  check(ex_put_cmap_params(exo, ids.data(), counts.data(), nullptr, nullptr, nem.rank), path,
+        "ex_put_cmap_params");
+  for (int i = 0; i < k; ++i) {
+    std::vector<int> nodes, procs(nem.shared[i].size(), nem.neighbours[i]);
+    for (int32_t n : nem.shared[i]) nodes.push_back(n + 1);
+    check(ex_put_node_cmap(exo, ids[i], nodes.data(), procs.data(), nem.rank), path,
+          "ex_put_node_cmap");
+  }
+  check(ex_put_processor_node_maps(exo, node_int.data(), node_bor.data(), node_ext.data(),
+                                   nem.rank),
+        path, "ex_put_processor_node_maps");
+  check(ex_put_processor_elem_maps(exo, elem_int.data(), elem_bor.data(), nem.rank), path,
+        "ex_put_processor_elem_maps");
+}
+
+}  // namespace
+
+void write_exodus(const std::string& path, const HexMesh& m, const NemesisMaps* nem) {
   int cpu_ws = sizeof(double), io_ws = sizeof(double);
   const int exo = ex_create(path.c_str(), EX_CLOBBER, &cpu_ws, &io_ws);
   if (exo < 0) throw InputError(path + ": cannot create the Exodus file");
@@ -98,6 +154,7 @@ void write_exodus(const std::string& path, const HexMesh& m) {
       names.push_back(ss.name);
     }
     put_names(exo, EX_SIDE_SET, names, path);
+    if (nem) put_nemesis(exo, path, m, *nem);
   } catch (...) {
     ex_close(exo);
     throw;
@@ -105,7 +162,47 @@ void write_exodus(const std::string& path, const HexMesh& m) {
   check(ex_close(exo), path, "ex_close");
 }
 
-HexMesh read_exodus(const std::string& path) {
+namespace {
+
+void get_nemesis(int exo, const std::string& path, NemesisMaps& nem) {
+  char ftype[4] = {0};
+  int in_file = 0;
+  if (ex_get_init_info(exo, &nem.ranks, &in_file, ftype) < 0 || ftype[0] != 'p' || nem.ranks < 1)
+    throw InputError(path + ": not a Nemesis piece of a distributed mesh (no parallel info)");
+  int nn = 0, ne = 0, nb = 0, nns = 0, nss = 0;
+  check(ex_get_init_global(exo, &nn, &ne, &nb, &nns, &nss), path, "ex_get_init_global");
+  nem.global_nodes = nn, nem.global_hexes = ne;
+  int ni = 0, nbor = 0, next = 0, ei = 0, eb = 0, ncmaps = 0, ecmaps = 0;
+  check(ex_get_loadbal_param(exo, &ni, &nbor, &next, &ei, &eb, &ncmaps, &ecmaps, 0), path,
+        "ex_get_loadbal_param");
+  std::vector<int> ids(ncmaps), counts(ncmaps), eids(ecmaps), ecounts(ecmaps);
+  if (ncmaps > 0)
+    check(ex_get_cmap_params(exo, ids.data(), counts.data(), eids.data(), ecounts.data(), 0), path,
+          "ex_get_cmap_params");
+  for (int i = 0; i < ncmaps; ++i) {
+    std::vector<int> nodes(counts[i]), procs(counts[i]);
+    if (counts[i] > 0)
+      check(ex_get_node_cmap(exo, ids[i], nodes.data(), procs.data(), 0), path,
+            "ex_get_node_cmap");
+    nem.neighbours.push_back(ids[i]);
+    nem.shared.emplace_back();
+    for (int n : nodes) nem.shared.back().push_back(n - 1);
+  }
+}
+
+HexMesh read_exodus_file(const std::string& path, NemesisMaps* nem);
+
+}  // namespace
+
+HexMesh read_exodus(const std::string& path) { return read_exodus_file(path, nullptr); }
+
+HexMesh read_exodus_piece(const std::string& path, NemesisMaps& maps) {
+  return read_exodus_file(path, &maps);
+}
+
+namespace {
+
+HexMesh read_exodus_file(const std::string& path, NemesisMaps* nem) {
   int cpu_ws = sizeof(double), io_ws = 0;
   float version = 0;
   const int exo = ex_open(path.c_str(), EX_READ, &cpu_ws, &io_ws, &version);
@@ -121,7 +218,7 @@ HexMesh read_exodus(const std::string& path) {
     if (dim != 3)
       throw InputError(path + ": the mesh is " + std::to_string(dim) +
                        "-dimensional; hexsmooth needs 3");
-    if (nn <= 0 || ne <= 0) throw InputError(path + ": the file has no nodes or no elements");
+    if (!nem && (nn <= 0 || ne <= 0)) throw InputError(path + ": the file has no nodes or no elements");
     m.x.resize(nn), m.y.resize(nn), m.z.resize(nn);
     check(ex_get_coord(exo, m.x.data(), m.y.data(), m.z.data()), path, "ex_get_coord");
     for (int i = 0; i < nn; ++i)
@@ -195,6 +292,7 @@ HexMesh read_exodus(const std::string& path) {
         m.sets.side_sets.push_back(std::move(set));
       }
     }
+    if (nem) get_nemesis(exo, path, *nem);
   } catch (...) {
     ex_close(exo);
     throw;
@@ -207,5 +305,7 @@ HexMesh read_exodus(const std::string& path) {
   }
   return m;
 }
+
+}  // namespace
 
 }  // namespace hexsmooth

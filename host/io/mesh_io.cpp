@@ -141,7 +141,36 @@ FILE* open_temp(const std::string& path, std::string& temp_path) {
   return fdopen(fd, "wb");
 }
 
+// The Exodus library writes the file itself: into the temporary file, then renamed into place.
+void exodus_via_temp(const std::string& path, const std::string& temp, const HexMesh& mesh,
+                     const NemesisMaps* maps) {
+  try {
+    write_exodus(temp, mesh, maps);
+  } catch (...) {
+    std::remove(temp.c_str());
+    throw;
+  }
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(temp.c_str());
+    throw InputError(path + ": write failed (" + why + ")");
+  }
+}
+
 }  // namespace
+
+std::string piece_path(const std::string& base, int ranks, int rank) {
+  std::string r = std::to_string(rank);
+  const size_t width = std::to_string(ranks).size();
+  if (r.size() < width) r.insert(0, width - r.size(), '0');
+  return base + "." + std::to_string(ranks) + "." + r;
+}
+
+void write_exodus_piece(const std::string& path, const HexMesh& piece, const NemesisMaps& maps) {
+  std::string temp;
+  std::fclose(open_temp(path, temp));
+  exodus_via_temp(path, temp, piece, &maps);
+}
 
 void check_output_path(const std::string& path) {
   const std::string ext = extension(path);
@@ -159,17 +188,7 @@ void write_mesh(const std::string& path, const HexMesh& mesh, const std::vector<
   FILE* f = open_temp(path, temp);
   if (extension(path) == ".exo" || extension(path) == ".e") {
     std::fclose(f);
-    try {
-      write_exodus(temp, mesh);
-    } catch (...) {
-      std::remove(temp.c_str());
-      throw;
-    }
-    if (std::rename(temp.c_str(), path.c_str()) != 0) {
-      const std::string why = std::strerror(errno);
-      std::remove(temp.c_str());
-      throw InputError(path + ": write failed (" + why + ")");
-    }
+    exodus_via_temp(path, temp, mesh, nullptr);
     return;
   }
   bool ok;

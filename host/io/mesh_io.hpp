@@ -15,8 +15,27 @@ namespace hexsmooth {
 HexMesh read_mesh(const std::string& path);
 HexMesh read_vtk_legacy(const std::string& path);
 HexMesh read_exodus(const std::string& path);
-// Writes straight to path (write_mesh wraps it in the temporary-file rename).
-void write_exodus(const std::string& path, const HexMesh& mesh);
+// One rank's piece of a distributed mesh, the Nemesis way (as Sculpt and nem_slice write them):
+// the hexes the rank owns and their nodes, with global ids, plus the node communication maps
+// that say which nodes each neighbouring rank's piece shares.
+struct NemesisMaps {
+  int rank = 0, ranks = 1;
+  int64_t global_nodes = 0, global_hexes = 0;
+  std::vector<int> neighbours;                 // ranks whose pieces share nodes with this one
+  std::vector<std::vector<int32_t>> shared;    // per neighbour: those nodes, in global-id order
+  // Sizes in the whole mesh: of each node set (then of the "fixed" set) and each side set.
+  std::vector<int64_t> node_set_sizes, side_set_sizes;
+};
+// BASE.P.R with R zero-padded to the width of P (the Nemesis file naming).
+std::string piece_path(const std::string& base, int ranks, int rank);
+// Writes straight to path (write_mesh and write_exodus_piece wrap it in the temporary-file
+// rename); with maps, the file is a Nemesis piece.
+void write_exodus(const std::string& path, const HexMesh& mesh,
+                  const NemesisMaps* maps = nullptr);
+// Writes the piece through a temporary file and a rename.
+void write_exodus_piece(const std::string& path, const HexMesh& piece, const NemesisMaps& maps);
+// Reads a piece; maps gets the rank, rank count, global sizes and communication maps.
+HexMesh read_exodus_piece(const std::string& path, NemesisMaps& maps);
 
 // Throws InputError unless the extension names a format we write (.vtk, .vtu) and the folder
 // accepts a new file. Called before any long work so that a bad path fails fast.

@@ -86,11 +86,13 @@ std::vector<int32_t> node_owners(const HexMesh& mesh, const std::vector<int32_t>
 
 namespace {
 
-// The hexes rank r holds: every hex around a node it owns (layer 1), then every hex around a node
-// of those (layer 2).
+// The hexes rank r holds: those it owns and every hex around a node it owns (layer 1), then every
+// hex around a node of those (layer 2).
 std::vector<uint8_t> held_hexes(const HexMesh& mesh, const MeshAdjacency& adj,
+                                const std::vector<int32_t>& hex_part,
                                 const std::vector<int32_t>& owner, int r) {
   std::vector<uint8_t> held(mesh.num_hexes(), 0), node_in(mesh.num_nodes(), 0);
+  for (int32_t h = 0; h < mesh.num_hexes(); ++h) held[h] = hex_part[h] == r;
   for (int32_t n = 0; n < mesh.num_nodes(); ++n)
     if (owner[n] == r)
       for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i) held[adj.nh_hexes[i]] = 1;
@@ -119,7 +121,7 @@ std::vector<uint8_t> nodes_of(const HexMesh& mesh, const std::vector<uint8_t>& h
 LocalPart build_local_part(const HexMesh& mesh, const MeshAdjacency& adj,
                            const std::vector<int32_t>& hex_part, int rank, int ranks) {
   const std::vector<int32_t> owner = node_owners(mesh, hex_part);
-  const std::vector<uint8_t> held = held_hexes(mesh, adj, owner, rank);
+  const std::vector<uint8_t> held = held_hexes(mesh, adj, hex_part, owner, rank);
   const std::vector<uint8_t> present = nodes_of(mesh, held);
   LocalPart lp;
   std::vector<int32_t> local(mesh.num_nodes(), -1);
@@ -137,6 +139,8 @@ LocalPart build_local_part(const HexMesh& mesh, const MeshAdjacency& adj,
     for (int a = 0; a < 8; ++a)
       lp.mesh.hex_nodes.push_back(local[mesh.hex_nodes[8 * size_t(h) + a]]);
     lp.mesh.hex_gid.push_back(mesh.hex_gid[h]);
+    lp.global_hex.push_back(h);
+    lp.hex_part.push_back(hex_part[h]);
     lp.owned_hex.push_back(hex_part[h] == rank);
   }
   lp.mesh.has_fixed_array = true;
@@ -147,7 +151,7 @@ LocalPart build_local_part(const HexMesh& mesh, const MeshAdjacency& adj,
   };
   for (int q = 0; q < ranks; ++q) {
     if (q == rank) continue;
-    const std::vector<uint8_t> theirs = nodes_of(mesh, held_hexes(mesh, adj, owner, q));
+    const std::vector<uint8_t> theirs = nodes_of(mesh, held_hexes(mesh, adj, hex_part, owner, q));
     std::vector<int32_t> send, recv;
     for (int32_t n = 0; n < mesh.num_nodes(); ++n) {
       if (owner[n] == rank && theirs[n]) send.push_back(n);

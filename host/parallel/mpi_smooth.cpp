@@ -12,7 +12,10 @@
 #include "generate/hex_generator.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/checksum.hpp"
+#include "io/mesh_pieces.hpp"
+#include "parallel/byte_pack.hpp"
 #include "parallel/local_part.hpp"
+#include "parallel/rank_piece.hpp"
 #include "quality/quality.hpp"
 #include "smooth/colouring.hpp"
 #include "util/errors.hpp"
@@ -81,58 +84,187 @@ struct DistributedRun {
   std::string decomposition = "METIS";
   int rank = 0, ranks = 1;
   int64_t exchanges = 0, messages = 0, bytes = 0;
+  QualitySummary before, after;  // of the whole mesh, on rank 0
+  HexMesh merged;                // rank 0, unless the output is per rank (or when a checksum is asked)
 };
 
-// Smooths `mesh` (the whole mesh, on every rank) across MPI_COMM_WORLD; on rank 0 the mesh then
-// holds the smoothed coordinates of every node.
-// The hex partition: METIS, or grid blocks where a generated mesh's grid is given.
-struct Decomposition {
-  const GridSize* grid =
-      nullptr;  // set: blocks of the grid, procs[] of them (0: from the rank count)
-  int procs[3] = {0, 0, 0};
+// Every rank's bytes, on rank 0 (elsewhere empty).
+std::vector<std::vector<char>> gather_bytes(std::vector<char>& mine, int rank, int ranks) {
+  int count = int(mine.size());
+  std::vector<int> counts(ranks), offsets(ranks, 0);
+  check(MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Gather");
+  std::vector<char> all;
+  if (rank == 0) {
+    for (int r = 1; r < ranks; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+    all.resize(size_t(offsets[ranks - 1]) + counts[ranks - 1]);
+  }
+  check(MPI_Gatherv(mine.data(), count, MPI_BYTE, all.data(), counts.data(), offsets.data(),
+                    MPI_BYTE, 0, MPI_COMM_WORLD),
+        "MPI_Gatherv");
+  std::vector<std::vector<char>> out;
+  if (rank == 0)
+    for (int r = 0; r < ranks; ++r)
+      out.emplace_back(all.begin() + offsets[r], all.begin() + offsets[r] + counts[r]);
+  return out;
+}
+
+// The quality of the hexes this rank owns, combined over all ranks on rank 0.
+QualitySummary global_summary(const HexMesh& local, const LocalPart& lp, double threshold,
+                              int rank, int ranks) {
+  const std::vector<double> js = hex_scaled_jacobians(local);
+  std::vector<int64_t> gids;
+  std::vector<double> mine;
+  for (int32_t h = 0; h < local.num_hexes(); ++h)
+    if (lp.owned_hex[h]) gids.push_back(local.hex_gid[h]), mine.push_back(js[h]);
+  int64_t owned_nodes = 0;
+  for (uint8_t o : lp.owned_node) owned_nodes += o;
+  const QualitySummary q = summarize(gids, owned_nodes, mine, threshold);
+  BytePacker pack;
+  pack.put(q.hexes), pack.put(q.nodes), pack.put(q.min_js), pack.put(q.inverted);
+  pack.put(q.below_threshold), pack.put(q.js_sum), pack.put_vector(q.histogram);
+  pack.put_vector(q.worst);
+  std::vector<QualitySummary> parts;
+  for (const auto& bytes : gather_bytes(pack.bytes(), rank, ranks)) {
+    ByteUnpacker in(bytes);
+    QualitySummary p;
+    p.threshold = threshold;
+    p.hexes = in.get<int64_t>(), p.nodes = in.get<int64_t>(), p.min_js = in.get<double>();
+    p.inverted = in.get<int64_t>(), p.below_threshold = in.get<int64_t>();
+    p.js_sum = in.get<int64_t>(), p.histogram = in.get_vector<int64_t>();
+    p.worst = in.get_vector<std::pair<int64_t, double>>();
+    parts.push_back(std::move(p));
+  }
+  return rank == 0 ? combine(parts) : QualitySummary{};
+}
+
+void pack_piece(BytePacker& out, const HexMesh& m, const NemesisMaps& maps) {
+  out.put_vector(m.x), out.put_vector(m.y), out.put_vector(m.z);
+  out.put_vector(m.hex_nodes), out.put_vector(m.node_gid), out.put_vector(m.hex_gid);
+  out.put_vector(m.fixed), out.put_string(m.sets.block_name);
+  out.put<uint64_t>(m.sets.node_sets.size());
+  for (const NodeSet& s : m.sets.node_sets) out.put_string(s.name), out.put_vector(s.nodes);
+  out.put<uint64_t>(m.sets.side_sets.size());
+  for (const SideSet& s : m.sets.side_sets)
+    out.put_string(s.name), out.put_vector(s.hexes), out.put_vector(s.sides);
+  out.put(maps.rank), out.put(maps.ranks), out.put(maps.global_nodes), out.put(maps.global_hexes);
+  out.put_vector(maps.neighbours);
+  for (const auto& list : maps.shared) out.put_vector(list);
+  out.put_vector(maps.node_set_sizes), out.put_vector(maps.side_set_sizes);
+}
+
+HexMesh unpack_piece(const std::vector<char>& bytes, NemesisMaps& maps) {
+  ByteUnpacker in(bytes);
+  HexMesh m;
+  m.x = in.get_vector<double>(), m.y = in.get_vector<double>(), m.z = in.get_vector<double>();
+  m.hex_nodes = in.get_vector<int32_t>(), m.node_gid = in.get_vector<int64_t>();
+  m.hex_gid = in.get_vector<int64_t>(), m.fixed = in.get_vector<uint8_t>();
+  m.has_fixed_array = true;
+  m.sets.block_name = in.get_string();
+  m.sets.node_sets.resize(in.get<uint64_t>());
+  for (NodeSet& s : m.sets.node_sets) s.name = in.get_string(), s.nodes = in.get_vector<int32_t>();
+  m.sets.side_sets.resize(in.get<uint64_t>());
+  for (SideSet& s : m.sets.side_sets)
+    s.name = in.get_string(), s.hexes = in.get_vector<int32_t>(), s.sides = in.get_vector<uint8_t>();
+  maps.rank = in.get<int>(), maps.ranks = in.get<int>();
+  maps.global_nodes = in.get<int64_t>(), maps.global_hexes = in.get<int64_t>();
+  maps.neighbours = in.get_vector<int>();
+  for (size_t i = 0; i < maps.neighbours.size(); ++i) maps.shared.push_back(in.get_vector<int32_t>());
+  maps.node_set_sizes = in.get_vector<int64_t>(), maps.side_set_sizes = in.get_vector<int64_t>();
+  return m;
+}
+
+// Jones-Plassmann: in each round every owned free node whose higher-priority free neighbours all
+// have a colour takes the smallest colour they leave; then the ghosts' colours are exchanged. The
+// result is the serial greedy colouring (smooth/colouring.hpp) on any decomposition.
+std::vector<std::vector<int32_t>> distributed_colouring(const HexMesh& m, const LocalPart& lp,
+                                                        MpiHooks& hooks) {
+  const int32_t nn = m.num_nodes();
+  const MeshAdjacency adj = MeshAdjacency::build(m);
+  std::vector<uint64_t> priority(nn);
+  for (int32_t n = 0; n < nn; ++n) priority[n] = hash_global_id(m.node_gid[n]);
+  auto higher = [&](int32_t a, int32_t b) {
+    return priority[a] != priority[b] ? priority[a] > priority[b] : m.node_gid[a] > m.node_gid[b];
+  };
+  // Colours travel through the coordinate exchange as small integers held exactly in doubles.
+  std::vector<double> colour(nn, -1), unused_y(nn, 0), unused_z(nn, 0);
+  std::vector<int32_t> pending;
+  for (int32_t n = 0; n < nn; ++n)
+    if (lp.owned_node[n] && !m.fixed[n]) pending.push_back(n);
+  std::vector<uint8_t> used;
+  while (hooks.sum(int64_t(pending.size())) > 0) {
+    std::vector<std::pair<int32_t, int32_t>> ready;
+    std::vector<int32_t> waiting;
+    for (int32_t n : pending) {
+      bool blocked = false;
+      std::fill(used.begin(), used.end(), 0);
+      for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1] && !blocked; ++i) {
+        const int32_t* corners = &m.hex_nodes[8 * size_t(adj.nh_hexes[i])];
+        for (int a = 0; a < 8 && !blocked; ++a) {
+          const int32_t q = corners[a];
+          if (q == n || m.fixed[q] || !higher(q, n)) continue;
+          if (colour[q] < 0) {
+            blocked = true;
+            break;
+          }
+          const size_t c = size_t(colour[q]);
+          if (c >= used.size()) used.resize(c + 1, 0);
+          used[c] = 1;
+        }
+      }
+      if (blocked)
+        waiting.push_back(n);
+      else
+        ready.push_back({n, int32_t(std::find(used.begin(), used.end(), 0) - used.begin())});
+    }
+    for (const auto& [n, c] : ready) colour[n] = c;
+    pending.swap(waiting);
+    hooks.exchange(colour, unused_y, unused_z);
+  }
+  std::vector<std::vector<int32_t>> sets;
+  for (int32_t n = 0; n < nn; ++n) {
+    if (!lp.owned_node[n] || colour[n] < 0) continue;
+    const size_t c = size_t(colour[n]);
+    if (c >= sets.size()) sets.resize(c + 1);
+    sets[c].push_back(n);
+  }
+  // Every rank runs every colour's sub-pass (and its exchange), even with no node of it.
+  sets.resize(size_t(hooks.max(double(sets.size()))));
+  return sets;
+}
+
+struct OutputChoice {
+  std::string path;
+  bool per_rank = false;
+  bool checksum = false;
 };
 
-DistributedRun distributed_smooth(HexMesh& mesh, const SmoothOptions& o, BackendChoice choice,
-                                  const BoundaryModel* model, const Decomposition& decomp = {}) {
+// Smooths the local part of `mesh` (the whole mesh, or the part of it this rank generated: every
+// hex of this rank's part with enough layers around it) given each hex's rank; then writes the
+// output (one piece per rank, or merged on rank 0). `model` is indexed like `mesh`.
+DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t>& part,
+                                  const SmoothOptions& o, BackendChoice choice,
+                                  const BoundaryModel* model, const OutputChoice& output) {
   DistributedRun run;
   MPI_Comm_rank(MPI_COMM_WORLD, &run.rank);
   MPI_Comm_size(MPI_COMM_WORLD, &run.ranks);
   const int rank = run.rank, ranks = run.ranks;
   const MeshAdjacency adj = MeshAdjacency::build(mesh);
-  std::vector<int32_t> part;
-  if (decomp.grid) {
-    int p[3] = {decomp.procs[0], decomp.procs[1], decomp.procs[2]};
-    if (p[0] <= 0) grid_factors(ranks, p[0], p[1], p[2]);
-    if (p[0] * p[1] * p[2] != ranks)
-      throw InputError("--procs-i/-j/-k " + std::to_string(p[0]) + "x" + std::to_string(p[1]) +
-                       "x" + std::to_string(p[2]) + " does not make the " + std::to_string(ranks) +
-                       " ranks");
-    part = partition_hexes_grid(mesh, decomp.grid->nx, decomp.grid->ny, decomp.grid->nz, p[0], p[1],
-                                p[2]);
-    run.decomposition =
-        "grid " + std::to_string(p[0]) + "x" + std::to_string(p[1]) + "x" + std::to_string(p[2]);
-  } else {
-    part = partition_hexes_metis(mesh, ranks);
-  }
   const LocalPart lp = build_local_part(mesh, adj, part, rank, ranks);
 
-  // The global colouring (or, for the paper's method, all free nodes) restricted to owned nodes.
   ParallelSetup setup;
   MpiHooks hooks(lp);
   setup.hooks = &hooks;
   setup.owned_node = lp.owned_node;
   setup.owned_hex = lp.owned_hex;
-  const auto global_sets =
-      o.method == Method::kPaper ? single_free_set(mesh) : colour_free_nodes(mesh, adj);
-  std::vector<int32_t> local_of(mesh.num_nodes(), -1);
-  for (size_t i = 0; i < lp.global_node.size(); ++i) local_of[lp.global_node[i]] = int32_t(i);
-  for (const auto& set : global_sets) {
+  if (o.method == Method::kPaper) {  // all free nodes in one set
     std::vector<int32_t> mine;
-    for (int32_t n : set)
-      if (local_of[n] >= 0 && lp.owned_node[local_of[n]]) mine.push_back(local_of[n]);
-    std::sort(mine.begin(), mine.end());
+    for (int32_t n = 0; n < lp.mesh.num_nodes(); ++n)
+      if (lp.owned_node[n] && !lp.mesh.fixed[n]) mine.push_back(n);
     setup.colours.push_back(std::move(mine));
+  } else {
+    setup.colours = distributed_colouring(lp.mesh, lp, hooks);
   }
+  hooks.exchanges = 0;
   BoundaryModel local_model;  // the geometry model on this rank's nodes
   if (model) {
     local_model.program = model->program, local_model.count = model->count;
@@ -141,6 +273,7 @@ DistributedRun distributed_smooth(HexMesh& mesh, const SmoothOptions& o, Backend
       local_model.sa.push_back(model->sa[n]), local_model.sb.push_back(model->sb[n]);
     }
   }
+  run.before = global_summary(lp.mesh, lp, o.threshold, rank, ranks);
 
   // Fault injection for the tests: this rank fails in the middle of the run.
   if (const char* fail = std::getenv("HEXSMOOTH_FAIL_RANK"))
@@ -154,102 +287,142 @@ DistributedRun distributed_smooth(HexMesh& mesh, const SmoothOptions& o, Backend
   run.report = smooth_mesh(local, o, {}, choice, model ? &local_model : nullptr, &setup);
   run.messages = hooks.sum(hooks.messages), run.bytes = hooks.sum(hooks.bytes);
   run.exchanges = hooks.exchanges;  // the same on every rank
+  run.after = global_summary(local, lp, o.threshold, rank, ranks);
 
-  // Rank 0 gathers every owned node (global index, x, y, z).
-  std::vector<double> mine;
-  for (size_t i = 0; i < lp.global_node.size(); ++i)
-    if (lp.owned_node[i])
-      mine.insert(mine.end(), {double(lp.global_node[i]), local.x[i], local.y[i], local.z[i]});
-  int count = int(mine.size());
-  std::vector<int> counts(ranks), offsets(ranks, 0);
-  check(MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Gather");
-  std::vector<double> all;
-  if (rank == 0) {
-    for (int r = 1; r < ranks; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-    all.resize(offsets[ranks - 1] + counts[ranks - 1]);
-  }
-  check(MPI_Gatherv(mine.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
-                    MPI_DOUBLE, 0, MPI_COMM_WORLD),
-        "MPI_Gatherv");
-  for (size_t i = 0; i < all.size(); i += 4) {
-    const size_t n = size_t(all[i]);
-    mesh.x[n] = all[i + 1], mesh.y[n] = all[i + 2], mesh.z[n] = all[i + 3];
+  NemesisMaps maps;
+  maps.rank = rank, maps.ranks = ranks;
+  int64_t owned_nodes = 0, owned_hexes = 0;
+  for (uint8_t v : lp.owned_node) owned_nodes += v;
+  for (uint8_t v : lp.owned_hex) owned_hexes += v;
+  maps.global_nodes = hooks.sum(owned_nodes), maps.global_hexes = hooks.sum(owned_hexes);
+  const HexMesh piece = rank_piece(mesh, lp, local, maps);
+  for (auto* sizes : {&maps.node_set_sizes, &maps.side_set_sizes})
+    for (int64_t& v : *sizes) v = hooks.sum(v);
+  if (output.per_rank) write_exodus_piece(piece_path(output.path, ranks, rank), piece, maps);
+  if (!output.per_rank || output.checksum) {  // rank 0 puts the pieces together
+    BytePacker pack;
+    pack_piece(pack, piece, maps);
+    const std::vector<std::vector<char>> all = gather_bytes(pack.bytes(), rank, ranks);
+    if (rank == 0) {
+      std::vector<HexMesh> pieces;
+      std::vector<NemesisMaps> all_maps(ranks);
+      std::vector<std::string> names;
+      for (int r = 0; r < ranks; ++r) {
+        pieces.push_back(unpack_piece(all[r], all_maps[r]));
+        names.push_back("rank " + std::to_string(r));
+      }
+      run.merged = merge_pieces(pieces, all_maps, names);
+    }
   }
   return run;
 }
 
 void print_run(const DistributedRun& run, const std::string& what, const SmoothOptions& o,
-               const QualitySummary& before, const QualitySummary& after, bool checksum,
-               const HexMesh& mesh) {
+               const OutputChoice& output) {
   std::printf("%s  (method %s, %d ranks, %s decomposition, backend %s)\n", what.c_str(),
               method_name(o.method), run.ranks, run.decomposition.c_str(),
               run.report.backend.c_str());
   if (!run.report.notice.empty())
     std::fprintf(stderr, "hexsmooth: %s\n", run.report.notice.c_str());
-  std::printf("%s", format_before_after(before, after).c_str());
+  std::printf("%s", format_before_after(run.before, run.after).c_str());
   print_phases({}, run.report, {});
   if (run.exchanges > 0)
     std::printf(
         "ghost exchange: %lld exchanges (one per sub-pass), %.1f messages and %.1f KiB each\n",
         (long long)run.exchanges, double(run.messages) / run.exchanges,
         double(run.bytes) / run.exchanges / 1024);
-  if (checksum) std::printf("checksum %s\n", checksum_hex(coordinate_checksum(mesh)).c_str());
+  if (output.per_rank)
+    std::printf("wrote %d pieces %s (hexsmooth merge %s -o MERGED.exo puts them together)\n",
+                run.ranks, piece_path(output.path, run.ranks, 0).c_str(), output.path.c_str());
+  if (output.checksum)
+    std::printf("checksum %s\n", checksum_hex(coordinate_checksum(run.merged)).c_str());
+}
+
+// Checks the output before any work: one merged file of a known format, or Exodus pieces.
+OutputChoice output_choice(const SmoothArgs& a, const std::string& output) {
+  OutputChoice out{output, a.per_rank, a.checksum};
+  const std::string ext = output.substr(std::min(output.size(), output.find_last_of('.')));
+  if (a.per_rank && ext != ".exo" && ext != ".e")
+    throw InputError(output + ": --per-rank writes Exodus pieces; give an .exo or .e name");
+  check_output_path(output);  // every rank: the pieces go beside it
+  return out;
+}
+
+void write_merged(const DistributedRun& run, const OutputChoice& output) {
+  if (run.rank != 0 || output.per_rank) return;
+  write_mesh(output.path, run.merged, hex_scaled_jacobians(run.merged));
+}
+
+}  // namespace
+
+namespace {
+
+// Grid blocks, pi x pj x pk of them (0: the most even factors of the rank count).
+void grid_blocks(int ranks, const int procs[3], int p[3]) {
+  p[0] = procs[0], p[1] = procs[1], p[2] = procs[2];
+  if (p[0] <= 0 && p[1] <= 0 && p[2] <= 0) grid_factors(ranks, p[0], p[1], p[2]);
+  if (p[0] <= 0 || p[1] <= 0 || p[2] <= 0 || p[0] * p[1] * p[2] != ranks)
+    throw InputError("--procs-i/-j/-k " + std::to_string(p[0]) + "x" + std::to_string(p[1]) + "x" +
+                     std::to_string(p[2]) + " does not make the " + std::to_string(ranks) +
+                     " ranks");
+}
+
+std::string blocks_name(const int p[3]) {
+  return "grid " + std::to_string(p[0]) + "x" + std::to_string(p[1]) + "x" + std::to_string(p[2]);
 }
 
 }  // namespace
 
 int run_smooth_mpi(SmoothArgs a) {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   resolve_smooth_args(a);
   if (a.input.empty()) throw InputError("smooth under mpirun needs an input mesh");
   if (a.output.empty())
     throw InputError("smooth " + a.input + ": no output given (-o OUT.vtk or OUT.vtu)");
-  if (rank == 0) check_output_path(a.output);
+  const OutputChoice output = output_choice(a, a.output);
   const SmoothOptions o = a.options.resolved();
-  HexMesh mesh = read_mesh(a.input);  // every rank reads it: same partition, same colouring
-  const QualitySummary before = summarize(mesh, hex_scaled_jacobians(mesh), o.threshold);
-  const DistributedRun run = distributed_smooth(mesh, o, a.choice, nullptr);
-  if (rank != 0) return 0;
-  const std::vector<double> js = hex_scaled_jacobians(mesh);
-  write_mesh(a.output, mesh, js);
-  print_run(run, a.input + " -> " + a.output, o, before, summarize(mesh, js, o.threshold),
-            a.checksum, mesh);
+  HexMesh mesh = read_mesh(a.input);  // every rank reads it: same partition on every rank
+  const std::vector<int32_t> part = partition_hexes_metis(mesh, ranks);
+  DistributedRun run = distributed_smooth(mesh, part, o, a.choice, nullptr, output);
+  write_merged(run, output);
+  if (run.rank == 0) print_run(run, a.input + " -> " + a.output, o, output);
   return 0;
 }
 
 int run_mesh_mpi(MeshArgs a) {
-  int rank = 0;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  int ranks = 1;
+  MPI_Comm_size(MPI_COMM_WORLD, &ranks);
   resolve_smooth_args(a.smooth);
   a.smooth.options.surface_opt = a.surface_opt != "off";
   if (a.output.empty()) throw InputError("mesh under mpirun needs -o OUT (.exo, .e, .vtu or .vtk)");
-  if (rank == 0) check_output_path(a.output);
+  const OutputChoice output = output_choice(a.smooth, a.output);
   if (a.cell_size <= 0 && a.cells <= 0) a.cells = 32;
-  // Every rank generates the whole mesh (the same bits everywhere): distributed generation of
-  // each rank's own part of the grid is not implemented yet.
+  if (a.decomp != "grid" && a.decomp != "metis")
+    throw InputError("--decomp " + a.decomp + ": use grid or metis");
   const Geometry g = a.geometry.empty()
                          ? parse_geometry(default_geometry_json(), "built-in geometry")
                          : load_geometry(a.geometry);
   const GridSize size = size_grid(g, a.cell_size, a.cells);
+  // Every rank generates the whole mesh (the same bits everywhere).
   GeneratedMesh gen = generate_hex_mesh(g, size);
-  if (a.decomp != "grid" && a.decomp != "metis")
-    throw InputError("--decomp " + a.decomp + ": use grid or metis");
-  Decomposition decomp;
+  std::vector<int32_t> part;
+  std::string decomposition = "METIS";
   if (a.decomp == "grid") {
-    decomp.grid = &size;
-    decomp.procs[0] = a.procs[0], decomp.procs[1] = a.procs[1], decomp.procs[2] = a.procs[2];
+    int p[3];
+    grid_blocks(ranks, a.procs, p);
+    part = partition_hexes_grid(gen.mesh, size.nx, size.ny, size.nz, p[0], p[1], p[2]);
+    decomposition = blocks_name(p);
+  } else {
+    part = partition_hexes_metis(gen.mesh, ranks);
   }
   const SmoothOptions o = a.smooth.options.resolved();
-  const QualitySummary before = summarize(gen.mesh, hex_scaled_jacobians(gen.mesh), o.threshold);
   const BoundaryModel model = boundary_model(g, gen, a.fix_boundary);
-  const DistributedRun run =
-      distributed_smooth(gen.mesh, o, a.smooth.choice, a.no_smooth ? nullptr : &model, decomp);
-  if (rank != 0) return 0;
-  const std::vector<double> js = hex_scaled_jacobians(gen.mesh);
-  write_mesh(a.output, gen.mesh, js);
-  print_run(run, g.name + " -> " + a.output, o, before, summarize(gen.mesh, js, o.threshold),
-            a.smooth.checksum, gen.mesh);
+  DistributedRun run =
+      distributed_smooth(gen.mesh, part, o, a.smooth.choice, a.no_smooth ? nullptr : &model, output);
+  run.decomposition = decomposition;
+  write_merged(run, output);
+  if (run.rank == 0) print_run(run, g.name + " -> " + a.output, o, output);
   return 0;
 }
 

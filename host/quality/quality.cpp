@@ -42,9 +42,38 @@ std::string histogram_label(int bin) {
 
 QualitySummary summarize(const HexMesh& mesh, const std::vector<double>& js, double threshold,
                          int worst_count) {
+  return summarize(mesh.hex_gid, mesh.num_nodes(), js, threshold, worst_count);
+}
+
+namespace {
+bool worse(const std::pair<int64_t, double>& a, const std::pair<int64_t, double>& b) {
+  return a.second != b.second ? a.second < b.second : a.first < b.first;
+}
+}  // namespace
+
+QualitySummary combine(const std::vector<QualitySummary>& parts) {
+  QualitySummary q = parts.at(0);
+  std::vector<std::pair<int64_t, double>> worst = q.worst;
+  for (size_t p = 1; p < parts.size(); ++p) {
+    const QualitySummary& r = parts[p];
+    if (r.hexes > 0) q.min_js = q.hexes > 0 ? std::min(q.min_js, r.min_js) : r.min_js;
+    q.hexes += r.hexes, q.nodes += r.nodes;
+    q.inverted += r.inverted, q.below_threshold += r.below_threshold, q.js_sum += r.js_sum;
+    for (int b = 0; b < kHistogramBins; ++b) q.histogram[b] += r.histogram[b];
+    worst.insert(worst.end(), r.worst.begin(), r.worst.end());
+  }
+  std::sort(worst.begin(), worst.end(), worse);
+  worst.resize(std::min(worst.size(), std::max<size_t>(parts[0].worst.size(), 10)));
+  q.worst = worst;
+  q.mean_js = q.hexes ? static_cast<double>(q.js_sum) / kMeanScale / double(q.hexes) : 0.0;
+  return q;
+}
+
+QualitySummary summarize(const std::vector<int64_t>& hex_gid, int64_t nodes,
+                         const std::vector<double>& js, double threshold, int worst_count) {
   QualitySummary q;
   q.hexes = static_cast<int64_t>(js.size());
-  q.nodes = mesh.num_nodes();
+  q.nodes = nodes;
   q.threshold = threshold;
   q.histogram.assign(kHistogramBins, 0);
   q.min_js = js.empty() ? 0.0 : 1.0;
@@ -56,14 +85,12 @@ QualitySummary summarize(const HexMesh& mesh, const std::vector<double>& js, dou
     ++q.histogram[histogram_bin(v)];
     sum += std::llround(v * kMeanScale);
   }
+  q.js_sum = sum;
   q.mean_js = js.empty() ? 0.0 : static_cast<double>(sum) / kMeanScale / double(js.size());
   std::vector<std::pair<int64_t, double>> all;
   all.reserve(js.size());
-  for (size_t h = 0; h < js.size(); ++h) all.emplace_back(mesh.hex_gid[h], js[h]);
+  for (size_t h = 0; h < js.size(); ++h) all.emplace_back(hex_gid[h], js[h]);
   const size_t keep = std::min(all.size(), static_cast<size_t>(std::max(0, worst_count)));
-  auto worse = [](const auto& a, const auto& b) {
-    return a.second != b.second ? a.second < b.second : a.first < b.first;
-  };
   std::partial_sort(all.begin(), all.begin() + keep, all.end(), worse);
   q.worst.assign(all.begin(), all.begin() + keep);
   return q;

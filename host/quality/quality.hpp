@@ -22,12 +22,18 @@ struct QualitySummary {
   double threshold = 0.2;
   std::vector<int64_t> histogram;                 // bin 0: Js <= 0; bin b: (b-1)/10 < Js <= b/10
   std::vector<std::pair<int64_t, double>> worst;  // (global hex id, Js), worst first
+  int64_t js_sum = 0;  // sum of Js in fixed point (exact, so parts of a mesh add up)
 };
 
 constexpr int kHistogramBins = 11;
 
 QualitySummary summarize(const HexMesh& mesh, const std::vector<double>& js, double threshold,
                          int worst_count = 10);
+// The same from global hex ids and their Js (a rank's owned hexes, say).
+QualitySummary summarize(const std::vector<int64_t>& hex_gid, int64_t nodes,
+                         const std::vector<double>& js, double threshold, int worst_count = 10);
+// Sums summaries of disjoint parts of one mesh (the worst hexes merged).
+QualitySummary combine(const std::vector<QualitySummary>& parts);
 std::string histogram_label(int bin);
 
 std::string format_quality_table(const QualitySummary& q);

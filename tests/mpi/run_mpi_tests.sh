@@ -56,6 +56,35 @@ same_as_serial "mesh rimmed-hole 1x3x2" 6 mesh "$examples/rimmed-hole.json" --ce
 serial smooth "$data/pave2.e.vtk" --backend reference
 for np in 1 2 3; do same_as_serial "pave2.e opencl" "$np" smooth "$data/pave2.e.vtk" --backend opencl; done
 
+# Per-rank Exodus pieces with Nemesis maps: read back independently (netCDF4), then merged by
+# `hexsmooth merge`, they give the serial run's file byte for byte.
+per_rank_same() {  # NAME NP COMMAND...
+  local name=$1 np=$2
+  shift 2
+  rm -f "$work"/pieces.exo*
+  timeout 300 mpirun --oversubscribe -np "$np" "$exe" "$@" -o "$work/pieces.exo" -q --per-rank > "$work/mpi.txt" 2>&1
+  local rc=$? status=1 count
+  count=$(ls "$work"/pieces.exo."$np".* 2> /dev/null | wc -l)
+  [ $rc = 0 ] && [ "$count" = "$np" ] &&
+    /usr/bin/python3 "$(dirname "$0")/check_nemesis.py" "$work"/pieces.exo."$np".* > "$work/nem.txt" 2>&1 &&
+    "$exe" merge "$work/pieces.exo" -o "$work/merged.exo" --checksum > "$work/merge.txt" &&
+    [ "$(sum_of "$work/serial.txt")" = "$(sum_of "$work/merge.txt")" ] &&
+    cmp -s "$work/serial.exo" "$work/merged.exo" && status=0
+  check "$name np=$np --per-rank: $count pieces, Nemesis maps consistent, merged = serial" $status
+}
+"$exe" mesh "$examples/bracket.json" --cells 16 --backend reference -o "$work/serial.exo" -q --checksum > "$work/serial.txt"
+for np in 2 3 4; do per_rank_same "mesh bracket" "$np" mesh "$examples/bracket.json" --cells 16; done
+"$exe" smooth "$data/pave2.e.vtk" --backend reference -o "$work/serial.exo" -q --checksum > "$work/serial.txt"
+per_rank_same "pave2.e" 3 smooth "$data/pave2.e.vtk"
+
+# A missing piece: merge names it and exits 2.
+rm -f "$work/pieces.exo.3.1"
+"$exe" merge "$work/pieces.exo" -o "$work/bad-merge.exo" > "$work/merge.txt" 2>&1
+rc=$?
+ok=1
+[ $rc = 2 ] && grep -q "pieces.exo.3.1: missing" "$work/merge.txt" && [ ! -e "$work/bad-merge.exo" ] && ok=0
+check "merge with a missing piece exits 2 naming it (exit $rc)" $ok
+
 # One rank fails mid-run: every rank exits non-zero within seconds, with that rank's message.
 start=$(date +%s)
 HEXSMOOTH_FAIL_RANK=1 timeout 60 mpirun --oversubscribe -np 3 "$exe" smooth "$data/pave2.e.vtk" \

@@ -1,0 +1,159 @@
+#include "io/mesh_pieces.hpp"
+
+#include <dirent.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <set>
+
+#include "io/mesh_io.hpp"
+#include "util/errors.hpp"
+
+namespace hexsmooth {
+namespace {
+
+bool all_digits(const std::string& s) {
+  return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+}  // namespace
+
+std::vector<std::string> find_pieces(const std::string& base) {
+  const size_t slash = base.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? "." : base.substr(0, slash);
+  const std::string name = slash == std::string::npos ? base : base.substr(slash + 1);
+  DIR* dir = opendir(folder.c_str());
+  if (!dir) throw InputError(base + ": cannot list the folder " + folder);
+  std::set<int> counts;
+  while (const dirent* e = readdir(dir)) {
+    const std::string f = e->d_name;
+    if (f.size() <= name.size() + 1 || f.compare(0, name.size() + 1, name + ".") != 0) continue;
+    const std::string rest = f.substr(name.size() + 1);
+    const size_t dot = rest.find('.');
+    if (dot == std::string::npos || !all_digits(rest.substr(0, dot)) ||
+        !all_digits(rest.substr(dot + 1)))
+      continue;
+    counts.insert(std::stoi(rest.substr(0, dot)));
+  }
+  closedir(dir);
+  if (counts.empty())
+    throw InputError(base + ": no per-rank pieces " + base + ".P.R found (written by --per-rank)");
+  if (counts.size() > 1)
+    throw InputError(base + ": pieces for several rank counts (" + std::to_string(*counts.begin()) +
+                     " and " + std::to_string(*counts.rbegin()) + "); remove the stale ones");
+  const int ranks = *counts.begin();
+  std::vector<std::string> paths;
+  for (int r = 0; r < ranks; ++r) {
+    paths.push_back(piece_path(base, ranks, r));
+    if (FILE* f = std::fopen(paths.back().c_str(), "rb"))
+      std::fclose(f);
+    else
+      throw InputError(paths.back() + ": missing (" + std::to_string(ranks) + " pieces expected)");
+  }
+  return paths;
+}
+
+HexMesh merge_pieces(const std::vector<std::string>& paths) {
+  std::vector<HexMesh> pieces(paths.size());
+  std::vector<NemesisMaps> maps(paths.size());
+  for (size_t p = 0; p < paths.size(); ++p) pieces[p] = read_exodus_piece(paths[p], maps[p]);
+  return merge_pieces(pieces, maps, paths);
+}
+
+HexMesh merge_pieces(const std::vector<HexMesh>& pieces, const std::vector<NemesisMaps>& all_maps,
+                     const std::vector<std::string>& paths) {
+  struct Node {
+    double x, y, z;
+    uint8_t fixed;
+  };
+  std::map<int64_t, Node> nodes;
+  std::map<int64_t, std::array<int64_t, 8>> hexes;
+  std::vector<std::string> node_set_names, side_set_names;
+  std::map<std::string, std::set<int64_t>> node_sets;  // by node global id
+  std::map<std::string, std::set<std::pair<int64_t, uint8_t>>> side_sets;  // (hex gid, side)
+  std::string block_name;
+  std::vector<std::map<int, std::vector<int64_t>>> shared(paths.size());  // piece -> rank -> gids
+  NemesisMaps first;
+  for (size_t p = 0; p < paths.size(); ++p) {
+    const NemesisMaps& maps = all_maps[p];
+    const HexMesh& piece = pieces[p];
+    if (p == 0) first = maps, block_name = piece.sets.block_name;
+    if (maps.ranks != int(paths.size()) || maps.global_nodes != first.global_nodes ||
+        maps.global_hexes != first.global_hexes)
+      throw InputError(paths[p] + ": its Nemesis info (" + std::to_string(maps.ranks) +
+                       " ranks, " + std::to_string(maps.global_hexes) +
+                       " hexes) does not match the other pieces");
+    for (int32_t n = 0; n < piece.num_nodes(); ++n) {
+      const Node v{piece.x[n], piece.y[n], piece.z[n], piece.fixed[n]};
+      auto [it, inserted] = nodes.emplace(piece.node_gid[n], v);
+      if (!inserted && std::memcmp(&it->second, &v, 3 * sizeof(double)) != 0)
+        throw InputError(paths[p] + ": node " + std::to_string(piece.node_gid[n] + 1) +
+                         " has other coordinates than in an earlier piece");
+    }
+    for (int32_t h = 0; h < piece.num_hexes(); ++h) {
+      std::array<int64_t, 8> c;
+      for (int a = 0; a < 8; ++a) c[a] = piece.node_gid[piece.hex_nodes[8 * size_t(h) + a]];
+      if (!hexes.emplace(piece.hex_gid[h], c).second)
+        throw InputError(paths[p] + ": element " + std::to_string(piece.hex_gid[h] + 1) +
+                         " is in two pieces");
+    }
+    for (const NodeSet& s : piece.sets.node_sets) {
+      if (!node_sets.count(s.name)) node_set_names.push_back(s.name);
+      auto& all = node_sets[s.name];
+      for (int32_t n : s.nodes) all.insert(piece.node_gid[n]);
+    }
+    for (const SideSet& s : piece.sets.side_sets) {
+      if (!side_sets.count(s.name)) side_set_names.push_back(s.name);
+      auto& all = side_sets[s.name];
+      for (size_t i = 0; i < s.hexes.size(); ++i) all.insert({piece.hex_gid[s.hexes[i]], s.sides[i]});
+    }
+    for (size_t i = 0; i < maps.neighbours.size(); ++i)
+      for (int32_t n : maps.shared[i]) shared[p][maps.neighbours[i]].push_back(piece.node_gid[n]);
+  }
+  // Communication maps are symmetric: what piece p shares with q, q shares with p.
+  for (size_t p = 0; p < paths.size(); ++p)
+    for (const auto& [q, gids] : shared[p]) {
+      if (q < 0 || q >= int(paths.size()) || shared[q][int(p)] != gids)
+        throw InputError(paths[p] + ": its communication map with rank " + std::to_string(q) +
+                         " does not match that rank's piece");
+    }
+  if (int64_t(nodes.size()) != first.global_nodes || int64_t(hexes.size()) != first.global_hexes)
+    throw InputError(paths[0] + ": the pieces hold " + std::to_string(nodes.size()) + " nodes and " +
+                     std::to_string(hexes.size()) + " hexes; the mesh has " +
+                     std::to_string(first.global_nodes) + " and " +
+                     std::to_string(first.global_hexes));
+
+  HexMesh m;
+  std::map<int64_t, int32_t> index;
+  for (const auto& [gid, v] : nodes) {
+    index[gid] = m.num_nodes();
+    m.x.push_back(v.x), m.y.push_back(v.y), m.z.push_back(v.z);
+    m.fixed.push_back(v.fixed);
+    m.node_gid.push_back(gid);
+  }
+  std::map<int64_t, int32_t> hex_index;
+  for (const auto& [gid, c] : hexes) {
+    hex_index[gid] = m.num_hexes();
+    for (int64_t n : c) m.hex_nodes.push_back(index.at(n));
+    m.hex_gid.push_back(gid);
+  }
+  m.has_fixed_array = true;
+  m.sets.block_name = block_name;
+  for (const std::string& name : node_set_names) {
+    NodeSet s{name, {}};
+    for (int64_t gid : node_sets[name]) s.nodes.push_back(index.at(gid));
+    m.sets.node_sets.push_back(std::move(s));
+  }
+  for (const std::string& name : side_set_names) {
+    SideSet s{name, {}, {}};
+    for (const auto& [gid, side] : side_sets[name])
+      s.hexes.push_back(hex_index.at(gid)), s.sides.push_back(side);
+    m.sets.side_sets.push_back(std::move(s));
+  }
+  return m;
+}
+
+}  // namespace hexsmooth
