@@ -23,7 +23,7 @@ struct GeneratedMesh {
   std::vector<int32_t> boundary_hex;         // per boundary face: its pillow hex
   std::vector<int32_t> boundary_surface;     // per boundary face: its surface id
   GridSize grid;
-  int64_t kept_cells = 0;
+  int64_t kept_cells = 0;       // in the whole grid
   int manifold_fixes = 0;
   int projection_fallbacks = 0;  // curve/vertex nodes that had to be projected as less
 };
@@ -32,8 +32,19 @@ struct GeneratedMesh {
 // mesh; fixes its vertex nodes (or, with fix_boundary, every boundary node) in the mesh.
 BoundaryModel boundary_model(const Geometry& g, GeneratedMesh& gen, bool fix_boundary);
 
+// One rank's share of a generation spread over ranks: it builds the hexes of `region` (its block
+// of cells with a halo around it) and speaks for the nodes and faces of `owned` (its block) in
+// the few decisions that need the whole boundary, which go through comm.
+struct GenerationPart {
+  CellBox region, owned;
+  GenerationComm* comm = nullptr;
+};
+
 // Overlay grid -> kept cells -> hexes -> one pillow layer along the whole boundary -> outer
 // nodes projected onto their surface, curve or vertex. Throws InputError for an empty volume.
-GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size);
+// With a part, only the part's region is built; every node and hex of it at least one cell
+// inside the region's edge is the same, bit for bit and by global id, as in the whole mesh.
+GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size,
+                                const GenerationPart* part = nullptr);
 
 }  // namespace hexsmooth

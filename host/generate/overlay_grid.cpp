@@ -67,37 +67,33 @@ GridSize size_grid(const Geometry& g, double cell_size, int cells) {
 
 namespace {
 
-// Fractions and the initial keep flags.
-void classify_cells(const Geometry& g, OverlayGrid& grid) {
+constexpr int kSub = 4;  // sub-samples per axis
+constexpr uint8_t kAll = kSub * kSub * kSub;
+
+// Sub-samples inside per cell (for the cells [begin, end) in index order; the others stay 0).
+void classify_cells(const Geometry& g, OverlayGrid& grid, int64_t begin, int64_t end) {
   const GridSize& s = grid.size;
-  grid.fraction.assign(s.cells(), 0.0f);
-  grid.keep.assign(s.cells(), 0);
-  constexpr int kSub = 4;
-  for (int k = 0; k < s.nz; ++k)
-    for (int j = 0; j < s.ny; ++j)
-      for (int i = 0; i < s.nx; ++i) {
-        const double c[3] = {s.origin[0] + (i + 0.5) * s.h, s.origin[1] + (j + 0.5) * s.h,
-                             s.origin[2] + (k + 0.5) * s.h};
-        double grad[3];
-        int surface;
-        const double phi = g.eval(c, grad, &surface);
-        float f;
-        if (std::fabs(phi) > s.h) {  // phi is a distance bound: the whole cell is on one side
-          f = phi < 0 ? 1.0f : 0.0f;
-        } else {
-          int inside = 0;
-          for (int c3 = 0; c3 < kSub * kSub * kSub; ++c3) {
-            const double p[3] = {s.origin[0] + (i + (c3 % kSub + 0.5) / kSub) * s.h,
-                                 s.origin[1] + (j + (c3 / kSub % kSub + 0.5) / kSub) * s.h,
-                                 s.origin[2] + (k + (c3 / (kSub * kSub) + 0.5) / kSub) * s.h};
-            inside += g.eval(p, grad, &surface) < 0;
-          }
-          f = float(inside) / (kSub * kSub * kSub);
-        }
-        const int64_t id = s.cell(i, j, k);
-        grid.fraction[id] = f;
-        grid.keep[id] = f >= 0.5f;
+  grid.inside.assign(s.cells(), 0);
+  for (int64_t id = begin; id < end; ++id) {
+    const int i = int(id % s.nx), j = int(id / s.nx % s.ny), k = int(id / (int64_t(s.nx) * s.ny));
+    const double c[3] = {s.origin[0] + (i + 0.5) * s.h, s.origin[1] + (j + 0.5) * s.h,
+                         s.origin[2] + (k + 0.5) * s.h};
+    double grad[3];
+    int surface;
+    const double phi = g.eval(c, grad, &surface);
+    uint8_t inside = 0;
+    if (std::fabs(phi) > s.h) {  // phi is a distance bound: the whole cell is on one side
+      inside = phi < 0 ? kAll : 0;
+    } else {
+      for (int c3 = 0; c3 < kAll; ++c3) {
+        const double p[3] = {s.origin[0] + (i + (c3 % kSub + 0.5) / kSub) * s.h,
+                             s.origin[1] + (j + (c3 / kSub % kSub + 0.5) / kSub) * s.h,
+                             s.origin[2] + (k + (c3 / (kSub * kSub) + 0.5) / kSub) * s.h};
+        inside += g.eval(p, grad, &surface) < 0;
       }
+    }
+    grid.inside[id] = inside;
+  }
 }
 
 bool kept(const OverlayGrid& g, int i, int j, int k) {
@@ -108,15 +104,14 @@ bool kept(const OverlayGrid& g, int i, int j, int k) {
 
 // Adds the empty cell with the largest fraction among the listed ones.
 void fill_best(OverlayGrid& g, const int (*cells)[3], int count) {
-  int best = -1;
-  float fbest = -1;
+  int best = -1, fbest = -1;
   for (int c = 0; c < count; ++c) {
     const auto& q = cells[c];
     if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] >= g.size.nx || q[1] >= g.size.ny ||
         q[2] >= g.size.nz)
       continue;
     const int64_t id = g.size.cell(q[0], q[1], q[2]);
-    if (!g.keep[id] && g.fraction[id] > fbest) fbest = g.fraction[id], best = c;
+    if (!g.keep[id] && g.inside[id] > fbest) fbest = g.inside[id], best = c;
   }
   if (best >= 0) {
     g.keep[g.size.cell(cells[best][0], cells[best][1], cells[best][2])] = 1;
@@ -213,10 +208,15 @@ void keep_largest_component(OverlayGrid& g) {
 
 }  // namespace
 
-OverlayGrid build_overlay_grid(const Geometry& g, const GridSize& size) {
+OverlayGrid build_overlay_grid(const Geometry& g, const GridSize& size, GenerationComm* comm) {
   OverlayGrid grid;
   grid.size = size;
-  classify_cells(g, grid);
+  const int64_t n = size.cells();
+  const int rank = comm ? comm->rank() : 0, ranks = comm ? comm->ranks() : 1;
+  classify_cells(g, grid, n * rank / ranks, n * (rank + 1) / ranks);
+  if (comm) comm->max_bytes(grid.inside);
+  grid.keep.resize(n);
+  for (int64_t c = 0; c < n; ++c) grid.keep[c] = grid.inside[c] >= kAll / 2;
   for (int round = 0; round < 100 && fix_non_manifold_once(grid); ++round) {
   }
   keep_largest_component(grid);

@@ -28,16 +28,43 @@ struct GridSize {
 // allocating anything, with the estimate).
 GridSize size_grid(const Geometry& g, double cell_size, int cells);
 
+// A box of cells [lo, hi) in the grid's cell index space.
+struct CellBox {
+  int lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+  static CellBox whole(const GridSize& s) { return {{0, 0, 0}, {s.nx, s.ny, s.nz}}; }
+  bool has_cell(int i, int j, int k) const {
+    return i >= lo[0] && i < hi[0] && j >= lo[1] && j < hi[1] && k >= lo[2] && k < hi[2];
+  }
+  // The box's share of grid points: [lo, hi), and hi too on the grid's last cells.
+  bool owns_point(const GridSize& s, int i, int j, int k) const {
+    const int p[3] = {i, j, k}, n[3] = {s.nx, s.ny, s.nz};
+    for (int a = 0; a < 3; ++a)
+      if (p[a] < lo[a] || p[a] > hi[a] || (p[a] == hi[a] && hi[a] != n[a])) return false;
+    return true;
+  }
+};
+
+// What generation spread over ranks needs from them (generate/ knows nothing of MPI).
+struct GenerationComm {
+  virtual ~GenerationComm() = default;
+  virtual int rank() const = 0;
+  virtual int ranks() const = 0;
+  virtual void max_bytes(std::vector<uint8_t>& v) = 0;  // element-wise maximum over the ranks
+  virtual std::vector<char> allgather(std::vector<char>& mine) = 0;  // in rank order
+};
+
 struct OverlayGrid {
   GridSize size;
-  std::vector<float> fraction;  // volume fraction inside, per cell
+  std::vector<uint8_t> inside;  // sub-samples inside (of 64) per cell: the volume fraction
   std::vector<uint8_t> keep;    // 1 = the cell becomes a hex
   int manifold_fixes = 0;       // cells added to make the boundary a manifold
 };
 
 // Volume fractions (4x4x4 sub-samples in cells near the surface, the centre's sign elsewhere),
 // kept where >= 1/2; then the boundary is made a closed manifold (docs/mesh-generation.md) and
-// only the largest face-connected part is kept.
-OverlayGrid build_overlay_grid(const Geometry& g, const GridSize& size);
+// only the largest face-connected part is kept. With comm, each rank computes the fractions of
+// 1/P of the cells and they are combined; the repair then runs on every rank (one byte per cell).
+OverlayGrid build_overlay_grid(const Geometry& g, const GridSize& size,
+                               GenerationComm* comm = nullptr);
 
 }  // namespace hexsmooth

@@ -149,8 +149,10 @@ LocalPart build_local_part(const HexMesh& mesh, const MeshAdjacency& adj,
     std::sort(v.begin(), v.end(),
               [&](int32_t a, int32_t b) { return mesh.node_gid[a] < mesh.node_gid[b]; });
   };
+  std::vector<uint8_t> owns_here(ranks, 0);  // ranks that own a node of this mesh
+  for (int32_t o : owner) owns_here[o] = 1;
   for (int q = 0; q < ranks; ++q) {
-    if (q == rank) continue;
+    if (q == rank || !owns_here[q]) continue;
     const std::vector<uint8_t> theirs = nodes_of(mesh, held_hexes(mesh, adj, hex_part, owner, q));
     std::vector<int32_t> send, recv;
     for (int32_t n = 0; n < mesh.num_nodes(); ++n) {

@@ -13,7 +13,7 @@
 #include "io/mesh_io.hpp"
 #include "mesh/checksum.hpp"
 #include "io/mesh_pieces.hpp"
-#include "parallel/byte_pack.hpp"
+#include "util/byte_pack.hpp"
 #include "parallel/local_part.hpp"
 #include "parallel/rank_piece.hpp"
 #include "quality/quality.hpp"
@@ -71,6 +71,38 @@ class MpiHooks final : public ParallelHooks {
     return out;
   }
   const LocalPart& lp_;
+};
+
+class MpiGenerationComm final : public GenerationComm {
+ public:
+  MpiGenerationComm() {
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks_);
+  }
+  int rank() const override { return rank_; }
+  int ranks() const override { return ranks_; }
+  void max_bytes(std::vector<uint8_t>& v) override {
+    constexpr size_t kChunk = size_t(1) << 30;  // MPI counts are int
+    for (size_t at = 0; at < v.size(); at += kChunk)
+      check(MPI_Allreduce(MPI_IN_PLACE, v.data() + at, int(std::min(kChunk, v.size() - at)),
+                          MPI_UNSIGNED_CHAR, MPI_MAX, MPI_COMM_WORLD),
+            "MPI_Allreduce");
+  }
+  std::vector<char> allgather(std::vector<char>& mine) override {
+    int count = int(mine.size());
+    std::vector<int> counts(ranks_), offsets(ranks_, 0);
+    check(MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD),
+          "MPI_Allgather");
+    for (int r = 1; r < ranks_; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+    std::vector<char> all(size_t(offsets[ranks_ - 1]) + counts[ranks_ - 1]);
+    check(MPI_Allgatherv(mine.data(), count, MPI_BYTE, all.data(), counts.data(), offsets.data(),
+                         MPI_BYTE, MPI_COMM_WORLD),
+          "MPI_Allgatherv");
+    return all;
+  }
+
+ private:
+  int rank_ = 0, ranks_ = 1;
 };
 
 }  // namespace
@@ -371,6 +403,31 @@ std::string blocks_name(const int p[3]) {
   return "grid " + std::to_string(p[0]) + "x" + std::to_string(p[1]) + "x" + std::to_string(p[2]);
 }
 
+// Cells of generation halo around a rank's block: enough that every node and hex its local part
+// holds (owned hexes, two ghost layers, and what the neighbours hold of its nodes) is at least a
+// cell inside the generated region, where generation gives the whole mesh's bits
+// (docs/parallel.md). HEXSMOOTH_GEN_HALO overrides it, for the test that shows why.
+int generation_halo() {
+  const char* env = std::getenv("HEXSMOOTH_GEN_HALO");
+  return env ? std::max(0, std::atoi(env)) : 6;
+}
+
+// Rank r's block of cells (the blocks partition_hexes_grid assigns) and its region.
+GenerationPart generation_part(const GridSize& s, const int p[3], int r, GenerationComm* comm) {
+  const int b[3] = {r % p[0], r / p[0] % p[1], r / (p[0] * p[1])}, n[3] = {s.nx, s.ny, s.nz};
+  const int halo = generation_halo();
+  GenerationPart part;
+  part.comm = comm;
+  for (int a = 0; a < 3; ++a) {
+    // Cell c is in block c * p / n: the first cell of block b is ceil(b * n / p).
+    part.owned.lo[a] = int((int64_t(b[a]) * n[a] + p[a] - 1) / p[a]);
+    part.owned.hi[a] = int((int64_t(b[a] + 1) * n[a] + p[a] - 1) / p[a]);
+    part.region.lo[a] = std::max(0, part.owned.lo[a] - halo);
+    part.region.hi[a] = std::min(n[a], part.owned.hi[a] + halo);
+  }
+  return part;
+}
+
 }  // namespace
 
 int run_smooth_mpi(SmoothArgs a) {
@@ -404,25 +461,37 @@ int run_mesh_mpi(MeshArgs a) {
                          ? parse_geometry(default_geometry_json(), "built-in geometry")
                          : load_geometry(a.geometry);
   const GridSize size = size_grid(g, a.cell_size, a.cells);
-  // Every rank generates the whole mesh (the same bits everywhere).
-  GeneratedMesh gen = generate_hex_mesh(g, size);
+  // Grid blocks: each rank generates its block and a halo around it. METIS needs the whole hex
+  // graph, so there every rank generates the whole mesh.
   std::vector<int32_t> part;
   std::string decomposition = "METIS";
+  MpiGenerationComm comm;
+  GeneratedMesh gen;
   if (a.decomp == "grid") {
     int p[3];
     grid_blocks(ranks, a.procs, p);
+    const GenerationPart mine = generation_part(size, p, comm.rank(), &comm);
+    gen = generate_hex_mesh(g, size, &mine);
     part = partition_hexes_grid(gen.mesh, size.nx, size.ny, size.nz, p[0], p[1], p[2]);
-    decomposition = blocks_name(p);
+    decomposition = blocks_name(p) + " (generated per rank, " + std::to_string(generation_halo()) +
+                    "-cell halo)";
   } else {
+    gen = generate_hex_mesh(g, size);
     part = partition_hexes_metis(gen.mesh, ranks);
   }
+  long long generated = gen.mesh.num_hexes(), most = 0;
+  check(MPI_Allreduce(&generated, &most, 1, MPI_LONG_LONG, MPI_MAX, MPI_COMM_WORLD),
+        "MPI_Allreduce");
   const SmoothOptions o = a.smooth.options.resolved();
   const BoundaryModel model = boundary_model(g, gen, a.fix_boundary);
   DistributedRun run =
       distributed_smooth(gen.mesh, part, o, a.smooth.choice, a.no_smooth ? nullptr : &model, output);
   run.decomposition = decomposition;
   write_merged(run, output);
-  if (run.rank == 0) print_run(run, g.name + " -> " + a.output, o, output);
+  if (run.rank != 0) return 0;
+  print_run(run, g.name + " -> " + a.output, o, output);
+  std::printf("generation: the largest rank's part had %lld of the mesh's %lld hexes (%.0f%%)\n",
+              most, (long long)run.after.hexes, 100.0 * double(most) / double(run.after.hexes));
   return 0;
 }
 

@@ -38,12 +38,30 @@ for mesh in pave2.e hex_5_tangled; do
   done
 done
 
-# Generated meshes with geometry-aware smoothing (curve and surface nodes sliding): every rank
-# generates, the smoothing is distributed (grid decomposition, default backend).
+# Generated meshes with geometry-aware smoothing (curve and surface nodes sliding): each rank
+# generates its grid block with a halo, the smoothing is distributed (default backend).
 for geometry in sphere bracket rimmed-hole; do
   serial mesh "$examples/$geometry.json" --cells 16 --backend reference
   for np in 1 2 3 4 6; do same_as_serial "mesh $geometry" "$np" mesh "$examples/$geometry.json" --cells 16; done
 done
+
+# Larger grids, where each rank's generated region (its block and a halo) is a part of the grid.
+serial mesh "$examples/rimmed-hole.json" --cells 40 --backend reference
+same_as_serial "mesh rimmed-hole 40 cells 4x1x1" 4 mesh "$examples/rimmed-hole.json" --cells 40 --procs-i 4 --procs-j 1 --procs-k 1
+same_as_serial "mesh rimmed-hole 40 cells 2x2x1 reference" 4 mesh "$examples/rimmed-hole.json" --cells 40 --procs-i 2 --procs-j 2 --procs-k 1 --backend reference
+pct=$(grep -o "hexes ([0-9]*%)" "$work/mpi.txt" | grep -o "[0-9]*")
+ok=1
+[ -n "$pct" ] && [ "$pct" -lt 80 ] && ok=0
+check "each rank generated only part of the mesh (the largest part: ${pct:-?}% of the hexes)" $ok
+# The comparison can fail: with no halo, ranks disagree on their shared nodes.
+HEXSMOOTH_GEN_HALO=0 timeout 120 mpirun --oversubscribe -np 4 "$exe" mesh "$examples/rimmed-hole.json" --cells 40 \
+  --procs-i 4 --procs-j 1 --procs-k 1 -o "$work/nohalo.vtk" -q --checksum > "$work/nohalo.txt" 2>&1
+rc=$?
+ok=1
+{ [ $rc != 0 ] || [ "$(sum_of "$work/nohalo.txt")" != "$(sum_of "$work/serial.txt")" ]; } && ok=0
+check "without the generation halo the run does not match (exit $rc)" $ok
+serial mesh "$examples/tube.json" --cells 32 --backend reference
+same_as_serial "mesh tube 32 cells" 3 mesh "$examples/tube.json" --cells 32
 
 # The other decomposition for generated meshes, and explicit grid blocks.
 serial mesh "$examples/rimmed-hole.json" --cells 16 --backend reference

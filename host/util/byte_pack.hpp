@@ -1,7 +1,8 @@
-// host/parallel: flat byte buffers for sending meshes and summaries between ranks. Plain copies
+// host/util: flat byte buffers for sending meshes and summaries between ranks. Plain copies
 // of trivially copyable values and vectors of them, read back in the order they were written.
 #pragma once
 
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -44,6 +45,7 @@ class ByteUnpacker {
     take(v.data(), sizeof(T) * v.size());
     return v;
   }
+  bool done() const { return at_ == bytes_.size(); }
   std::string get_string() {
     const std::vector<char> c = get_vector<char>();
     return std::string(c.begin(), c.end());
