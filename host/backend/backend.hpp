@@ -48,7 +48,22 @@ struct BoundaryModel {
 // reductions; counts and minima stay exact whatever the order ranks combine them in.
 struct ParallelHooks {
   virtual ~ParallelHooks() = default;
-  virtual void exchange(std::vector<double>& x, std::vector<double>& y, std::vector<double>& z) = 0;
+  // The local nodes this rank sends (owned nodes other ranks hold) and receives (its ghosts),
+  // each once, so that a device backend moves only those.
+  virtual const std::vector<int32_t>& send_nodes() const = 0;
+  virtual const std::vector<int32_t>& recv_nodes() const = 0;
+  // send: x, y, z of each send node in turn; recv gets the same for each receive node.
+  virtual void exchange_packed(const std::vector<double>& send, std::vector<double>& recv) = 0;
+  // The same on whole arrays: ghosts take their owners' values.
+  void exchange(std::vector<double>& x, std::vector<double>& y, std::vector<double>& z) {
+    std::vector<double> send, recv;
+    send.reserve(3 * send_nodes().size());
+    for (int32_t n : send_nodes()) send.insert(send.end(), {x[n], y[n], z[n]});
+    exchange_packed(send, recv);
+    const std::vector<int32_t>& in = recv_nodes();
+    for (size_t i = 0; i < in.size(); ++i)
+      x[in[i]] = recv[3 * i], y[in[i]] = recv[3 * i + 1], z[in[i]] = recv[3 * i + 2];
+  }
   virtual int64_t sum(int64_t v) = 0;
   virtual double max(double v) = 0;
   virtual double min(double v) = 0;

@@ -30,18 +30,33 @@ void check(int status, const char* call) {
 
 class MpiHooks final : public ParallelHooks {
  public:
-  explicit MpiHooks(const LocalPart& lp) : lp_(lp) {}
+  explicit MpiHooks(const LocalPart& lp) : lp_(lp) {
+    for (const auto& list : lp.send) send_.insert(send_.end(), list.begin(), list.end());
+    std::sort(send_.begin(), send_.end());
+    send_.erase(std::unique(send_.begin(), send_.end()), send_.end());
+    for (const auto& list : lp.send) {  // where each message's nodes sit in send_
+      send_at_.emplace_back();
+      for (int32_t n : list)
+        send_at_.back().push_back(
+            int32_t(std::lower_bound(send_.begin(), send_.end(), n) - send_.begin()));
+    }
+    for (const auto& list : lp.recv) recv_.insert(recv_.end(), list.begin(), list.end());
+  }
+  const std::vector<int32_t>& send_nodes() const override { return send_; }
+  const std::vector<int32_t>& recv_nodes() const override { return recv_; }
 
-  void exchange(std::vector<double>& x, std::vector<double>& y, std::vector<double>& z) override {
+  void exchange_packed(const std::vector<double>& send, std::vector<double>& recv) override {
     const size_t k = lp_.neighbours.size();
-    std::vector<std::vector<double>> out(k), in(k);
+    std::vector<std::vector<double>> out(k);
+    recv.resize(3 * recv_.size());
     std::vector<MPI_Request> requests(2 * k);
-    for (size_t i = 0; i < k; ++i) {
-      in[i].resize(3 * lp_.recv[i].size());
-      check(MPI_Irecv(in[i].data(), int(in[i].size()), MPI_DOUBLE, lp_.neighbours[i], 7,
-                      MPI_COMM_WORLD, &requests[i]),
+    size_t at = 0;
+    for (size_t i = 0; i < k; ++i) {  // ghosts from neighbour i land in recv, in list order
+      check(MPI_Irecv(recv.data() + at, int(3 * lp_.recv[i].size()), MPI_DOUBLE,
+                      lp_.neighbours[i], 7, MPI_COMM_WORLD, &requests[i]),
             "MPI_Irecv");
-      for (int32_t n : lp_.send[i]) out[i].insert(out[i].end(), {x[n], y[n], z[n]});
+      at += 3 * lp_.recv[i].size();
+      for (int32_t j : send_at_[i]) out[i].insert(out[i].end(), &send[3 * size_t(j)], &send[3 * size_t(j)] + 3);
       check(MPI_Isend(out[i].data(), int(out[i].size()), MPI_DOUBLE, lp_.neighbours[i], 7,
                       MPI_COMM_WORLD, &requests[k + i]),
             "MPI_Isend");
@@ -49,11 +64,6 @@ class MpiHooks final : public ParallelHooks {
     check(MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
     ++exchanges;
     for (size_t i = 0; i < k; ++i) messages += 1, bytes += 8 * int64_t(out[i].size());
-    for (size_t i = 0; i < k; ++i)
-      for (size_t j = 0; j < lp_.recv[i].size(); ++j) {
-        const int32_t n = lp_.recv[i][j];
-        x[n] = in[i][3 * j], y[n] = in[i][3 * j + 1], z[n] = in[i][3 * j + 2];
-      }
   }
   int64_t sum(int64_t v) override {
     long long in = v, out = 0;
@@ -71,6 +81,8 @@ class MpiHooks final : public ParallelHooks {
     return out;
   }
   const LocalPart& lp_;
+  std::vector<int32_t> send_, recv_;
+  std::vector<std::vector<int32_t>> send_at_;
 };
 
 class MpiGenerationComm final : public GenerationComm {

@@ -66,9 +66,17 @@ class OpenClBackend final : public SmoothBackend {
     f0_ = output(8 * slots), neg0_ = output(4 * slots), dir_ = output(24 * slots);
     has_dir_ = output(slots);
 
+    if (parallel_) {
+      send_count_ = int(parallel_->send_nodes().size());
+      recv_count_ = int(parallel_->recv_nodes().size());
+      send_list_ = input(parallel_->send_nodes()), recv_list_ = input(parallel_->recv_nodes());
+      send_buf_ = output(24 * size_t(send_count_));
+      recv_buf_ = input(std::vector<double>(3 * size_t(recv_count_)));
+    }
     for (const char* name :
          {"hs_laplace_plain", "hs_laplace_smart", "hs_commit", "hs_gradient", "hs_line_search",
-          "hs_begin_optimization", "hs_hex_quality", "hs_mark_touching", "hs_mark_targets"})
+          "hs_begin_optimization", "hs_hex_quality", "hs_mark_touching", "hs_mark_targets",
+          "hs_pack_nodes", "hs_unpack_nodes"})
       kernels_[name] = cl::Kernel(rt_->program, name);
     size_t kernel_max = rt_->info.max_work_group;  // what every kernel accepts on this device
     for (auto& [name, k] : kernels_)
@@ -275,16 +283,21 @@ class OpenClBackend final : public SmoothBackend {
     }
     exchange();
   }
-  // Distributed run: ghosts take their owners' new positions (through the host; the whole
-  // arrays, simple before fast), in both buffers so that they agree outside a pass.
+  // Distributed run: ghosts take their owners' new positions, in both buffers so that they agree
+  // outside a pass. Only the nodes sent and received cross to the host.
   void exchange() {
     if (!parallel_) return;
-    std::vector<double> x = read<double>(x_, nn_), y = read<double>(y_, nn_),
-                        z = read<double>(z_, nn_);
-    parallel_->exchange(x, y, z);
-    for (const auto& [buffer, host] :
-         {std::pair{x_, &x}, {y_, &y}, {z_, &z}, {nx_, &x}, {ny_, &y}, {nz_, &z}})
-      q_.enqueueWriteBuffer(buffer, CL_TRUE, 0, 8 * size_t(nn_), host->data());
+    cl::Kernel& pack = kernels_["hs_pack_nodes"];
+    set_args(pack, x_, y_, z_, send_list_, send_count_, send_buf_);
+    if (send_count_ > 0) launch(pack, size_t(send_count_));
+    const std::vector<double> send = read<double>(send_buf_, 3 * size_t(send_count_));
+    std::vector<double> recv;
+    parallel_->exchange_packed(send, recv);
+    if (recv_count_ == 0) return;
+    q_.enqueueWriteBuffer(recv_buf_, CL_TRUE, 0, recv.size() * sizeof(double), recv.data());
+    cl::Kernel& unpack = kernels_["hs_unpack_nodes"];
+    set_args(unpack, recv_buf_, recv_list_, recv_count_, x_, y_, z_, nx_, ny_, nz_);
+    launch(unpack, size_t(recv_count_));
   }
   size_t run_quality() {
     cl::Kernel& k = kernels_["hs_hex_quality"];
@@ -311,6 +324,8 @@ class OpenClBackend final : public SmoothBackend {
       set_nodes_, fixed_;
   cl::Buffer marked_, touches_, alpha_, target_, hex_js_, f0_, neg0_, dir_, has_dir_;
   cl::Buffer group_int_, group_double_;
+  cl::Buffer send_list_, recv_list_, send_buf_, recv_buf_;  // ghost exchange
+  int send_count_ = 0, recv_count_ = 0;
   bool saved_ = false;
   std::vector<std::pair<cl::Buffer, size_t>> guarded_;  // buffer, bytes before its guard
   std::map<std::string, cl::Kernel> kernels_;
