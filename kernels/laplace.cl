@@ -12,9 +12,10 @@
  *   the move (it also reads the hex CSR). A separate kernel so that the plain sweep stays small.
  * hs_commit: one work-item per node of the set; copies nx, ny, nz into x, y, z at those nodes,
  *   ending the Jacobi pass.
- * hs_pack_nodes / hs_unpack_nodes: one work-item per listed node; the ghost exchange of a
- *   distributed run moves only these through the host: pack writes x, y, z of the nodes a rank
- *   sends into out (3 per node), unpack writes received positions into both buffers. */
+ * hs_pack_nodes / hs_unpack_nodes: one work-item per node of list[begin .. +count); the ghost
+ *   exchange of a distributed run moves only these through the host: pack writes x, y, z of the
+ *   nodes a rank sends into out (3 per node), unpack writes received positions into both
+ *   buffers. */
 #pragma OPENCL FP_CONTRACT OFF
 #include "common/boundary_ops.h"
 #include "common/reduce.h"
@@ -108,22 +109,23 @@ __kernel void hs_commit(__global double *x, __global double *y, __global double 
 }
 
 __kernel void hs_pack_nodes(__global const double *x, __global const double *y,
-                            __global const double *z, __global const int *list, int count,
-                            __global double *out) {
+                            __global const double *z, __global const int *list, int begin,
+                            int count, __global double *out) {
   const int i = (int)get_global_id(0);
   if (i >= count) return;
-  const int node = list[i];
+  const int node = list[begin + i];
   out[3 * i] = x[node];
   out[3 * i + 1] = y[node];
   out[3 * i + 2] = z[node];
 }
 
-__kernel void hs_unpack_nodes(__global const double *in, __global const int *list, int count,
-                              __global double *x, __global double *y, __global double *z,
-                              __global double *nx, __global double *ny, __global double *nz) {
+__kernel void hs_unpack_nodes(__global const double *in, __global const int *list, int begin,
+                              int count, __global double *x, __global double *y,
+                              __global double *z, __global double *nx, __global double *ny,
+                              __global double *nz) {
   const int i = (int)get_global_id(0);
   if (i >= count) return;
-  const int node = list[i];
+  const int node = list[begin + i];
   x[node] = nx[node] = in[3 * i];
   y[node] = ny[node] = in[3 * i + 1];
   z[node] = nz[node] = in[3 * i + 2];

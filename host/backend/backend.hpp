@@ -48,19 +48,25 @@ struct BoundaryModel {
 // reductions; counts and minima stay exact whatever the order ranks combine them in.
 struct ParallelHooks {
   virtual ~ParallelHooks() = default;
-  // The local nodes this rank sends (owned nodes other ranks hold) and receives (its ghosts),
-  // each once, so that a device backend moves only those.
-  virtual const std::vector<int32_t>& send_nodes() const = 0;
-  virtual const std::vector<int32_t>& recv_nodes() const = 0;
+  // The smoother's sub-pass node sets (coloured sets, then plain ones; set ids are indices into
+  // this list). A sub-pass moves only its set's nodes, so its exchange sends only those.
+  virtual void define_sets(const std::vector<std::vector<int32_t>>& sets) = 0;
+  // The local nodes this rank sends (owned nodes other ranks hold) and receives (its ghosts)
+  // after a sub-pass of `set` (-1: every node), each once, so that a device backend moves only
+  // those.
+  virtual const std::vector<int32_t>& send_nodes(int set) const = 0;
+  virtual const std::vector<int32_t>& recv_nodes(int set) const = 0;
   // send: x, y, z of each send node in turn; recv gets the same for each receive node.
-  virtual void exchange_packed(const std::vector<double>& send, std::vector<double>& recv) = 0;
+  virtual void exchange_packed(int set, const std::vector<double>& send,
+                               std::vector<double>& recv) = 0;
   // The same on whole arrays: ghosts take their owners' values.
-  void exchange(std::vector<double>& x, std::vector<double>& y, std::vector<double>& z) {
+  void exchange(std::vector<double>& x, std::vector<double>& y, std::vector<double>& z,
+                int set = -1) {
     std::vector<double> send, recv;
-    send.reserve(3 * send_nodes().size());
-    for (int32_t n : send_nodes()) send.insert(send.end(), {x[n], y[n], z[n]});
-    exchange_packed(send, recv);
-    const std::vector<int32_t>& in = recv_nodes();
+    send.reserve(3 * send_nodes(set).size());
+    for (int32_t n : send_nodes(set)) send.insert(send.end(), {x[n], y[n], z[n]});
+    exchange_packed(set, send, recv);
+    const std::vector<int32_t>& in = recv_nodes(set);
     for (size_t i = 0; i < in.size(); ++i)
       x[in[i]] = recv[3 * i], y[in[i]] = recv[3 * i + 1], z[in[i]] = recv[3 * i + 2];
   }

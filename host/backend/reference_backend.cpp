@@ -40,18 +40,20 @@ class ReferenceBackend final : public SmoothBackend {
 
   PassResult laplace_pass(bool smart) override {
     PassResult r;
-    for (const auto& set : smart ? p_.coloured_sets : p_.plain_sets)
-      laplace_sub_pass(set, smart, r);
+    const auto& sets = smart ? p_.coloured_sets : p_.plain_sets;
+    const int first = smart ? 0 : int(p_.coloured_sets.size());  // set ids (ParallelHooks)
+    for (size_t i = 0; i < sets.size(); ++i) laplace_sub_pass(sets[i], first + int(i), smart, r);
     return r;
   }
 
   PassResult optimize_pass() override {
     PassResult r;
-    for (const auto& set : p_.coloured_sets) optimize_sub_pass(set, r);
+    for (size_t i = 0; i < p_.coloured_sets.size(); ++i)
+      optimize_sub_pass(p_.coloured_sets[i], int(i), r);
     return r;
   }
 
-  void laplace_sub_pass(const std::vector<int32_t>& set, bool smart, PassResult& r) {
+  void laplace_sub_pass(const std::vector<int32_t>& set, int set_id, bool smart, PassResult& r) {
     moves_.clear();
     for (int32_t n : set) {
       double p[3];
@@ -63,7 +65,7 @@ class ReferenceBackend final : public SmoothBackend {
       if (smart && !hs_laplace_accept(ARGS, n, p, 0.0, s_.objective_mode)) continue;
       record(n, p, hs_relative_move2(x_[n], y_[n], z_[n], p, edge2_[n]), r);
     }
-    commit();
+    commit(set_id);
   }
 
   void begin_optimization() override {
@@ -90,7 +92,7 @@ class ReferenceBackend final : public SmoothBackend {
     return count;
   }
 
-  void optimize_sub_pass(const std::vector<int32_t>& set, PassResult& r) {
+  void optimize_sub_pass(const std::vector<int32_t>& set, int set_id, PassResult& r) {
     moves_.clear();
     for (int32_t n : set) {
       if (!marked_[n]) continue;
@@ -101,7 +103,7 @@ class ReferenceBackend final : public SmoothBackend {
                           s_.objective_mode, p))
         record(n, p, 0.0, r);
     }
-    commit();
+    commit(set_id);
   }
 
   std::vector<double> hex_quality() override {
@@ -137,9 +139,10 @@ class ReferenceBackend final : public SmoothBackend {
     ++r.moved;
     moves_.push_back({n, {p[0], p[1], p[2]}});
   }
-  void commit() {
+  void commit(int set_id) {
     for (const Move& m : moves_) x_[m.node] = m.p[0], y_[m.node] = m.p[1], z_[m.node] = m.p[2];
-    if (p_.parallel) p_.parallel->exchange(x_, y_, z_);  // ghosts take their owners' new positions
+    // Ghosts of the set's nodes take their owners' new positions.
+    if (p_.parallel) p_.parallel->exchange(x_, y_, z_, set_id);
   }
 
   const SmoothProblem& p_;

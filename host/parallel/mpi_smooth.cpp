@@ -3,6 +3,7 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
@@ -19,6 +20,7 @@
 #include "quality/quality.hpp"
 #include "smooth/colouring.hpp"
 #include "util/errors.hpp"
+#include "util/timing.hpp"
 
 namespace hexsmooth {
 namespace {
@@ -31,32 +33,48 @@ void check(int status, const char* call) {
 class MpiHooks final : public ParallelHooks {
  public:
   explicit MpiHooks(const LocalPart& lp) : lp_(lp) {
-    for (const auto& list : lp.send) send_.insert(send_.end(), list.begin(), list.end());
-    std::sort(send_.begin(), send_.end());
-    send_.erase(std::unique(send_.begin(), send_.end()), send_.end());
-    for (const auto& list : lp.send) {  // where each message's nodes sit in send_
-      send_at_.emplace_back();
-      for (int32_t n : list)
-        send_at_.back().push_back(
-            int32_t(std::lower_bound(send_.begin(), send_.end(), n) - send_.begin()));
-    }
-    for (const auto& list : lp.recv) recv_.insert(recv_.end(), list.begin(), list.end());
+    all_ = lists(lp.send, lp.recv);
   }
-  const std::vector<int32_t>& send_nodes() const override { return send_; }
-  const std::vector<int32_t>& recv_nodes() const override { return recv_; }
 
-  void exchange_packed(const std::vector<double>& send, std::vector<double>& recv) override {
+  // Which ghosts are in each set is the owner's knowledge: one exchange of membership flags per
+  // set tells every rank, so both sides of each message filter their lists (in global-id order)
+  // the same way.
+  void define_sets(const std::vector<std::vector<int32_t>>& sets) override {
+    const size_t nn = lp_.owned_node.size();
+    sets_.clear();
+    for (const auto& set : sets) {
+      std::vector<double> in(nn, 0.0), unused_y(nn, 0.0), unused_z(nn, 0.0);
+      for (int32_t n : set) in[n] = 1.0;
+      exchange(in, unused_y, unused_z);
+      std::vector<std::vector<int32_t>> send(lp_.send.size()), recv(lp_.recv.size());
+      for (size_t i = 0; i < lp_.send.size(); ++i) {
+        for (int32_t n : lp_.send[i])
+          if (in[n] != 0.0) send[i].push_back(n);
+        for (int32_t n : lp_.recv[i])
+          if (in[n] != 0.0) recv[i].push_back(n);
+      }
+      sets_.push_back(lists(send, recv));
+    }
+    exchanges = messages = bytes = 0;
+  }
+  const std::vector<int32_t>& send_nodes(int set) const override { return of(set).send; }
+  const std::vector<int32_t>& recv_nodes(int set) const override { return of(set).recv; }
+
+  void exchange_packed(int set, const std::vector<double>& send,
+                       std::vector<double>& recv) override {
+    const Lists& l = of(set);
     const size_t k = lp_.neighbours.size();
     std::vector<std::vector<double>> out(k);
-    recv.resize(3 * recv_.size());
+    recv.resize(3 * l.recv.size());
     std::vector<MPI_Request> requests(2 * k);
     size_t at = 0;
     for (size_t i = 0; i < k; ++i) {  // ghosts from neighbour i land in recv, in list order
-      check(MPI_Irecv(recv.data() + at, int(3 * lp_.recv[i].size()), MPI_DOUBLE,
-                      lp_.neighbours[i], 7, MPI_COMM_WORLD, &requests[i]),
+      check(MPI_Irecv(recv.data() + at, int(3 * l.recv_count[i]), MPI_DOUBLE, lp_.neighbours[i], 7,
+                      MPI_COMM_WORLD, &requests[i]),
             "MPI_Irecv");
-      at += 3 * lp_.recv[i].size();
-      for (int32_t j : send_at_[i]) out[i].insert(out[i].end(), &send[3 * size_t(j)], &send[3 * size_t(j)] + 3);
+      at += 3 * l.recv_count[i];
+      for (int32_t j : l.send_at[i])
+        out[i].insert(out[i].end(), &send[3 * size_t(j)], &send[3 * size_t(j)] + 3);
       check(MPI_Isend(out[i].data(), int(out[i].size()), MPI_DOUBLE, lp_.neighbours[i], 7,
                       MPI_COMM_WORLD, &requests[k + i]),
             "MPI_Isend");
@@ -80,9 +98,36 @@ class MpiHooks final : public ParallelHooks {
     check(MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, op, MPI_COMM_WORLD), "MPI_Allreduce");
     return out;
   }
+  // The nodes one exchange moves: per neighbour, what is sent (as places in `send`, the sorted
+  // union) and how many are received (`recv`: the neighbours' ghosts one after the other).
+  struct Lists {
+    std::vector<int32_t> send, recv;
+    std::vector<std::vector<int32_t>> send_at;
+    std::vector<size_t> recv_count;
+  };
+  static Lists lists(const std::vector<std::vector<int32_t>>& send,
+                     const std::vector<std::vector<int32_t>>& recv) {
+    Lists l;
+    for (const auto& list : send) l.send.insert(l.send.end(), list.begin(), list.end());
+    std::sort(l.send.begin(), l.send.end());
+    l.send.erase(std::unique(l.send.begin(), l.send.end()), l.send.end());
+    for (const auto& list : send) {
+      l.send_at.emplace_back();
+      for (int32_t n : list)
+        l.send_at.back().push_back(
+            int32_t(std::lower_bound(l.send.begin(), l.send.end(), n) - l.send.begin()));
+    }
+    for (const auto& list : recv) {
+      l.recv.insert(l.recv.end(), list.begin(), list.end());
+      l.recv_count.push_back(list.size());
+    }
+    return l;
+  }
+  const Lists& of(int set) const { return set < 0 ? all_ : sets_.at(size_t(set)); }
+
   const LocalPart& lp_;
-  std::vector<int32_t> send_, recv_;
-  std::vector<std::vector<int32_t>> send_at_;
+  Lists all_;
+  std::vector<Lists> sets_;
 };
 
 class MpiGenerationComm final : public GenerationComm {
@@ -129,6 +174,7 @@ struct DistributedRun {
   int rank = 0, ranks = 1;
   int64_t exchanges = 0, messages = 0, bytes = 0;
   QualitySummary before, after;  // of the whole mesh, on rank 0
+  std::vector<std::pair<std::string, double>> phases_before, phases_after;  // slowest rank
   HexMesh merged;                // rank 0, unless the output is per rank (or when a checksum is asked)
 };
 
@@ -292,6 +338,7 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
   MPI_Comm_rank(MPI_COMM_WORLD, &run.rank);
   MPI_Comm_size(MPI_COMM_WORLD, &run.ranks);
   const int rank = run.rank, ranks = run.ranks;
+  auto t0 = std::chrono::steady_clock::now();
   const MeshAdjacency adj = MeshAdjacency::build(mesh);
   const LocalPart lp = build_local_part(mesh, adj, part, rank, ranks);
 
@@ -309,6 +356,7 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
     setup.colours = distributed_colouring(lp.mesh, lp, hooks);
   }
   hooks.exchanges = 0;
+  run.phases_before.push_back({"local part", hooks.max(seconds_since(t0))});
   BoundaryModel local_model;  // the geometry model on this rank's nodes
   if (model) {
     local_model.program = model->program, local_model.count = model->count;
@@ -333,6 +381,7 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
   run.exchanges = hooks.exchanges;  // the same on every rank
   run.after = global_summary(local, lp, o.threshold, rank, ranks);
 
+  t0 = std::chrono::steady_clock::now();
   NemesisMaps maps;
   maps.rank = rank, maps.ranks = ranks;
   int64_t owned_nodes = 0, owned_hexes = 0;
@@ -358,6 +407,8 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
       run.merged = merge_pieces(pieces, all_maps, names);
     }
   }
+  run.phases_after.push_back(
+      {output.per_rank ? "write pieces" : "gather", hooks.max(seconds_since(t0))});
   return run;
 }
 
@@ -369,7 +420,7 @@ void print_run(const DistributedRun& run, const std::string& what, const SmoothO
   if (!run.report.notice.empty())
     std::fprintf(stderr, "hexsmooth: %s\n", run.report.notice.c_str());
   std::printf("%s", format_before_after(run.before, run.after).c_str());
-  print_phases({}, run.report, {});
+  print_phases(run.phases_before, run.report, run.phases_after);
   if (run.exchanges > 0)
     std::printf(
         "ghost exchange: %lld exchanges (one per sub-pass), %.1f messages and %.1f KiB each\n",
@@ -392,9 +443,11 @@ OutputChoice output_choice(const SmoothArgs& a, const std::string& output) {
   return out;
 }
 
-void write_merged(const DistributedRun& run, const OutputChoice& output) {
+void write_merged(DistributedRun& run, const OutputChoice& output) {
   if (run.rank != 0 || output.per_rank) return;
+  const auto t0 = std::chrono::steady_clock::now();
   write_mesh(output.path, run.merged, hex_scaled_jacobians(run.merged));
+  run.phases_after.push_back({"write", seconds_since(t0)});
 }
 
 }  // namespace
@@ -479,6 +532,7 @@ int run_mesh_mpi(MeshArgs a) {
   std::string decomposition = "METIS";
   MpiGenerationComm comm;
   GeneratedMesh gen;
+  const auto t0 = std::chrono::steady_clock::now();
   if (a.decomp == "grid") {
     int p[3];
     grid_blocks(ranks, a.procs, p);
@@ -491,6 +545,9 @@ int run_mesh_mpi(MeshArgs a) {
     gen = generate_hex_mesh(g, size);
     part = partition_hexes_metis(gen.mesh, ranks);
   }
+  double generate_s = seconds_since(t0);
+  check(MPI_Allreduce(MPI_IN_PLACE, &generate_s, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD),
+        "MPI_Allreduce");
   long long generated = gen.mesh.num_hexes(), most = 0;
   check(MPI_Allreduce(&generated, &most, 1, MPI_LONG_LONG, MPI_MAX, MPI_COMM_WORLD),
         "MPI_Allreduce");
@@ -499,6 +556,7 @@ int run_mesh_mpi(MeshArgs a) {
   DistributedRun run =
       distributed_smooth(gen.mesh, part, o, a.smooth.choice, a.no_smooth ? nullptr : &model, output);
   run.decomposition = decomposition;
+  run.phases_before.insert(run.phases_before.begin(), {"generate", generate_s});
   write_merged(run, output);
   if (run.rank != 0) return 0;
   print_run(run, g.name + " -> " + a.output, o, output);

@@ -64,6 +64,11 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
     std::sort(all.begin(), all.end());
     if (!all.empty() || par) problem.plain_sets.push_back(std::move(all));
   }
+  if (par) {  // set ids: coloured sets, then plain ones (what the backends pass to the exchange)
+    std::vector<std::vector<int32_t>> sets = problem.coloured_sets;
+    sets.insert(sets.end(), problem.plain_sets.begin(), problem.plain_sets.end());
+    par->hooks->define_sets(sets);
+  }
   NodeOpSettings& s = problem.settings;
   s.objective_mode = paper ? HS_OBJECTIVE_NODE_CORNERS : HS_OBJECTIVE_AFFECTED_CORNERS;
   s.size_factor = o.size_factor == 1;

@@ -66,12 +66,22 @@ class OpenClBackend final : public SmoothBackend {
     f0_ = output(8 * slots), neg0_ = output(4 * slots), dir_ = output(24 * slots);
     has_dir_ = output(slots);
 
-    if (parallel_) {
-      send_count_ = int(parallel_->send_nodes().size());
-      recv_count_ = int(parallel_->recv_nodes().size());
-      send_list_ = input(parallel_->send_nodes()), recv_list_ = input(parallel_->recv_nodes());
-      send_buf_ = output(24 * size_t(send_count_));
-      recv_buf_ = input(std::vector<double>(3 * size_t(recv_count_)));
+    if (parallel_) {  // per set id (coloured, then plain; -1 last): its nodes to send / receive
+      std::vector<int32_t> send, recv;
+      size_t most_send = 0, most_recv = 0;
+      for (int id = 0; id <= int(all.size()); ++id) {
+        const int set = id < int(all.size()) ? id : -1;
+        const auto& out = parallel_->send_nodes(set);
+        const auto& in = parallel_->recv_nodes(set);
+        send_begin_.push_back(int(send.size())), send_count_.push_back(int(out.size()));
+        recv_begin_.push_back(int(recv.size())), recv_count_.push_back(int(in.size()));
+        send.insert(send.end(), out.begin(), out.end());
+        recv.insert(recv.end(), in.begin(), in.end());
+        most_send = std::max(most_send, out.size()), most_recv = std::max(most_recv, in.size());
+      }
+      send_list_ = input(send), recv_list_ = input(recv);
+      send_buf_ = output(24 * most_send);
+      recv_buf_ = input(std::vector<double>(3 * most_recv));
     }
     for (const char* name :
          {"hs_laplace_plain", "hs_laplace_smart", "hs_commit", "hs_gradient", "hs_line_search",
@@ -101,7 +111,7 @@ class OpenClBackend final : public SmoothBackend {
     for (size_t set = first; set < end; ++set) {
       const int count = set_count_[set];
       if (count == 0) {
-        exchange();  // every rank runs every sub-pass's exchange
+        exchange(int(set));  // every rank runs every sub-pass's exchange
         continue;
       }
       set_args(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, edge2_, set_nodes_,
@@ -157,7 +167,7 @@ class OpenClBackend final : public SmoothBackend {
     for (size_t set = 0; set < colours_; ++set) {
       const int count = set_count_[set];
       if (count == 0) {
-        exchange();
+        exchange(int(set));
         continue;
       }
       set_args(g, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
@@ -281,23 +291,26 @@ class OpenClBackend final : public SmoothBackend {
       set_args(k, x_, y_, z_, nx_, ny_, nz_, set_nodes_, set_begin_[set], set_count_[set]);
       launch(k, set_count_[set]);
     }
-    exchange();
+    exchange(set);
   }
-  // Distributed run: ghosts take their owners' new positions, in both buffers so that they agree
-  // outside a pass. Only the nodes sent and received cross to the host.
-  void exchange() {
+  // Distributed run: after a sub-pass of `set` (-1: any), ghosts of its nodes take their owners'
+  // new positions, in both buffers so that they agree outside a pass. Only the nodes sent and
+  // received cross to the host.
+  void exchange(int set) {
     if (!parallel_) return;
+    const size_t id = set < 0 ? send_count_.size() - 1 : size_t(set);
+    const int sends = send_count_[id], recvs = recv_count_[id];
     cl::Kernel& pack = kernels_["hs_pack_nodes"];
-    set_args(pack, x_, y_, z_, send_list_, send_count_, send_buf_);
-    if (send_count_ > 0) launch(pack, size_t(send_count_));
-    const std::vector<double> send = read<double>(send_buf_, 3 * size_t(send_count_));
+    set_args(pack, x_, y_, z_, send_list_, send_begin_[id], sends, send_buf_);
+    if (sends > 0) launch(pack, size_t(sends));
+    const std::vector<double> send = read<double>(send_buf_, 3 * size_t(sends));
     std::vector<double> recv;
-    parallel_->exchange_packed(send, recv);
-    if (recv_count_ == 0) return;
+    parallel_->exchange_packed(set, send, recv);
+    if (recvs == 0) return;
     q_.enqueueWriteBuffer(recv_buf_, CL_TRUE, 0, recv.size() * sizeof(double), recv.data());
     cl::Kernel& unpack = kernels_["hs_unpack_nodes"];
-    set_args(unpack, recv_buf_, recv_list_, recv_count_, x_, y_, z_, nx_, ny_, nz_);
-    launch(unpack, size_t(recv_count_));
+    set_args(unpack, recv_buf_, recv_list_, recv_begin_[id], recvs, x_, y_, z_, nx_, ny_, nz_);
+    launch(unpack, size_t(recvs));
   }
   size_t run_quality() {
     cl::Kernel& k = kernels_["hs_hex_quality"];
@@ -325,7 +338,7 @@ class OpenClBackend final : public SmoothBackend {
   cl::Buffer marked_, touches_, alpha_, target_, hex_js_, f0_, neg0_, dir_, has_dir_;
   cl::Buffer group_int_, group_double_;
   cl::Buffer send_list_, recv_list_, send_buf_, recv_buf_;  // ghost exchange
-  int send_count_ = 0, recv_count_ = 0;
+  std::vector<int> send_begin_, send_count_, recv_begin_, recv_count_;  // per set id, -1 last
   bool saved_ = false;
   std::vector<std::pair<cl::Buffer, size_t>> guarded_;  // buffer, bytes before its guard
   std::map<std::string, cl::Kernel> kernels_;
