@@ -370,10 +370,17 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
   // Fault injection for the tests: this rank fails in the middle of the run.
   if (const char* fail = std::getenv("HEXSMOOTH_FAIL_RANK"))
     if (std::atoi(fail) == rank) throw std::runtime_error("injected failure (HEXSMOOTH_FAIL_RANK)");
-  // One OpenCL device per rank where there are several (rank modulo the device count).
+  // One OpenCL device per rank where a machine has several: the rank's index among the ranks on
+  // its machine, modulo the device count.
   if (choice.device < 0 && !std::getenv("HEXSMOOTH_DEVICE")) {
+    MPI_Comm machine;
+    check(MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &machine),
+          "MPI_Comm_split_type");
+    int local_rank = 0;
+    check(MPI_Comm_rank(machine, &local_rank), "MPI_Comm_rank");
+    MPI_Comm_free(&machine);
     const size_t devices = list_devices().size();
-    if (devices > 1) choice.device = int(rank % devices);
+    if (devices > 1) choice.device = int(size_t(local_rank) % devices);
   }
   HexMesh local = lp.mesh;
   run.report = smooth_mesh(local, o, {}, choice, model ? &local_model : nullptr, &setup);
@@ -454,10 +461,19 @@ void write_merged(DistributedRun& run, const OutputChoice& output) {
 
 namespace {
 
-// Grid blocks, pi x pj x pk of them (0: the most even factors of the rank count).
-void grid_blocks(int ranks, const int procs[3], int p[3]) {
+// Grid blocks, pi x pj x pk of them (0: the most even factors of the rank count, the most
+// blocks along the axis with the most cells, so that the interfaces stay small).
+void grid_blocks(int ranks, const GridSize& s, const int procs[3], int p[3]) {
   p[0] = procs[0], p[1] = procs[1], p[2] = procs[2];
-  if (p[0] <= 0 && p[1] <= 0 && p[2] <= 0) grid_factors(ranks, p[0], p[1], p[2]);
+  if (p[0] <= 0 && p[1] <= 0 && p[2] <= 0) {
+    int f[3];
+    grid_factors(ranks, f[0], f[1], f[2]);
+    std::sort(f, f + 3);
+    const int n[3] = {s.nx, s.ny, s.nz};
+    int axis[3] = {0, 1, 2};  // axes by cell count, fewest first (ties: lower axis first)
+    std::stable_sort(axis, axis + 3, [&](int a, int b) { return n[a] < n[b]; });
+    for (int i = 0; i < 3; ++i) p[axis[i]] = f[i];
+  }
   if (p[0] <= 0 || p[1] <= 0 || p[2] <= 0 || p[0] * p[1] * p[2] != ranks)
     throw InputError("--procs-i/-j/-k " + std::to_string(p[0]) + "x" + std::to_string(p[1]) + "x" +
                      std::to_string(p[2]) + " does not make the " + std::to_string(ranks) +
@@ -535,7 +551,7 @@ int run_mesh_mpi(MeshArgs a) {
   const auto t0 = std::chrono::steady_clock::now();
   if (a.decomp == "grid") {
     int p[3];
-    grid_blocks(ranks, a.procs, p);
+    grid_blocks(ranks, size, a.procs, p);
     const GenerationPart mine = generation_part(size, p, comm.rank(), &comm);
     gen = generate_hex_mesh(g, size, &mine);
     part = partition_hexes_grid(gen.mesh, size.nx, size.ny, size.nz, p[0], p[1], p[2]);

@@ -150,6 +150,7 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options, const Prog
   backend->begin_optimization();
   bool has_boundary = false;
   for (uint8_t k : problem.model.kind) has_boundary |= k == HS_KIND_SURFACE || k == HS_KIND_CURVE;
+  if (hooks) has_boundary = hooks->max(has_boundary ? 1.0 : 0.0) > 0;  // every rank, same stages
   const int stages = has_boundary && o.surface_opt ? 2 : 1;
   // With a geometry: first the hexes up to 0.3 only, then up to the threshold. Going straight to
   // 0.6 moved so many nodes at once that the bracket at 64 cells stopped with 4 hexes at -0.004

@@ -260,7 +260,7 @@ class OpenClBackend final : public SmoothBackend {
     return out;
   }
   void copy(const cl::Buffer& from, const cl::Buffer& to) {
-    q_.enqueueCopyBuffer(from, to, 0, 0, 8 * size_t(nn_));
+    if (nn_ > 0) q_.enqueueCopyBuffer(from, to, 0, 0, 8 * size_t(nn_));
   }
   template <typename... Args>
   static void set_args(cl::Kernel& k, const Args&... args) {
@@ -270,6 +270,7 @@ class OpenClBackend final : public SmoothBackend {
   // Launches k over `count` work-items rounded up to whole work-groups; returns the group count.
   size_t launch(cl::Kernel& k, size_t count) {
     const size_t groups = (count + wg_ - 1) / wg_;
+    if (groups == 0) return 0;  // a rank's part can be empty (a grid block outside the part)
     q_.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(groups * wg_), cl::NDRange(wg_));
     return groups;
   }
