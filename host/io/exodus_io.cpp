@@ -232,6 +232,8 @@ HexMesh read_exodus_file(const std::string& path, NemesisMaps* nem) {
       check(ex_get_block(exo, EX_ELEM_BLOCK, block_ids[b], type, &count, &per, &edges, &faces,
                          &attrs),
             path, "ex_get_block");
+      if (b == 0) m.sets.block_name = get_names(exo, EX_ELEM_BLOCK, nblocks)[0];
+      if (count == 0) continue;  // an empty block (a rank's piece can hold no hexes)
       if (per != 8 || std::strncmp(type, "HEX", 3) != 0)
         throw InputError(path + ": element block " + std::to_string(block_ids[b]) + " is " + type +
                          " with " + std::to_string(per) +
@@ -246,7 +248,6 @@ HexMesh read_exodus_file(const std::string& path, NemesisMaps* nem) {
                            std::to_string(nn));
         m.hex_nodes.push_back(c - 1);
       }
-      if (b == 0) m.sets.block_name = get_names(exo, EX_ELEM_BLOCK, nblocks)[0];
     }
     std::vector<int> ids(nn);
     if (ex_get_id_map(exo, EX_NODE_MAP, ids.data()) >= 0)

@@ -14,14 +14,16 @@ def main(paths):
         d = netCDF4.Dataset(path)
         if d.dimensions["num_processors"].size != ranks:
             sys.exit(f"{path}: num_processors {d.dimensions['num_processors'].size} != {ranks}")
-        node_ids = d.variables["node_num_map"][:].tolist()
-        elem_ids = d.variables["elem_num_map"][:].tolist()
+        def ids(name):  # an empty piece (a rank that owns no hex) has no maps
+            return d.variables[name][:].tolist() if name in d.variables else []
+
+        node_ids, elem_ids = ids("node_num_map"), ids("elem_num_map")
         if elems & set(elem_ids):
             sys.exit(f"{path}: an element is in two pieces")
         elems |= set(elem_ids)
-        global_elems = int(d.variables["el_blk_cnt_global"][0])
-        internal = len(d.variables["elem_mapi"][:]) if "elem_mapi" in d.variables else 0
-        border = len(d.variables["elem_mapb"][:]) if "elem_mapb" in d.variables else 0
+        if "el_blk_cnt_global" in d.variables:
+            global_elems = int(d.variables["el_blk_cnt_global"][0])
+        internal, border = len(ids("elem_mapi")), len(ids("elem_mapb"))
         if internal + border != len(elem_ids):
             sys.exit(f"{path}: internal + border elements != elements")
         if "n_comm_ids" in d.variables:

@@ -65,14 +65,21 @@ same_as_serial "mesh tube 32 cells" 3 mesh "$examples/tube.json" --cells 32
 
 # The other decomposition for generated meshes, and explicit grid blocks.
 serial mesh "$examples/rimmed-hole.json" --cells 16 --backend reference
-same_as_serial "mesh rimmed-hole --decomp metis" 2 mesh "$examples/rimmed-hole.json" --cells 16 --decomp metis
-same_as_serial "mesh rimmed-hole --decomp metis" 3 mesh "$examples/rimmed-hole.json" --cells 16 --decomp metis
+for np in 1 2 3 4 6; do
+  same_as_serial "mesh rimmed-hole --decomp metis" "$np" mesh "$examples/rimmed-hole.json" --cells 16 --decomp metis
+done
+# The reference backend on every rank, grid decomposition.
+serial mesh "$examples/sphere.json" --cells 16 --backend reference
+for np in 1 2 3 4 6; do
+  same_as_serial "mesh sphere reference" "$np" mesh "$examples/sphere.json" --cells 16 --backend reference
+done
+serial mesh "$examples/rimmed-hole.json" --cells 16 --backend reference
 same_as_serial "mesh rimmed-hole 4x1x1" 4 mesh "$examples/rimmed-hole.json" --cells 16 --procs-i 4 --procs-j 1 --procs-k 1
 same_as_serial "mesh rimmed-hole 1x3x2" 6 mesh "$examples/rimmed-hole.json" --cells 16 --procs-i 1 --procs-j 3 --procs-k 2
 
 # The OpenCL backend under mpirun (PoCL on every rank) against the serial reference run.
 serial smooth "$data/pave2.e.vtk" --backend reference
-for np in 1 2 3; do same_as_serial "pave2.e opencl" "$np" smooth "$data/pave2.e.vtk" --backend opencl; done
+for np in 1 2 3 4 6; do same_as_serial "pave2.e opencl" "$np" smooth "$data/pave2.e.vtk" --backend opencl; done
 
 # Per-rank Exodus pieces with Nemesis maps: read back independently (netCDF4), then merged by
 # `hexsmooth merge`, they give the serial run's file byte for byte.
