@@ -22,7 +22,7 @@ hexsmooth_add_test(test_smooth smooth/smooth_test.cpp smooth/colouring_test.cpp)
 hexsmooth_add_test(test_cli cli/cli_test.cpp cli/devices_test.cpp cli/mesh_cli_test.cpp)
 hexsmooth_add_test(test_backend backend/opencl_test.cpp)
 hexsmooth_add_test(test_geometry geometry/geometry_test.cpp)
-hexsmooth_add_test(test_generate generate/generate_test.cpp io/exodus_test.cpp)
+hexsmooth_add_test(test_generate generate/generate_test.cpp io/exodus_test.cpp io/pieces_test.cpp)
 hexsmooth_add_test(test_geometry_smoothing smooth/geometry_smoothing_test.cpp)
 
 # Distributed runs under mpirun (label mpi): same bits as the serial run at 1, 2, 3, 4 and 6 ranks.

@@ -142,3 +142,23 @@ TEST(Cli, HelpSampleRuns) {
 
 }  // namespace
 }  // namespace hexsmooth
+
+namespace hexsmooth {
+namespace {
+
+TEST(Cli, PerRankAndMergeRefuseWhatTheyCannotDo) {
+  const std::string dir = test::fresh_dir("cli_pieces");
+  // --per-rank writes one piece per MPI rank: without mpirun there are none.
+  const auto r = test::run_cli("smooth -q " + test::mesquite("hex_5_tangled.vtk") + " -o " + dir +
+                               "/out.exo --per-rank");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--per-rank"), std::string::npos) << r.output;
+  // merge names the base when there are no pieces, and writes nothing.
+  const auto m = test::run_cli("merge " + dir + "/none.exo -o " + dir + "/merged.exo");
+  EXPECT_EQ(m.exit_code, 2) << m.output;
+  EXPECT_NE(m.output.find(dir + "/none.exo: no per-rank pieces"), std::string::npos) << m.output;
+  EXPECT_FALSE(test::path_exists(dir + "/merged.exo"));
+}
+
+}  // namespace
+}  // namespace hexsmooth
