@@ -72,4 +72,19 @@ inline bool same_bits(const std::vector<double>& a, const std::vector<double>& b
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }
 
+// Named node and side sets equal: names, members and sides, in order.
+inline void expect_same_sets(const MeshSets& a, const MeshSets& b) {
+  ASSERT_EQ(a.side_sets.size(), b.side_sets.size());
+  for (size_t s = 0; s < a.side_sets.size(); ++s) {
+    EXPECT_EQ(a.side_sets[s].name, b.side_sets[s].name);
+    EXPECT_EQ(a.side_sets[s].hexes, b.side_sets[s].hexes);
+    EXPECT_EQ(a.side_sets[s].sides, b.side_sets[s].sides);
+  }
+  ASSERT_EQ(a.node_sets.size(), b.node_sets.size());
+  for (size_t s = 0; s < a.node_sets.size(); ++s) {
+    EXPECT_EQ(a.node_sets[s].name, b.node_sets[s].name);
+    EXPECT_EQ(a.node_sets[s].nodes, b.node_sets[s].nodes);
+  }
+}
+
 }  // namespace hexsmooth::test

@@ -31,17 +31,7 @@ TEST(Exodus, RoundTripKeepsCoordinatesBlocksSetsAndNames) {
   EXPECT_EQ(m.fixed, r.fixed);
   EXPECT_TRUE(r.has_fixed_array);
   EXPECT_EQ(r.sets.block_name, "volume");
-  ASSERT_EQ(r.sets.side_sets.size(), m.sets.side_sets.size());
-  for (size_t s = 0; s < m.sets.side_sets.size(); ++s) {
-    EXPECT_EQ(r.sets.side_sets[s].name, m.sets.side_sets[s].name);
-    EXPECT_EQ(r.sets.side_sets[s].hexes, m.sets.side_sets[s].hexes);
-    EXPECT_EQ(r.sets.side_sets[s].sides, m.sets.side_sets[s].sides);
-  }
-  ASSERT_EQ(r.sets.node_sets.size(), m.sets.node_sets.size());
-  for (size_t s = 0; s < m.sets.node_sets.size(); ++s) {
-    EXPECT_EQ(r.sets.node_sets[s].name, m.sets.node_sets[s].name);
-    EXPECT_EQ(r.sets.node_sets[s].nodes, m.sets.node_sets[s].nodes);
-  }
+  test::expect_same_sets(m.sets, r.sets);
   EXPECT_EQ(r.sets.side_sets[0].name, "base.-x");
   bool has_curve = false;
   for (const NodeSet& n : r.sets.node_sets) has_curve |= n.name.rfind("curve:", 0) == 0;

@@ -48,7 +48,7 @@ Pieces cut_bracket() {
 }
 
 std::string write_all(const Pieces& p, const std::string& name) {
-  const std::string base = ::testing::TempDir() + name;
+  const std::string base = test::fresh_dir("pieces_" + name) + "/" + name;
   for (int r = 0; r < kRanks; ++r)
     write_exodus_piece(piece_path(base, kRanks, r), p.pieces[r], p.maps[r]);
   return base;
@@ -60,16 +60,7 @@ void expect_same_mesh(const HexMesh& a, const HexMesh& b) {
   EXPECT_EQ(a.node_gid, b.node_gid);
   EXPECT_EQ(a.hex_gid, b.hex_gid);
   EXPECT_EQ(a.fixed, b.fixed);
-  ASSERT_EQ(a.sets.node_sets.size(), b.sets.node_sets.size());
-  for (size_t s = 0; s < a.sets.node_sets.size(); ++s) {
-    EXPECT_EQ(a.sets.node_sets[s].name, b.sets.node_sets[s].name);
-    EXPECT_EQ(a.sets.node_sets[s].nodes, b.sets.node_sets[s].nodes);
-  }
-  ASSERT_EQ(a.sets.side_sets.size(), b.sets.side_sets.size());
-  for (size_t s = 0; s < a.sets.side_sets.size(); ++s) {
-    EXPECT_EQ(a.sets.side_sets[s].hexes, b.sets.side_sets[s].hexes);
-    EXPECT_EQ(a.sets.side_sets[s].sides, b.sets.side_sets[s].sides);
-  }
+  test::expect_same_sets(a.sets, b.sets);
 }
 
 TEST(Pieces, ReadBackAndMergedGiveTheWholeMesh) {
@@ -121,7 +112,7 @@ TEST(Pieces, MissingOrMixedPiecesAreNamed) {
   }
   std::ofstream(base + ".4.0") << "stale";
   EXPECT_THROW(find_pieces(base), InputError);  // two rank counts
-  EXPECT_THROW(find_pieces(::testing::TempDir() + "no_such_pieces.exo"), InputError);
+  EXPECT_THROW(find_pieces(test::fresh_dir("no_pieces") + "/none.exo"), InputError);
   // Not a piece at all: a plain (serial) Exodus file.
   const std::string plain = ::testing::TempDir() + "plain.exo";
   write_mesh(plain, p.whole, {});
