@@ -55,8 +55,9 @@ void print_phases(const std::vector<std::pair<std::string, double>>& before,
 }
 
 SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const SmoothArgs& a,
-                                  const BoundaryModel* model) {
-  Progress progress(!a.quiet);
+                                  const BoundaryModel* model, const ParallelSetup* parallel,
+                                  bool speaker) {
+  Progress progress(!a.quiet && speaker);
   std::string phase;
   const auto on_pass = [&](const std::string& line) {
     const std::string p = line.substr(0, line.find(' '));
@@ -64,9 +65,9 @@ SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const S
     phase = p;
     progress.update(line);
   };
-  const SmoothReport rep = smooth_mesh(mesh, o, on_pass, a.choice, model);
+  const SmoothReport rep = smooth_mesh(mesh, o, on_pass, a.choice, model, parallel);
   progress.finish();
-  if (!rep.notice.empty()) std::fprintf(stderr, "hexsmooth: %s\n", rep.notice.c_str());
+  if (!rep.notice.empty() && speaker) std::fprintf(stderr, "hexsmooth: %s\n", rep.notice.c_str());
   if (!rep.guards_intact)
     throw std::runtime_error("a kernel wrote past the end of a device buffer");
   return rep;

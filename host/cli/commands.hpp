@@ -53,8 +53,10 @@ struct MeshArgs {
 
 // Shared by the commands that smooth: option checks, the run with a progress line, the phase table.
 void resolve_smooth_args(SmoothArgs& a);
+// In a distributed run (parallel set) only the speaker (rank 0) shows progress and notices.
 SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const SmoothArgs& a,
-                                  const BoundaryModel* model = nullptr);
+                                  const BoundaryModel* model = nullptr,
+                                  const ParallelSetup* parallel = nullptr, bool speaker = true);
 void print_phases(const std::vector<std::pair<std::string, double>>& before,
                   const SmoothReport& rep,
                   const std::vector<std::pair<std::string, double>>& after);

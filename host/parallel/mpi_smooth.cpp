@@ -326,14 +326,16 @@ struct OutputChoice {
   std::string path;
   bool per_rank = false;
   bool checksum = false;
+  std::string histogram_svg;  // rank 0 draws the before/after histogram
 };
 
 // Smooths the local part of `mesh` (the whole mesh, or the part of it this rank generated: every
 // hex of this rank's part with enough layers around it) given each hex's rank; then writes the
 // output (one piece per rank, or merged on rank 0). `model` is indexed like `mesh`.
 DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t>& part,
-                                  const SmoothOptions& o, BackendChoice choice,
+                                  const SmoothOptions& o, SmoothArgs args,
                                   const BoundaryModel* model, const OutputChoice& output) {
+  BackendChoice& choice = args.choice;
   DistributedRun run;
   MPI_Comm_rank(MPI_COMM_WORLD, &run.rank);
   MPI_Comm_size(MPI_COMM_WORLD, &run.ranks);
@@ -383,7 +385,8 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
     if (devices > 1) choice.device = int(size_t(local_rank) % devices);
   }
   HexMesh local = lp.mesh;
-  run.report = smooth_mesh(local, o, {}, choice, model ? &local_model : nullptr, &setup);
+  run.report =
+      smooth_with_progress(local, o, args, model ? &local_model : nullptr, &setup, rank == 0);
   run.messages = hooks.sum(hooks.messages), run.bytes = hooks.sum(hooks.bytes);
   run.exchanges = hooks.exchanges;  // the same on every rank
   run.after = global_summary(local, lp, o.threshold, rank, ranks);
@@ -424,8 +427,6 @@ void print_run(const DistributedRun& run, const std::string& what, const SmoothO
   std::printf("%s  (method %s, %d ranks, %s decomposition, backend %s)\n", what.c_str(),
               method_name(o.method), run.ranks, run.decomposition.c_str(),
               run.report.backend.c_str());
-  if (!run.report.notice.empty())
-    std::fprintf(stderr, "hexsmooth: %s\n", run.report.notice.c_str());
   std::printf("%s", format_before_after(run.before, run.after).c_str());
   print_phases(run.phases_before, run.report, run.phases_after);
   if (run.exchanges > 0)
@@ -438,11 +439,14 @@ void print_run(const DistributedRun& run, const std::string& what, const SmoothO
                 run.ranks, piece_path(output.path, run.ranks, 0).c_str(), output.path.c_str());
   if (output.checksum)
     std::printf("checksum %s\n", checksum_hex(coordinate_checksum(run.merged)).c_str());
+  if (!output.histogram_svg.empty())
+    write_text_atomically(output.histogram_svg,
+                          histogram_svg(what.substr(0, what.find(" -> ")), run.before, &run.after));
 }
 
 // Checks the output before any work: one merged file of a known format, or Exodus pieces.
 OutputChoice output_choice(const SmoothArgs& a, const std::string& output) {
-  OutputChoice out{output, a.per_rank, a.checksum};
+  OutputChoice out{output, a.per_rank, a.checksum, a.histogram_svg};
   const std::string ext = output.substr(std::min(output.size(), output.find_last_of('.')));
   if (a.per_rank && ext != ".exo" && ext != ".e")
     throw InputError(output + ": --per-rank writes Exodus pieces; give an .exo or .e name");
@@ -522,7 +526,7 @@ int run_smooth_mpi(SmoothArgs a) {
   const SmoothOptions o = a.options.resolved();
   HexMesh mesh = read_mesh(a.input);  // every rank reads it: same partition on every rank
   const std::vector<int32_t> part = partition_hexes_metis(mesh, ranks);
-  DistributedRun run = distributed_smooth(mesh, part, o, a.choice, nullptr, output);
+  DistributedRun run = distributed_smooth(mesh, part, o, a, nullptr, output);
   write_merged(run, output);
   if (run.rank == 0) print_run(run, a.input + " -> " + a.output, o, output);
   return 0;
@@ -570,7 +574,7 @@ int run_mesh_mpi(MeshArgs a) {
   const SmoothOptions o = a.smooth.options.resolved();
   const BoundaryModel model = boundary_model(g, gen, a.fix_boundary);
   DistributedRun run =
-      distributed_smooth(gen.mesh, part, o, a.smooth.choice, a.no_smooth ? nullptr : &model, output);
+      distributed_smooth(gen.mesh, part, o, a.smooth, a.no_smooth ? nullptr : &model, output);
   run.decomposition = decomposition;
   run.phases_before.insert(run.phases_before.begin(), {"generate", generate_s});
   write_merged(run, output);
