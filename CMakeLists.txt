@@ -71,7 +71,7 @@ add_executable(hexsmooth host/cli/main.cpp host/cli/commands.cpp host/cli/mesh_c
                host/cli/progress.cpp)
 target_link_libraries(hexsmooth PRIVATE hexsmooth_core CLI11::CLI11)
 if(MPI_CXX_FOUND)
-  target_sources(hexsmooth PRIVATE host/parallel/mpi_smooth.cpp)
+  target_sources(hexsmooth PRIVATE host/parallel/mpi_smooth.cpp host/parallel/mpi_comm.cpp)
   target_link_libraries(hexsmooth PRIVATE MPI::MPI_CXX)
   target_compile_definitions(hexsmooth PRIVATE HEXSMOOTH_HAVE_MPI)
 endif()

@@ -99,7 +99,9 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size,
   const CellBox owned = part ? part->owned : CellBox::whole(s);
   GenerationComm* comm = part ? part->comm : nullptr;
   // Every rank's records, in rank order (just ours without comm).
-  auto gather = [&](BytePacker& mine) { return comm ? comm->allgather(mine.bytes()) : mine.bytes(); };
+  auto gather = [&](BytePacker& mine) {
+    return comm ? comm->allgather(mine.bytes()) : mine.bytes();
+  };
   HexMesh& m = out.mesh;
   out.kept_cells = std::count(grid.keep.begin(), grid.keep.end(), uint8_t(1));
   if (out.kept_cells == 0)
@@ -111,7 +113,8 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size,
   const int rx = region.hi[0] - region.lo[0] + 1, ry = region.hi[1] - region.lo[1] + 1,
             rz = region.hi[2] - region.lo[2] + 1;
   auto region_point = [&](int i, int j, int k) {
-    return (i - region.lo[0]) + int64_t(rx) * ((j - region.lo[1]) + int64_t(ry) * (k - region.lo[2]));
+    return (i - region.lo[0]) +
+           int64_t(rx) * ((j - region.lo[1]) + int64_t(ry) * (k - region.lo[2]));
   };
   std::vector<int32_t> local(size_t(rx) * ry * rz, -1);
   for (int k = region.lo[2]; k < region.hi[2]; ++k)
@@ -389,7 +392,8 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size,
     }
     for (int32_t n = grid_nodes; n < m.num_nodes(); ++n) {
       const auto it = lv.find(m.node_gid[n]);
-      if (it != lv.end() && it->second != level[n]) level[n] = it->second, ++out.projection_fallbacks;
+      if (it != lv.end() && it->second != level[n])
+        level[n] = it->second, ++out.projection_fallbacks;
     }
   }
   // Final projection; curves and vertices are numbered in the order of their surface ids.

@@ -23,7 +23,7 @@ struct GeneratedMesh {
   std::vector<int32_t> boundary_hex;         // per boundary face: its pillow hex
   std::vector<int32_t> boundary_surface;     // per boundary face: its surface id
   GridSize grid;
-  int64_t kept_cells = 0;       // in the whole grid
+  int64_t kept_cells = 0;  // in the whole grid
   int manifold_fixes = 0;
   int projection_fallbacks = 0;  // curve/vertex nodes that had to be projected as less
 };

@@ -93,9 +93,9 @@ void put_nemesis(int exo, const std::string& path, const HexMesh& m, const Nemes
     check(ex_put_node_cmap(exo, ids[i], nodes.data(), procs.data(), nem.rank), path,
           "ex_put_node_cmap");
   }
-  check(ex_put_processor_node_maps(exo, node_int.data(), node_bor.data(), node_ext.data(),
-                                   nem.rank),
-        path, "ex_put_processor_node_maps");
+  check(
+      ex_put_processor_node_maps(exo, node_int.data(), node_bor.data(), node_ext.data(), nem.rank),
+      path, "ex_put_processor_node_maps");
   check(ex_put_processor_elem_maps(exo, elem_int.data(), elem_bor.data(), nem.rank), path,
         "ex_put_processor_elem_maps");
 }
@@ -182,8 +182,7 @@ void get_nemesis(int exo, const std::string& path, NemesisMaps& nem) {
   for (int i = 0; i < ncmaps; ++i) {
     std::vector<int> nodes(counts[i]), procs(counts[i]);
     if (counts[i] > 0)
-      check(ex_get_node_cmap(exo, ids[i], nodes.data(), procs.data(), 0), path,
-            "ex_get_node_cmap");
+      check(ex_get_node_cmap(exo, ids[i], nodes.data(), procs.data(), 0), path, "ex_get_node_cmap");
     nem.neighbours.push_back(ids[i]);
     nem.shared.emplace_back();
     for (int n : nodes) nem.shared.back().push_back(n - 1);
@@ -218,7 +217,8 @@ HexMesh read_exodus_file(const std::string& path, NemesisMaps* nem) {
     if (dim != 3)
       throw InputError(path + ": the mesh is " + std::to_string(dim) +
                        "-dimensional; hexsmooth needs 3");
-    if (!nem && (nn <= 0 || ne <= 0)) throw InputError(path + ": the file has no nodes or no elements");
+    if (!nem && (nn <= 0 || ne <= 0))
+      throw InputError(path + ": the file has no nodes or no elements");
     m.x.resize(nn), m.y.resize(nn), m.z.resize(nn);
     check(ex_get_coord(exo, m.x.data(), m.y.data(), m.z.data()), path, "ex_get_coord");
     for (int i = 0; i < nn; ++i)

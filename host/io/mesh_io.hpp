@@ -21,8 +21,8 @@ HexMesh read_exodus(const std::string& path);
 struct NemesisMaps {
   int rank = 0, ranks = 1;
   int64_t global_nodes = 0, global_hexes = 0;
-  std::vector<int> neighbours;                 // ranks whose pieces share nodes with this one
-  std::vector<std::vector<int32_t>> shared;    // per neighbour: those nodes, in global-id order
+  std::vector<int> neighbours;               // ranks whose pieces share nodes with this one
+  std::vector<std::vector<int32_t>> shared;  // per neighbour: those nodes, in global-id order
   // Sizes in the whole mesh: of each node set (then of the "fixed" set) and each side set.
   std::vector<int64_t> node_set_sizes, side_set_sizes;
 };
@@ -30,8 +30,7 @@ struct NemesisMaps {
 std::string piece_path(const std::string& base, int ranks, int rank);
 // Writes straight to path (write_mesh and write_exodus_piece wrap it in the temporary-file
 // rename); with maps, the file is a Nemesis piece.
-void write_exodus(const std::string& path, const HexMesh& mesh,
-                  const NemesisMaps* maps = nullptr);
+void write_exodus(const std::string& path, const HexMesh& mesh, const NemesisMaps* maps = nullptr);
 // Writes the piece through a temporary file and a rename.
 void write_exodus_piece(const std::string& path, const HexMesh& piece, const NemesisMaps& maps);
 // Reads a piece; maps gets the rank, rank count, global sizes and communication maps.

@@ -72,7 +72,7 @@ HexMesh merge_pieces(const std::vector<HexMesh>& pieces, const std::vector<Nemes
   std::map<int64_t, Node> nodes;
   std::map<int64_t, std::array<int64_t, 8>> hexes;
   std::vector<std::string> node_set_names, side_set_names;
-  std::map<std::string, std::set<int64_t>> node_sets;  // by node global id
+  std::map<std::string, std::set<int64_t>> node_sets;                      // by node global id
   std::map<std::string, std::set<std::pair<int64_t, uint8_t>>> side_sets;  // (hex gid, side)
   std::string block_name;
   std::vector<std::map<int, std::vector<int64_t>>> shared(paths.size());  // piece -> rank -> gids
@@ -83,8 +83,8 @@ HexMesh merge_pieces(const std::vector<HexMesh>& pieces, const std::vector<Nemes
     if (p == 0) first = maps, block_name = piece.sets.block_name;
     if (maps.ranks != int(paths.size()) || maps.global_nodes != first.global_nodes ||
         maps.global_hexes != first.global_hexes)
-      throw InputError(paths[p] + ": its Nemesis info (" + std::to_string(maps.ranks) +
-                       " ranks, " + std::to_string(maps.global_hexes) +
+      throw InputError(paths[p] + ": its Nemesis info (" + std::to_string(maps.ranks) + " ranks, " +
+                       std::to_string(maps.global_hexes) +
                        " hexes) does not match the other pieces");
     for (int32_t n = 0; n < piece.num_nodes(); ++n) {
       const Node v{piece.x[n], piece.y[n], piece.z[n], piece.fixed[n]};
@@ -108,7 +108,8 @@ HexMesh merge_pieces(const std::vector<HexMesh>& pieces, const std::vector<Nemes
     for (const SideSet& s : piece.sets.side_sets) {
       if (!side_sets.count(s.name)) side_set_names.push_back(s.name);
       auto& all = side_sets[s.name];
-      for (size_t i = 0; i < s.hexes.size(); ++i) all.insert({piece.hex_gid[s.hexes[i]], s.sides[i]});
+      for (size_t i = 0; i < s.hexes.size(); ++i)
+        all.insert({piece.hex_gid[s.hexes[i]], s.sides[i]});
     }
     for (size_t i = 0; i < maps.neighbours.size(); ++i)
       for (int32_t n : maps.shared[i]) shared[p][maps.neighbours[i]].push_back(piece.node_gid[n]);
@@ -121,8 +122,8 @@ HexMesh merge_pieces(const std::vector<HexMesh>& pieces, const std::vector<Nemes
                          " does not match that rank's piece");
     }
   if (int64_t(nodes.size()) != first.global_nodes || int64_t(hexes.size()) != first.global_hexes)
-    throw InputError(paths[0] + ": the pieces hold " + std::to_string(nodes.size()) + " nodes and " +
-                     std::to_string(hexes.size()) + " hexes; the mesh has " +
+    throw InputError(paths[0] + ": the pieces hold " + std::to_string(nodes.size()) +
+                     " nodes and " + std::to_string(hexes.size()) + " hexes; the mesh has " +
                      std::to_string(first.global_nodes) + " and " +
                      std::to_string(first.global_hexes));
 

@@ -25,12 +25,12 @@ void grid_factors(int ranks, int& pi, int& pj, int& pk);
 
 struct LocalPart {
   HexMesh mesh;  // owned hexes, the hexes around owned nodes, one more layer; global ids kept
-  std::vector<int32_t> global_node;  // local node -> node of the whole mesh
-  std::vector<int32_t> global_hex;   // local hex -> hex of the whole mesh
-  std::vector<int32_t> hex_part;     // local hex -> the rank that owns it
-  std::vector<uint8_t> owned_node;   // this rank updates it
-  std::vector<uint8_t> owned_hex;    // this rank counts it in quality reductions
-  std::vector<int> neighbours;       // ranks this one exchanges with
+  std::vector<int32_t> global_node;              // local node -> node of the whole mesh
+  std::vector<int32_t> global_hex;               // local hex -> hex of the whole mesh
+  std::vector<int32_t> hex_part;                 // local hex -> the rank that owns it
+  std::vector<uint8_t> owned_node;               // this rank updates it
+  std::vector<uint8_t> owned_hex;                // this rank counts it in quality reductions
+  std::vector<int> neighbours;                   // ranks this one exchanges with
   std::vector<std::vector<int32_t>> send, recv;  // local nodes, per neighbour, in global-id order
 };
 

@@ -12,157 +12,18 @@
 #include "backend/opencl/devices.hpp"
 #include "generate/hex_generator.hpp"
 #include "io/mesh_io.hpp"
-#include "mesh/checksum.hpp"
 #include "io/mesh_pieces.hpp"
-#include "util/byte_pack.hpp"
+#include "mesh/checksum.hpp"
 #include "parallel/local_part.hpp"
+#include "parallel/mpi_comm.hpp"
 #include "parallel/rank_piece.hpp"
 #include "quality/quality.hpp"
 #include "smooth/colouring.hpp"
+#include "util/byte_pack.hpp"
 #include "util/errors.hpp"
 #include "util/timing.hpp"
 
 namespace hexsmooth {
-namespace {
-
-void check(int status, const char* call) {
-  if (status != MPI_SUCCESS)
-    throw std::runtime_error(std::string(call) + " failed (" + std::to_string(status) + ")");
-}
-
-class MpiHooks final : public ParallelHooks {
- public:
-  explicit MpiHooks(const LocalPart& lp) : lp_(lp) {
-    all_ = lists(lp.send, lp.recv);
-  }
-
-  // Which ghosts are in each set is the owner's knowledge: one exchange of membership flags per
-  // set tells every rank, so both sides of each message filter their lists (in global-id order)
-  // the same way.
-  void define_sets(const std::vector<std::vector<int32_t>>& sets) override {
-    const size_t nn = lp_.owned_node.size();
-    sets_.clear();
-    for (const auto& set : sets) {
-      std::vector<double> in(nn, 0.0), unused_y(nn, 0.0), unused_z(nn, 0.0);
-      for (int32_t n : set) in[n] = 1.0;
-      exchange(in, unused_y, unused_z);
-      std::vector<std::vector<int32_t>> send(lp_.send.size()), recv(lp_.recv.size());
-      for (size_t i = 0; i < lp_.send.size(); ++i) {
-        for (int32_t n : lp_.send[i])
-          if (in[n] != 0.0) send[i].push_back(n);
-        for (int32_t n : lp_.recv[i])
-          if (in[n] != 0.0) recv[i].push_back(n);
-      }
-      sets_.push_back(lists(send, recv));
-    }
-    exchanges = messages = bytes = 0;
-  }
-  const std::vector<int32_t>& send_nodes(int set) const override { return of(set).send; }
-  const std::vector<int32_t>& recv_nodes(int set) const override { return of(set).recv; }
-
-  void exchange_packed(int set, const std::vector<double>& send,
-                       std::vector<double>& recv) override {
-    const Lists& l = of(set);
-    const size_t k = lp_.neighbours.size();
-    std::vector<std::vector<double>> out(k);
-    recv.resize(3 * l.recv.size());
-    std::vector<MPI_Request> requests(2 * k);
-    size_t at = 0;
-    for (size_t i = 0; i < k; ++i) {  // ghosts from neighbour i land in recv, in list order
-      check(MPI_Irecv(recv.data() + at, int(3 * l.recv_count[i]), MPI_DOUBLE, lp_.neighbours[i], 7,
-                      MPI_COMM_WORLD, &requests[i]),
-            "MPI_Irecv");
-      at += 3 * l.recv_count[i];
-      for (int32_t j : l.send_at[i])
-        out[i].insert(out[i].end(), &send[3 * size_t(j)], &send[3 * size_t(j)] + 3);
-      check(MPI_Isend(out[i].data(), int(out[i].size()), MPI_DOUBLE, lp_.neighbours[i], 7,
-                      MPI_COMM_WORLD, &requests[k + i]),
-            "MPI_Isend");
-    }
-    check(MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE), "MPI_Waitall");
-    ++exchanges;
-    for (size_t i = 0; i < k; ++i) messages += 1, bytes += 8 * int64_t(out[i].size());
-  }
-  int64_t sum(int64_t v) override {
-    long long in = v, out = 0;
-    check(MPI_Allreduce(&in, &out, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD), "MPI_Allreduce");
-    return out;
-  }
-  double max(double v) override { return reduce(v, MPI_MAX); }
-  int64_t exchanges = 0, messages = 0, bytes = 0;  // sent by this rank
-  double min(double v) override { return reduce(v, MPI_MIN); }
-
- private:
-  double reduce(double v, MPI_Op op) {
-    double out = 0;
-    check(MPI_Allreduce(&v, &out, 1, MPI_DOUBLE, op, MPI_COMM_WORLD), "MPI_Allreduce");
-    return out;
-  }
-  // The nodes one exchange moves: per neighbour, what is sent (as places in `send`, the sorted
-  // union) and how many are received (`recv`: the neighbours' ghosts one after the other).
-  struct Lists {
-    std::vector<int32_t> send, recv;
-    std::vector<std::vector<int32_t>> send_at;
-    std::vector<size_t> recv_count;
-  };
-  static Lists lists(const std::vector<std::vector<int32_t>>& send,
-                     const std::vector<std::vector<int32_t>>& recv) {
-    Lists l;
-    for (const auto& list : send) l.send.insert(l.send.end(), list.begin(), list.end());
-    std::sort(l.send.begin(), l.send.end());
-    l.send.erase(std::unique(l.send.begin(), l.send.end()), l.send.end());
-    for (const auto& list : send) {
-      l.send_at.emplace_back();
-      for (int32_t n : list)
-        l.send_at.back().push_back(
-            int32_t(std::lower_bound(l.send.begin(), l.send.end(), n) - l.send.begin()));
-    }
-    for (const auto& list : recv) {
-      l.recv.insert(l.recv.end(), list.begin(), list.end());
-      l.recv_count.push_back(list.size());
-    }
-    return l;
-  }
-  const Lists& of(int set) const { return set < 0 ? all_ : sets_.at(size_t(set)); }
-
-  const LocalPart& lp_;
-  Lists all_;
-  std::vector<Lists> sets_;
-};
-
-class MpiGenerationComm final : public GenerationComm {
- public:
-  MpiGenerationComm() {
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
-    MPI_Comm_size(MPI_COMM_WORLD, &ranks_);
-  }
-  int rank() const override { return rank_; }
-  int ranks() const override { return ranks_; }
-  void max_bytes(std::vector<uint8_t>& v) override {
-    constexpr size_t kChunk = size_t(1) << 30;  // MPI counts are int
-    for (size_t at = 0; at < v.size(); at += kChunk)
-      check(MPI_Allreduce(MPI_IN_PLACE, v.data() + at, int(std::min(kChunk, v.size() - at)),
-                          MPI_UNSIGNED_CHAR, MPI_MAX, MPI_COMM_WORLD),
-            "MPI_Allreduce");
-  }
-  std::vector<char> allgather(std::vector<char>& mine) override {
-    int count = int(mine.size());
-    std::vector<int> counts(ranks_), offsets(ranks_, 0);
-    check(MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD),
-          "MPI_Allgather");
-    for (int r = 1; r < ranks_; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-    std::vector<char> all(size_t(offsets[ranks_ - 1]) + counts[ranks_ - 1]);
-    check(MPI_Allgatherv(mine.data(), count, MPI_BYTE, all.data(), counts.data(), offsets.data(),
-                         MPI_BYTE, MPI_COMM_WORLD),
-          "MPI_Allgatherv");
-    return all;
-  }
-
- private:
-  int rank_ = 0, ranks_ = 1;
-};
-
-}  // namespace
 
 bool launched_by_mpirun() { return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr; }
 
@@ -175,32 +36,12 @@ struct DistributedRun {
   int64_t exchanges = 0, messages = 0, bytes = 0;
   QualitySummary before, after;  // of the whole mesh, on rank 0
   std::vector<std::pair<std::string, double>> phases_before, phases_after;  // slowest rank
-  HexMesh merged;                // rank 0, unless the output is per rank (or when a checksum is asked)
+  HexMesh merged;  // rank 0, unless the output is per rank (or when a checksum is asked)
 };
 
-// Every rank's bytes, on rank 0 (elsewhere empty).
-std::vector<std::vector<char>> gather_bytes(std::vector<char>& mine, int rank, int ranks) {
-  int count = int(mine.size());
-  std::vector<int> counts(ranks), offsets(ranks, 0);
-  check(MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD), "MPI_Gather");
-  std::vector<char> all;
-  if (rank == 0) {
-    for (int r = 1; r < ranks; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-    all.resize(size_t(offsets[ranks - 1]) + counts[ranks - 1]);
-  }
-  check(MPI_Gatherv(mine.data(), count, MPI_BYTE, all.data(), counts.data(), offsets.data(),
-                    MPI_BYTE, 0, MPI_COMM_WORLD),
-        "MPI_Gatherv");
-  std::vector<std::vector<char>> out;
-  if (rank == 0)
-    for (int r = 0; r < ranks; ++r)
-      out.emplace_back(all.begin() + offsets[r], all.begin() + offsets[r] + counts[r]);
-  return out;
-}
-
 // The quality of the hexes this rank owns, combined over all ranks on rank 0.
-QualitySummary global_summary(const HexMesh& local, const LocalPart& lp, double threshold,
-                              int rank, int ranks) {
+QualitySummary global_summary(const HexMesh& local, const LocalPart& lp, double threshold, int rank,
+                              int ranks) {
   const std::vector<double> js = hex_scaled_jacobians(local);
   std::vector<int64_t> gids;
   std::vector<double> mine;
@@ -225,101 +66,6 @@ QualitySummary global_summary(const HexMesh& local, const LocalPart& lp, double 
     parts.push_back(std::move(p));
   }
   return rank == 0 ? combine(parts) : QualitySummary{};
-}
-
-void pack_piece(BytePacker& out, const HexMesh& m, const NemesisMaps& maps) {
-  out.put_vector(m.x), out.put_vector(m.y), out.put_vector(m.z);
-  out.put_vector(m.hex_nodes), out.put_vector(m.node_gid), out.put_vector(m.hex_gid);
-  out.put_vector(m.fixed), out.put_string(m.sets.block_name);
-  out.put<uint64_t>(m.sets.node_sets.size());
-  for (const NodeSet& s : m.sets.node_sets) out.put_string(s.name), out.put_vector(s.nodes);
-  out.put<uint64_t>(m.sets.side_sets.size());
-  for (const SideSet& s : m.sets.side_sets)
-    out.put_string(s.name), out.put_vector(s.hexes), out.put_vector(s.sides);
-  out.put(maps.rank), out.put(maps.ranks), out.put(maps.global_nodes), out.put(maps.global_hexes);
-  out.put_vector(maps.neighbours);
-  for (const auto& list : maps.shared) out.put_vector(list);
-  out.put_vector(maps.node_set_sizes), out.put_vector(maps.side_set_sizes);
-}
-
-HexMesh unpack_piece(const std::vector<char>& bytes, NemesisMaps& maps) {
-  ByteUnpacker in(bytes);
-  HexMesh m;
-  m.x = in.get_vector<double>(), m.y = in.get_vector<double>(), m.z = in.get_vector<double>();
-  m.hex_nodes = in.get_vector<int32_t>(), m.node_gid = in.get_vector<int64_t>();
-  m.hex_gid = in.get_vector<int64_t>(), m.fixed = in.get_vector<uint8_t>();
-  m.has_fixed_array = true;
-  m.sets.block_name = in.get_string();
-  m.sets.node_sets.resize(in.get<uint64_t>());
-  for (NodeSet& s : m.sets.node_sets) s.name = in.get_string(), s.nodes = in.get_vector<int32_t>();
-  m.sets.side_sets.resize(in.get<uint64_t>());
-  for (SideSet& s : m.sets.side_sets)
-    s.name = in.get_string(), s.hexes = in.get_vector<int32_t>(), s.sides = in.get_vector<uint8_t>();
-  maps.rank = in.get<int>(), maps.ranks = in.get<int>();
-  maps.global_nodes = in.get<int64_t>(), maps.global_hexes = in.get<int64_t>();
-  maps.neighbours = in.get_vector<int>();
-  for (size_t i = 0; i < maps.neighbours.size(); ++i) maps.shared.push_back(in.get_vector<int32_t>());
-  maps.node_set_sizes = in.get_vector<int64_t>(), maps.side_set_sizes = in.get_vector<int64_t>();
-  return m;
-}
-
-// Jones-Plassmann: in each round every owned free node whose higher-priority free neighbours all
-// have a colour takes the smallest colour they leave; then the ghosts' colours are exchanged. The
-// result is the serial greedy colouring (smooth/colouring.hpp) on any decomposition.
-std::vector<std::vector<int32_t>> distributed_colouring(const HexMesh& m, const LocalPart& lp,
-                                                        MpiHooks& hooks) {
-  const int32_t nn = m.num_nodes();
-  const MeshAdjacency adj = MeshAdjacency::build(m);
-  std::vector<uint64_t> priority(nn);
-  for (int32_t n = 0; n < nn; ++n) priority[n] = hash_global_id(m.node_gid[n]);
-  auto higher = [&](int32_t a, int32_t b) {
-    return priority[a] != priority[b] ? priority[a] > priority[b] : m.node_gid[a] > m.node_gid[b];
-  };
-  // Colours travel through the coordinate exchange as small integers held exactly in doubles.
-  std::vector<double> colour(nn, -1), unused_y(nn, 0), unused_z(nn, 0);
-  std::vector<int32_t> pending;
-  for (int32_t n = 0; n < nn; ++n)
-    if (lp.owned_node[n] && !m.fixed[n]) pending.push_back(n);
-  std::vector<uint8_t> used;
-  while (hooks.sum(int64_t(pending.size())) > 0) {
-    std::vector<std::pair<int32_t, int32_t>> ready;
-    std::vector<int32_t> waiting;
-    for (int32_t n : pending) {
-      bool blocked = false;
-      std::fill(used.begin(), used.end(), 0);
-      for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1] && !blocked; ++i) {
-        const int32_t* corners = &m.hex_nodes[8 * size_t(adj.nh_hexes[i])];
-        for (int a = 0; a < 8 && !blocked; ++a) {
-          const int32_t q = corners[a];
-          if (q == n || m.fixed[q] || !higher(q, n)) continue;
-          if (colour[q] < 0) {
-            blocked = true;
-            break;
-          }
-          const size_t c = size_t(colour[q]);
-          if (c >= used.size()) used.resize(c + 1, 0);
-          used[c] = 1;
-        }
-      }
-      if (blocked)
-        waiting.push_back(n);
-      else
-        ready.push_back({n, int32_t(std::find(used.begin(), used.end(), 0) - used.begin())});
-    }
-    for (const auto& [n, c] : ready) colour[n] = c;
-    pending.swap(waiting);
-    hooks.exchange(colour, unused_y, unused_z);
-  }
-  std::vector<std::vector<int32_t>> sets;
-  for (int32_t n = 0; n < nn; ++n) {
-    if (!lp.owned_node[n] || colour[n] < 0) continue;
-    const size_t c = size_t(colour[n]);
-    if (c >= sets.size()) sets.resize(c + 1);
-    sets[c].push_back(n);
-  }
-  // Every rank runs every colour's sub-pass (and its exchange), even with no node of it.
-  sets.resize(size_t(hooks.max(double(sets.size()))));
-  return sets;
 }
 
 struct OutputChoice {
@@ -355,7 +101,7 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
       if (lp.owned_node[n] && !lp.mesh.fixed[n]) mine.push_back(n);
     setup.colours.push_back(std::move(mine));
   } else {
-    setup.colours = distributed_colouring(lp.mesh, lp, hooks);
+    setup.colours = colour_free_nodes(lp.mesh, lp.owned_node, hooks);
   }
   hooks.exchanges = 0;
   run.phases_before.push_back({"local part", hooks.max(seconds_since(t0))});
@@ -376,10 +122,11 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
   // its machine, modulo the device count.
   if (choice.device < 0 && !std::getenv("HEXSMOOTH_DEVICE")) {
     MPI_Comm machine;
-    check(MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &machine),
-          "MPI_Comm_split_type");
+    mpi_check(
+        MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, rank, MPI_INFO_NULL, &machine),
+        "MPI_Comm_split_type");
     int local_rank = 0;
-    check(MPI_Comm_rank(machine, &local_rank), "MPI_Comm_rank");
+    mpi_check(MPI_Comm_rank(machine, &local_rank), "MPI_Comm_rank");
     MPI_Comm_free(&machine);
     const size_t devices = list_devices().size();
     if (devices > 1) choice.device = int(size_t(local_rank) % devices);
@@ -566,11 +313,11 @@ int run_mesh_mpi(MeshArgs a) {
     part = partition_hexes_metis(gen.mesh, ranks);
   }
   double generate_s = seconds_since(t0);
-  check(MPI_Allreduce(MPI_IN_PLACE, &generate_s, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD),
-        "MPI_Allreduce");
+  mpi_check(MPI_Allreduce(MPI_IN_PLACE, &generate_s, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD),
+            "MPI_Allreduce");
   long long generated = gen.mesh.num_hexes(), most = 0;
-  check(MPI_Allreduce(&generated, &most, 1, MPI_LONG_LONG, MPI_MAX, MPI_COMM_WORLD),
-        "MPI_Allreduce");
+  mpi_check(MPI_Allreduce(&generated, &most, 1, MPI_LONG_LONG, MPI_MAX, MPI_COMM_WORLD),
+            "MPI_Allreduce");
   const SmoothOptions o = a.smooth.options.resolved();
   const BoundaryModel model = boundary_model(g, gen, a.fix_boundary);
   DistributedRun run =

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <map>
 
+#include "util/byte_pack.hpp"
+
 namespace hexsmooth {
 
 HexMesh rank_piece(const HexMesh& mesh, const LocalPart& lp, const HexMesh& local,
@@ -26,13 +28,15 @@ HexMesh rank_piece(const HexMesh& mesh, const LocalPart& lp, const HexMesh& loca
   for (int32_t h = 0; h < local.num_hexes(); ++h) {
     if (!lp.owned_hex[h]) continue;
     hex_of_global[lp.global_hex[h]] = piece.num_hexes();
-    for (int a = 0; a < 8; ++a) piece.hex_nodes.push_back(piece_of[local.hex_nodes[8 * size_t(h) + a]]);
+    for (int a = 0; a < 8; ++a)
+      piece.hex_nodes.push_back(piece_of[local.hex_nodes[8 * size_t(h) + a]]);
     piece.hex_gid.push_back(local.hex_gid[h]);
   }
   piece.has_fixed_array = true;
   piece.sets.block_name = mesh.sets.block_name;
   std::vector<uint8_t> owned_global(mesh.num_nodes(), 0);
-  for (int32_t n = 0; n < local.num_nodes(); ++n) owned_global[lp.global_node[n]] = lp.owned_node[n];
+  for (int32_t n = 0; n < local.num_nodes(); ++n)
+    owned_global[lp.global_node[n]] = lp.owned_node[n];
   maps.node_set_sizes.clear(), maps.side_set_sizes.clear();
   for (const NodeSet& set : mesh.sets.node_sets) {
     NodeSet cut{set.name, {}};
@@ -74,6 +78,44 @@ HexMesh rank_piece(const HexMesh& mesh, const LocalPart& lp, const HexMesh& loca
     maps.shared.push_back(std::move(nodes));
   }
   return piece;
+}
+
+void pack_piece(BytePacker& out, const HexMesh& m, const NemesisMaps& maps) {
+  out.put_vector(m.x), out.put_vector(m.y), out.put_vector(m.z);
+  out.put_vector(m.hex_nodes), out.put_vector(m.node_gid), out.put_vector(m.hex_gid);
+  out.put_vector(m.fixed), out.put_string(m.sets.block_name);
+  out.put<uint64_t>(m.sets.node_sets.size());
+  for (const NodeSet& s : m.sets.node_sets) out.put_string(s.name), out.put_vector(s.nodes);
+  out.put<uint64_t>(m.sets.side_sets.size());
+  for (const SideSet& s : m.sets.side_sets)
+    out.put_string(s.name), out.put_vector(s.hexes), out.put_vector(s.sides);
+  out.put(maps.rank), out.put(maps.ranks), out.put(maps.global_nodes), out.put(maps.global_hexes);
+  out.put_vector(maps.neighbours);
+  for (const auto& list : maps.shared) out.put_vector(list);
+  out.put_vector(maps.node_set_sizes), out.put_vector(maps.side_set_sizes);
+}
+
+HexMesh unpack_piece(const std::vector<char>& bytes, NemesisMaps& maps) {
+  ByteUnpacker in(bytes);
+  HexMesh m;
+  m.x = in.get_vector<double>(), m.y = in.get_vector<double>(), m.z = in.get_vector<double>();
+  m.hex_nodes = in.get_vector<int32_t>(), m.node_gid = in.get_vector<int64_t>();
+  m.hex_gid = in.get_vector<int64_t>(), m.fixed = in.get_vector<uint8_t>();
+  m.has_fixed_array = true;
+  m.sets.block_name = in.get_string();
+  m.sets.node_sets.resize(in.get<uint64_t>());
+  for (NodeSet& s : m.sets.node_sets) s.name = in.get_string(), s.nodes = in.get_vector<int32_t>();
+  m.sets.side_sets.resize(in.get<uint64_t>());
+  for (SideSet& s : m.sets.side_sets)
+    s.name = in.get_string(), s.hexes = in.get_vector<int32_t>(),
+    s.sides = in.get_vector<uint8_t>();
+  maps.rank = in.get<int>(), maps.ranks = in.get<int>();
+  maps.global_nodes = in.get<int64_t>(), maps.global_hexes = in.get<int64_t>();
+  maps.neighbours = in.get_vector<int>();
+  for (size_t i = 0; i < maps.neighbours.size(); ++i)
+    maps.shared.push_back(in.get_vector<int32_t>());
+  maps.node_set_sizes = in.get_vector<int64_t>(), maps.side_set_sizes = in.get_vector<int64_t>();
+  return m;
 }
 
 }  // namespace hexsmooth

@@ -4,6 +4,7 @@
 
 #include "io/mesh_io.hpp"
 #include "parallel/local_part.hpp"
+#include "util/byte_pack.hpp"
 
 namespace hexsmooth {
 
@@ -12,5 +13,9 @@ namespace hexsmooth {
 // maps.node_set_sizes / side_set_sizes get this rank's share (owned nodes only), to be summed.
 HexMesh rank_piece(const HexMesh& mesh, const LocalPart& lp, const HexMesh& local,
                    NemesisMaps& maps);
+
+// A piece and its maps as bytes, to send to another rank, and back.
+void pack_piece(BytePacker& out, const HexMesh& piece, const NemesisMaps& maps);
+HexMesh unpack_piece(const std::vector<char>& bytes, NemesisMaps& maps);
 
 }  // namespace hexsmooth

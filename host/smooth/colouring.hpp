@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "backend/backend.hpp"
 #include "mesh/hex_mesh.hpp"
 
 namespace hexsmooth {
@@ -12,6 +13,14 @@ namespace hexsmooth {
 // colouring depends only on topology and global ids, never on storage order or decomposition.
 // Returns the nodes of each colour, in local index order.
 std::vector<std::vector<int32_t>> colour_free_nodes(const HexMesh& mesh, const MeshAdjacency& adj);
+
+// The same colouring across the ranks of a distributed run, for the nodes this rank owns (the
+// local mesh holds every hex around them): Jones-Plassmann, in rounds. In each round every owned
+// free node whose higher-priority free neighbours all have a colour takes the smallest colour
+// they leave; then the ghosts' colours are exchanged. Every rank gets every colour (some empty).
+std::vector<std::vector<int32_t>> colour_free_nodes(const HexMesh& mesh,
+                                                    const std::vector<uint8_t>& owned_node,
+                                                    ParallelHooks& hooks);
 
 // All free nodes as one set: the single Jacobi pass of the paper.
 std::vector<std::vector<int32_t>> single_free_set(const HexMesh& mesh);

@@ -338,7 +338,7 @@ class OpenClBackend final : public SmoothBackend {
       set_nodes_, fixed_;
   cl::Buffer marked_, touches_, alpha_, target_, hex_js_, f0_, neg0_, dir_, has_dir_;
   cl::Buffer group_int_, group_double_;
-  cl::Buffer send_list_, recv_list_, send_buf_, recv_buf_;  // ghost exchange
+  cl::Buffer send_list_, recv_list_, send_buf_, recv_buf_;              // ghost exchange
   std::vector<int> send_begin_, send_count_, recv_begin_, recv_count_;  // per set id, -1 last
   bool saved_ = false;
   std::vector<std::pair<cl::Buffer, size_t>> guarded_;  // buffer, bytes before its guard
