@@ -318,8 +318,11 @@ int run_mesh_mpi(MeshArgs a) {
   long long generated = gen.mesh.num_hexes(), most = 0;
   mpi_check(MPI_Allreduce(&generated, &most, 1, MPI_LONG_LONG, MPI_MAX, MPI_COMM_WORLD),
             "MPI_Allreduce");
-  const SmoothOptions o = a.smooth.options.resolved();
-  const BoundaryModel model = boundary_model(g, gen, a.fix_boundary);
+  SmoothOptions o = a.smooth.options.resolved();
+  // --no-smooth: the mesh as generated (its fixed flags too) through the same path, no passes.
+  if (a.no_smooth) o.laplace_iters = 0, o.opt_iters = 0;
+  const BoundaryModel model =
+      a.no_smooth ? BoundaryModel{} : boundary_model(g, gen, a.fix_boundary);
   DistributedRun run =
       distributed_smooth(gen.mesh, part, o, a.smooth, a.no_smooth ? nullptr : &model, output);
   run.decomposition = decomposition;

@@ -63,6 +63,10 @@ check "without the generation halo the run does not match (exit $rc)" $ok
 serial mesh "$examples/tube.json" --cells 32 --backend reference
 same_as_serial "mesh tube 32 cells" 3 mesh "$examples/tube.json" --cells 32
 
+# The mesh as generated (--no-smooth), distributed: the serial run's bits too.
+serial mesh "$examples/sphere.json" --cells 16 --no-smooth
+same_as_serial "mesh sphere --no-smooth" 3 mesh "$examples/sphere.json" --cells 16 --no-smooth
+
 # The other decomposition for generated meshes, and explicit grid blocks.
 serial mesh "$examples/rimmed-hole.json" --cells 16 --backend reference
 for np in 1 2 3 4 6; do
