@@ -53,6 +53,8 @@ struct MeshArgs {
 
 // Shared by the commands that smooth: option checks, the run with a progress line, the phase table.
 void resolve_smooth_args(SmoothArgs& a);
+// The same for `mesh`: the smoothing options, --surface-opt, one of --cells / --cell-size.
+void resolve_mesh_args(MeshArgs& a);
 // In a distributed run (parallel set) only the speaker (rank 0) shows progress and notices.
 SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const SmoothArgs& a,
                                   const BoundaryModel* model = nullptr,

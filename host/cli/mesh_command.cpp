@@ -21,11 +21,17 @@ std::string stem(const std::string& path) {
 
 }  // namespace
 
-int run_mesh(MeshArgs a) {
+void resolve_mesh_args(MeshArgs& a) {
   resolve_smooth_args(a.smooth);
   if (a.surface_opt != "on" && a.surface_opt != "off")
     throw InputError("--surface-opt " + a.surface_opt + ": use on or off");
   a.smooth.options.surface_opt = a.surface_opt == "on";
+  if (a.cell_size > 0 && a.cells > 0) throw InputError("give --cell-size or --cells, not both");
+  if (a.cell_size <= 0 && a.cells <= 0) a.cells = 32;
+}
+
+int run_mesh(MeshArgs a) {
+  resolve_mesh_args(a);
   const bool builtin = a.geometry.empty();
   std::vector<std::string> outputs;
   if (!a.output.empty())
@@ -35,8 +41,6 @@ int run_mesh(MeshArgs a) {
   else
     outputs.push_back(stem(a.geometry) + ".exo");
   for (const std::string& out : outputs) check_output_path(out);
-  if (a.cell_size > 0 && a.cells > 0) throw InputError("give --cell-size or --cells, not both");
-  if (a.cell_size <= 0 && a.cells <= 0) a.cells = 32;
 
   auto t0 = std::chrono::steady_clock::now();
   const Geometry g = builtin ? parse_geometry(default_geometry_json(), "built-in geometry")

@@ -282,11 +282,9 @@ int run_smooth_mpi(SmoothArgs a) {
 int run_mesh_mpi(MeshArgs a) {
   int ranks = 1;
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-  resolve_smooth_args(a.smooth);
-  a.smooth.options.surface_opt = a.surface_opt != "off";
+  resolve_mesh_args(a);
   if (a.output.empty()) throw InputError("mesh under mpirun needs -o OUT (.exo, .e, .vtu or .vtk)");
   const OutputChoice output = output_choice(a.smooth, a.output);
-  if (a.cell_size <= 0 && a.cells <= 0) a.cells = 32;
   if (a.decomp != "grid" && a.decomp != "metis")
     throw InputError("--decomp " + a.decomp + ": use grid or metis");
   const Geometry g = a.geometry.empty()
