@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "io/mesh_io.hpp"
@@ -103,6 +104,14 @@ void put_nemesis(int exo, const std::string& path, const HexMesh& m, const Nemes
 }  // namespace
 
 void write_exodus(const std::string& path, const HexMesh& m, const NemesisMaps* nem) {
+  // This writer uses Exodus's 32-bit integer API: refuse what would wrap rather than write it.
+  int64_t largest = std::max<int64_t>(m.num_nodes(), m.num_hexes());
+  for (const auto* ids : {&m.node_gid, &m.hex_gid})
+    for (int64_t id : *ids) largest = std::max(largest, id + 1);
+  if (nem) largest = std::max({largest, nem->global_nodes, nem->global_hexes});
+  if (largest > INT32_MAX)
+    throw InputError(path + ": ids or sizes up to " + std::to_string(largest) +
+                     " do not fit Exodus's 32-bit integers as written here; write .vtu instead");
   int cpu_ws = sizeof(double), io_ws = sizeof(double);
   const int exo = ex_create(path.c_str(), EX_CLOBBER, &cpu_ws, &io_ws);
   if (exo < 0) throw InputError(path + ": cannot create the Exodus file");

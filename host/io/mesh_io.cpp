@@ -9,6 +9,8 @@
 #include <charconv>
 #include <cstdio>
 #include <cstring>
+#include <exception>
+#include <functional>
 #include <string>
 
 #include "util/errors.hpp"
@@ -141,11 +143,21 @@ FILE* open_temp(const std::string& path, std::string& temp_path) {
   return fdopen(fd, "wb");
 }
 
+// A message about the temporary file, naming the file the user asked for instead.
+std::string naming(std::string why, const std::string& temp, const std::string& path) {
+  for (size_t at; !temp.empty() && (at = why.find(temp)) != std::string::npos;)
+    why.replace(at, temp.size(), path);
+  return why;
+}
+
 // The Exodus library writes the file itself: into the temporary file, then renamed into place.
 void exodus_via_temp(const std::string& path, const std::string& temp, const HexMesh& mesh,
                      const NemesisMaps* maps) {
   try {
     write_exodus(temp, mesh, maps);
+  } catch (const InputError& e) {
+    std::remove(temp.c_str());
+    throw InputError(naming(e.what(), temp, path));
   } catch (...) {
     std::remove(temp.c_str());
     throw;
@@ -166,10 +178,30 @@ std::string piece_path(const std::string& base, int ranks, int rank) {
   return base + "." + std::to_string(ranks) + "." + r;
 }
 
-void write_exodus_piece(const std::string& path, const HexMesh& piece, const NemesisMaps& maps) {
+bool write_exodus_piece(const std::string& path, const HexMesh& piece, const NemesisMaps& maps,
+                        const std::function<bool(bool)>& all_written) {
   std::string temp;
-  std::fclose(open_temp(path, temp));
-  exodus_via_temp(path, temp, piece, &maps);
+  std::exception_ptr failure;
+  try {
+    std::fclose(open_temp(path, temp));
+    write_exodus(temp, piece, &maps);
+  } catch (const InputError& e) {
+    failure = std::make_exception_ptr(InputError(naming(e.what(), temp, path)));
+  } catch (...) {
+    failure = std::current_exception();
+  }
+  const bool everyone = all_written ? all_written(!failure) : !failure;
+  if (failure || !everyone) {
+    if (!temp.empty()) std::remove(temp.c_str());
+    if (failure) std::rethrow_exception(failure);
+    return false;
+  }
+  if (std::rename(temp.c_str(), path.c_str()) != 0) {
+    const std::string why = std::strerror(errno);
+    std::remove(temp.c_str());
+    throw InputError(path + ": write failed (" + why + ")");
+  }
+  return true;
 }
 
 void check_output_path(const std::string& path) {

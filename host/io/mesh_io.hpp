@@ -4,6 +4,7 @@
 // output is never left half-written.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -31,8 +32,11 @@ std::string piece_path(const std::string& base, int ranks, int rank);
 // Writes straight to path (write_mesh and write_exodus_piece wrap it in the temporary-file
 // rename); with maps, the file is a Nemesis piece.
 void write_exodus(const std::string& path, const HexMesh& mesh, const NemesisMaps* maps = nullptr);
-// Writes the piece through a temporary file and a rename.
-void write_exodus_piece(const std::string& path, const HexMesh& piece, const NemesisMaps& maps);
+// Writes the piece through a temporary file and a rename. With all_written (given whether this
+// piece was written, says whether every rank's was), the rename happens only when all were, so a
+// failing rank leaves no piece of this run and no temporary file; returns whether it renamed.
+bool write_exodus_piece(const std::string& path, const HexMesh& piece, const NemesisMaps& maps,
+                        const std::function<bool(bool)>& all_written = {});
 // Reads a piece; maps gets the rank, rank count, global sizes and communication maps.
 HexMesh read_exodus_piece(const std::string& path, NemesisMaps& maps);
 

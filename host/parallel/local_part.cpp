@@ -149,8 +149,12 @@ LocalPart build_local_part(const HexMesh& mesh, const MeshAdjacency& adj,
     std::sort(v.begin(), v.end(),
               [&](int32_t a, int32_t b) { return mesh.node_gid[a] < mesh.node_gid[b]; });
   };
-  std::vector<uint8_t> owns_here(ranks, 0);  // ranks that own a node of this mesh
-  for (int32_t o : owner) owns_here[o] = 1;
+  // Ranks with something here: a node or a hex (a rank can own hexes whose every node belongs to
+  // a lower rank; it still holds them and waits for their nodes).
+  std::vector<uint8_t> owns_here(ranks, 0);
+  for (int32_t o : owner)
+    if (o < ranks) owns_here[o] = 1;  // (a node in no hex has no owner)
+  for (int32_t p : hex_part) owns_here[p] = 1;
   for (int q = 0; q < ranks; ++q) {
     if (q == rank || !owns_here[q]) continue;
     const std::vector<uint8_t> theirs = nodes_of(mesh, held_hexes(mesh, adj, hex_part, owner, q));

@@ -17,6 +17,8 @@ namespace hexsmooth {
 
 // Throws std::runtime_error naming the call unless status is MPI_SUCCESS.
 void mpi_check(int status, const char* call);
+// bytes as an MPI count; throws std::runtime_error beyond 2 GiB.
+int message_size(size_t bytes);
 
 class MpiHooks final : public ParallelHooks {
  public:
@@ -133,10 +135,13 @@ class MpiGenerationComm final : public GenerationComm {
                 "MPI_Allreduce");
   }
   std::vector<char> allgather(std::vector<char>& mine) override {
-    int count = int(mine.size());
+    int count = message_size(mine.size());
     std::vector<int> counts(ranks_), offsets(ranks_, 0);
     mpi_check(MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD),
               "MPI_Allgather");
+    int64_t total = 0;  // the records of the whole boundary: small, but checked
+    for (int r = 0; r < ranks_; ++r) total += counts[r];
+    message_size(size_t(total));
     for (int r = 1; r < ranks_; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
     std::vector<char> all(size_t(offsets[ranks_ - 1]) + counts[ranks_ - 1]);
     mpi_check(MPI_Allgatherv(mine.data(), count, MPI_BYTE, all.data(), counts.data(),

@@ -148,7 +148,9 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
   const HexMesh piece = rank_piece(mesh, lp, local, maps);
   for (auto* sizes : {&maps.node_set_sizes, &maps.side_set_sizes})
     for (int64_t& v : *sizes) v = hooks.sum(v);
-  if (output.per_rank) write_exodus_piece(piece_path(output.path, ranks, rank), piece, maps);
+  if (output.per_rank)  // renamed into place only once every rank has written its piece
+    write_exodus_piece(piece_path(output.path, ranks, rank), piece, maps,
+                       [&](bool written) { return hooks.min(written ? 1.0 : 0.0) > 0; });
   if (!output.per_rank || output.checksum) {  // rank 0 puts the pieces together
     BytePacker pack;
     pack_piece(pack, piece, maps);
@@ -272,6 +274,14 @@ int run_smooth_mpi(SmoothArgs a) {
   const OutputChoice output = output_choice(a, a.output);
   const SmoothOptions o = a.options.resolved();
   HexMesh mesh = read_mesh(a.input);  // every rank reads it: same partition on every rank
+  std::vector<uint8_t> in_a_hex(mesh.num_nodes(), 0);
+  for (int32_t n : mesh.hex_nodes) in_a_hex[n] = 1;
+  const auto lone = std::find(in_a_hex.begin(), in_a_hex.end(), 0);
+  if (lone != in_a_hex.end())
+    throw InputError(a.input + ": node " +
+                     std::to_string(mesh.node_gid[lone - in_a_hex.begin()] + 1) +
+                     " is in no hex; a distributed run needs every node in a hex (smooth this "
+                     "mesh without mpirun, or drop the node)");
   const std::vector<int32_t> part = partition_hexes_metis(mesh, ranks);
   DistributedRun run = distributed_smooth(mesh, part, o, a, nullptr, output);
   write_merged(run, output);

@@ -114,6 +114,21 @@ ok=1
 [ $rc = 2 ] && grep -q "pieces.exo.3.1: missing" "$work/merge.txt" && [ ! -e "$work/bad-merge.exo" ] && ok=0
 check "merge with a missing piece exits 2 naming it (exit $rc)" $ok
 
+# Many ranks on a small mesh: METIS gives some ranks hexes whose every node belongs to a lower
+# rank (they own no node but still wait for their hexes' nodes).
+serial smooth "$data/hex_5_tangled.vtk" --backend reference
+same_as_serial "hex_5_tangled 11 ranks" 11 smooth "$data/hex_5_tangled.vtk" --backend reference
+
+# A node in no hex cannot be placed on a rank: refused (exit 2) naming the file and the node.
+# (hex_5_tangled.vtk: POINTS, CELLS, CELL_TYPES, then its one point array `fixed`, last.)
+awk '/^POINTS/ {print "POINTS 217 float"; next} /^CELLS/ {print "0 0 0"} /^POINT_DATA/ {print "POINT_DATA 217"; next} {print} END {print "0"}' \
+  "$data/hex_5_tangled.vtk" > "$work/lone.vtk"
+timeout 60 mpirun --oversubscribe -np 2 "$exe" smooth "$work/lone.vtk" -o "$work/lone-out.vtk" -q > "$work/lone.txt" 2>&1
+rc=$?
+ok=1
+[ $rc != 0 ] && grep -q "lone.vtk: node 217 is in no hex" "$work/lone.txt" && [ ! -e "$work/lone-out.vtk" ] && ok=0
+check "a node in no hex under mpirun is refused naming it (exit $rc)" $ok
+
 # One rank fails mid-run: every rank exits non-zero within seconds, with that rank's message.
 start=$(date +%s)
 HEXSMOOTH_FAIL_RANK=1 timeout 60 mpirun --oversubscribe -np 3 "$exe" smooth "$data/pave2.e.vtk" \
