@@ -118,13 +118,6 @@ void write_vtu(Out& o, const HexMesh& m, const std::vector<double>& js) {
   o << "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
 }
 
-std::string extension(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  const size_t dot = path.find_last_of('.');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-  return path.substr(dot);
-}
-
 std::string folder_of(const std::string& path) {
   const size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? "." : path.substr(0, slash + 1);
@@ -150,26 +143,14 @@ std::string naming(std::string why, const std::string& temp, const std::string& 
   return why;
 }
 
-// The Exodus library writes the file itself: into the temporary file, then renamed into place.
-void exodus_via_temp(const std::string& path, const std::string& temp, const HexMesh& mesh,
-                     const NemesisMaps* maps) {
-  try {
-    write_exodus(temp, mesh, maps);
-  } catch (const InputError& e) {
-    std::remove(temp.c_str());
-    throw InputError(naming(e.what(), temp, path));
-  } catch (...) {
-    std::remove(temp.c_str());
-    throw;
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(temp.c_str());
-    throw InputError(path + ": write failed (" + why + ")");
-  }
-}
-
 }  // namespace
+
+std::string extension(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+  return path.substr(dot);
+}
 
 std::string piece_path(const std::string& base, int ranks, int rank) {
   std::string r = std::to_string(rank);
@@ -178,13 +159,18 @@ std::string piece_path(const std::string& base, int ranks, int rank) {
   return base + "." + std::to_string(ranks) + "." + r;
 }
 
-bool write_exodus_piece(const std::string& path, const HexMesh& piece, const NemesisMaps& maps,
-                        const std::function<bool(bool)>& all_written) {
+namespace {
+
+// The Exodus library writes the file itself: into a temporary file beside path, renamed into
+// place only when it was written (and, with all_written, when every rank's was); otherwise
+// removed. Returns whether it renamed.
+bool exodus_into_place(const std::string& path, const HexMesh& mesh, const NemesisMaps* maps,
+                       const std::function<bool(bool)>& all_written) {
   std::string temp;
   std::exception_ptr failure;
   try {
     std::fclose(open_temp(path, temp));
-    write_exodus(temp, piece, &maps);
+    write_exodus(temp, mesh, maps);
   } catch (const InputError& e) {
     failure = std::make_exception_ptr(InputError(naming(e.what(), temp, path)));
   } catch (...) {
@@ -204,6 +190,13 @@ bool write_exodus_piece(const std::string& path, const HexMesh& piece, const Nem
   return true;
 }
 
+}  // namespace
+
+bool write_exodus_piece(const std::string& path, const HexMesh& piece, const NemesisMaps& maps,
+                        const std::function<bool(bool)>& all_written) {
+  return exodus_into_place(path, piece, &maps, all_written);
+}
+
 void check_output_path(const std::string& path) {
   const std::string ext = extension(path);
   if (ext != ".vtk" && ext != ".vtu" && ext != ".exo" && ext != ".e")
@@ -216,13 +209,12 @@ void check_output_path(const std::string& path) {
 
 void write_mesh(const std::string& path, const HexMesh& mesh, const std::vector<double>& hex_js) {
   check_output_path(path);
-  std::string temp;
-  FILE* f = open_temp(path, temp);
   if (extension(path) == ".exo" || extension(path) == ".e") {
-    std::fclose(f);
-    exodus_via_temp(path, temp, mesh, nullptr);
+    exodus_into_place(path, mesh, nullptr, {});
     return;
   }
+  std::string temp;
+  FILE* f = open_temp(path, temp);
   bool ok;
   {
     Out o(f);

@@ -12,6 +12,9 @@
 
 namespace hexsmooth {
 
+// The file name's extension with its dot (".exo"), or "" when it has none.
+std::string extension(const std::string& path);
+
 // Reads a mesh; throws InputError naming the file (and line) on anything malformed.
 HexMesh read_mesh(const std::string& path);
 HexMesh read_vtk_legacy(const std::string& path);

@@ -196,7 +196,7 @@ void print_run(const DistributedRun& run, const std::string& what, const SmoothO
 // Checks the output before any work: one merged file of a known format, or Exodus pieces.
 OutputChoice output_choice(const SmoothArgs& a, const std::string& output) {
   OutputChoice out{output, a.per_rank, a.checksum, a.histogram_svg};
-  const std::string ext = output.substr(std::min(output.size(), output.find_last_of('.')));
+  const std::string ext = extension(output);
   if (a.per_rank && ext != ".exo" && ext != ".e")
     throw InputError(output + ": --per-rank writes Exodus pieces; give an .exo or .e name");
   check_output_path(output);  // every rank: the pieces go beside it
@@ -209,10 +209,6 @@ void write_merged(DistributedRun& run, const OutputChoice& output) {
   write_mesh(output.path, run.merged, hex_scaled_jacobians(run.merged));
   run.phases_after.push_back({"write", seconds_since(t0)});
 }
-
-}  // namespace
-
-namespace {
 
 // Grid blocks, pi x pj x pk of them (0: the most even factors of the rank count, the most
 // blocks along the axis with the most cells, so that the interfaces stay small).
