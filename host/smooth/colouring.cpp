@@ -12,18 +12,71 @@ uint64_t hash_global_id(int64_t gid) {
   return z ^ (z >> 31);
 }
 
+namespace {
+
+// The greedy order: priorities hashed from global ids, ties broken by the id.
+class GreedyOrder {
+ public:
+  explicit GreedyOrder(const HexMesh& mesh) : gid_(mesh.node_gid), priority_(gid_.size()) {
+    for (size_t n = 0; n < gid_.size(); ++n) priority_[n] = hash_global_id(gid_[n]);
+  }
+  bool before(int32_t a, int32_t b) const {
+    return priority_[a] != priority_[b] ? priority_[a] > priority_[b] : gid_[a] > gid_[b];
+  }
+
+ private:
+  const std::vector<int64_t>& gid_;
+  std::vector<uint64_t> priority_;
+};
+
+// Node n's greedy colour: the smallest colour not taken by a free neighbour (a node sharing a hex)
+// that comes before it; or -1 when such a neighbour has no colour yet (< 0), which *waiting_on
+// then names. Colour holds integers (a distributed run keeps them in doubles for the exchange).
+template <typename Colour>
+int32_t greedy_colour(const HexMesh& mesh, const MeshAdjacency& adj, const GreedyOrder& order,
+                      const std::vector<Colour>& colour, int32_t n, std::vector<uint8_t>& used,
+                      int32_t* waiting_on) {
+  std::fill(used.begin(), used.end(), 0);
+  for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i) {
+    const int32_t* corners = &mesh.hex_nodes[8 * size_t(adj.nh_hexes[i])];
+    for (int a = 0; a < 8; ++a) {
+      const int32_t m = corners[a];
+      if (m == n || mesh.fixed[m] || !order.before(m, n)) continue;
+      if (colour[m] < 0) {
+        *waiting_on = m;
+        return -1;
+      }
+      const size_t c = size_t(colour[m]);
+      if (c >= used.size()) used.resize(c + 1, 0);
+      used[c] = 1;
+    }
+  }
+  return static_cast<int32_t>(std::find(used.begin(), used.end(), 0) - used.begin());
+}
+
+// The nodes of each colour, in local index order (only the owned ones, where owned is given).
+template <typename Colour>
+std::vector<std::vector<int32_t>> nodes_by_colour(const std::vector<Colour>& colour,
+                                                  const std::vector<uint8_t>* owned) {
+  std::vector<std::vector<int32_t>> sets;
+  for (int32_t n = 0; n < int32_t(colour.size()); ++n) {
+    if (colour[n] < 0 || (owned && !(*owned)[n])) continue;
+    const size_t c = size_t(colour[n]);
+    if (c >= sets.size()) sets.resize(c + 1);
+    sets[c].push_back(n);
+  }
+  return sets;
+}
+
+}  // namespace
+
 std::vector<std::vector<int32_t>> colour_free_nodes(const HexMesh& mesh, const MeshAdjacency& adj) {
   // Greedy colouring in decreasing priority order: colour(n) = the smallest colour not taken by a
   // neighbour (a node sharing a hex) of higher priority. Evaluated by a depth-first walk from each
   // node in storage order towards its higher-priority neighbours, so every step touches nodes that
   // are close in the mesh (and in memory); the result is the same as sorting by priority.
   const int32_t nn = mesh.num_nodes();
-  std::vector<uint64_t> priority(nn);
-  for (int32_t n = 0; n < nn; ++n) priority[n] = hash_global_id(mesh.node_gid[n]);
-  auto higher = [&](int32_t a, int32_t b) {  // a before b in the greedy order
-    return priority[a] != priority[b] ? priority[a] > priority[b]
-                                      : mesh.node_gid[a] > mesh.node_gid[b];
-  };
+  const GreedyOrder order(mesh);
   std::vector<int32_t> colour(nn, -1);
   std::vector<uint8_t> used;
   std::vector<int32_t> stack;
@@ -32,34 +85,17 @@ std::vector<std::vector<int32_t>> colour_free_nodes(const HexMesh& mesh, const M
     stack.push_back(start);
     while (!stack.empty()) {
       const int32_t n = stack.back();
-      bool waiting = false;  // a higher-priority neighbour still needs its colour
-      std::fill(used.begin(), used.end(), 0);
-      for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1] && !waiting; ++i) {
-        const int32_t* corners = &mesh.hex_nodes[8 * size_t(adj.nh_hexes[i])];
-        for (int a = 0; a < 8; ++a) {
-          const int32_t m = corners[a];
-          if (m == n || mesh.fixed[m] || !higher(m, n)) continue;
-          if (colour[m] < 0) {
-            stack.push_back(m);
-            waiting = true;
-            break;
-          }
-          if (size_t(colour[m]) >= used.size()) used.resize(colour[m] + 1, 0);
-          used[colour[m]] = 1;
-        }
+      int32_t waiting_on = -1;  // a higher-priority neighbour that still needs its colour
+      const int32_t c = greedy_colour(mesh, adj, order, colour, n, used, &waiting_on);
+      if (c < 0) {
+        stack.push_back(waiting_on);
+        continue;
       }
-      if (waiting) continue;
-      colour[n] = static_cast<int32_t>(std::find(used.begin(), used.end(), 0) - used.begin());
+      colour[n] = c;
       stack.pop_back();
     }
   }
-  std::vector<std::vector<int32_t>> sets;
-  for (int32_t n = 0; n < nn; ++n) {
-    if (colour[n] < 0) continue;
-    if (size_t(colour[n]) >= sets.size()) sets.resize(colour[n] + 1);
-    sets[colour[n]].push_back(n);
-  }
-  return sets;
+  return nodes_by_colour(colour, nullptr);
 }
 
 std::vector<std::vector<int32_t>> colour_free_nodes(const HexMesh& m,
@@ -67,11 +103,7 @@ std::vector<std::vector<int32_t>> colour_free_nodes(const HexMesh& m,
                                                     ParallelHooks& hooks) {
   const int32_t nn = m.num_nodes();
   const MeshAdjacency adj = MeshAdjacency::build(m);
-  std::vector<uint64_t> priority(nn);
-  for (int32_t n = 0; n < nn; ++n) priority[n] = hash_global_id(m.node_gid[n]);
-  auto higher = [&](int32_t a, int32_t b) {
-    return priority[a] != priority[b] ? priority[a] > priority[b] : m.node_gid[a] > m.node_gid[b];
-  };
+  const GreedyOrder order(m);
   // Colours travel through the coordinate exchange as small integers held exactly in doubles.
   std::vector<double> colour(nn, -1), unused_y(nn, 0), unused_z(nn, 0);
   std::vector<int32_t> pending;
@@ -79,41 +111,21 @@ std::vector<std::vector<int32_t>> colour_free_nodes(const HexMesh& m,
     if (owned_node[n] && !m.fixed[n]) pending.push_back(n);
   std::vector<uint8_t> used;
   while (hooks.sum(int64_t(pending.size())) > 0) {
-    std::vector<std::pair<int32_t, int32_t>> ready;
+    std::vector<std::pair<int32_t, int32_t>> ready;  // decided on the colours at the round's start
     std::vector<int32_t> waiting;
     for (int32_t n : pending) {
-      bool blocked = false;
-      std::fill(used.begin(), used.end(), 0);
-      for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1] && !blocked; ++i) {
-        const int32_t* corners = &m.hex_nodes[8 * size_t(adj.nh_hexes[i])];
-        for (int a = 0; a < 8 && !blocked; ++a) {
-          const int32_t q = corners[a];
-          if (q == n || m.fixed[q] || !higher(q, n)) continue;
-          if (colour[q] < 0) {
-            blocked = true;
-            break;
-          }
-          const size_t c = size_t(colour[q]);
-          if (c >= used.size()) used.resize(c + 1, 0);
-          used[c] = 1;
-        }
-      }
-      if (blocked)
+      int32_t waiting_on = -1;
+      const int32_t c = greedy_colour(m, adj, order, colour, n, used, &waiting_on);
+      if (c < 0)
         waiting.push_back(n);
       else
-        ready.push_back({n, int32_t(std::find(used.begin(), used.end(), 0) - used.begin())});
+        ready.push_back({n, c});
     }
     for (const auto& [n, c] : ready) colour[n] = c;
     pending.swap(waiting);
     hooks.exchange(colour, unused_y, unused_z);
   }
-  std::vector<std::vector<int32_t>> sets;
-  for (int32_t n = 0; n < nn; ++n) {
-    if (!owned_node[n] || colour[n] < 0) continue;
-    const size_t c = size_t(colour[n]);
-    if (c >= sets.size()) sets.resize(c + 1);
-    sets[c].push_back(n);
-  }
+  std::vector<std::vector<int32_t>> sets = nodes_by_colour(colour, &owned_node);
   // Every rank runs every colour's sub-pass (and its exchange), even with no node of it.
   sets.resize(size_t(hooks.max(double(sets.size()))));
   return sets;
