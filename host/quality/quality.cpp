@@ -51,7 +51,7 @@ bool worse(const std::pair<int64_t, double>& a, const std::pair<int64_t, double>
 }
 }  // namespace
 
-QualitySummary combine(const std::vector<QualitySummary>& parts) {
+QualitySummary combine(const std::vector<QualitySummary>& parts, int worst_count) {
   QualitySummary q = parts.at(0);
   std::vector<std::pair<int64_t, double>> worst = q.worst;
   for (size_t p = 1; p < parts.size(); ++p) {
@@ -63,7 +63,7 @@ QualitySummary combine(const std::vector<QualitySummary>& parts) {
     worst.insert(worst.end(), r.worst.begin(), r.worst.end());
   }
   std::sort(worst.begin(), worst.end(), worse);
-  worst.resize(std::min(worst.size(), std::max<size_t>(parts[0].worst.size(), 10)));
+  worst.resize(std::min(worst.size(), static_cast<size_t>(std::max(0, worst_count))));
   q.worst = worst;
   q.mean_js = q.hexes ? static_cast<double>(q.js_sum) / kMeanScale / double(q.hexes) : 0.0;
   return q;

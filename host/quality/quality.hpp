@@ -32,8 +32,8 @@ QualitySummary summarize(const HexMesh& mesh, const std::vector<double>& js, dou
 // The same from global hex ids and their Js (a rank's owned hexes, say).
 QualitySummary summarize(const std::vector<int64_t>& hex_gid, int64_t nodes,
                          const std::vector<double>& js, double threshold, int worst_count = 10);
-// Sums summaries of disjoint parts of one mesh (the worst hexes merged).
-QualitySummary combine(const std::vector<QualitySummary>& parts);
+// Sums summaries of disjoint parts of one mesh (the worst hexes merged, as summarize keeps them).
+QualitySummary combine(const std::vector<QualitySummary>& parts, int worst_count = 10);
 std::string histogram_label(int bin);
 
 std::string format_quality_table(const QualitySummary& q);

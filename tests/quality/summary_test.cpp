@@ -61,3 +61,34 @@ TEST(QualitySummary, JsonAndSvgCarryTheFigures) {
 
 }  // namespace
 }  // namespace hexsmooth
+
+namespace hexsmooth {
+namespace {
+
+// What a distributed run does: each rank summarizes its hexes, rank 0 combines; the same figures,
+// to the bit, as summarizing the whole mesh.
+TEST(QualitySummary, PartsCombineToTheWhole) {
+  const HexMesh mesh = make_perturbed_grid(7, 9, 11, 0.7, 3);
+  const std::vector<double> js = hex_scaled_jacobians(mesh);
+  const QualitySummary whole = summarize(mesh, js, 0.2);
+  std::vector<QualitySummary> parts;
+  for (int p = 0; p < 3; ++p) {  // hexes h with h % 3 == p
+    std::vector<int64_t> gids;
+    std::vector<double> mine;
+    for (int32_t h = p; h < mesh.num_hexes(); h += 3)
+      gids.push_back(mesh.hex_gid[h]), mine.push_back(js[h]);
+    parts.push_back(summarize(gids, p == 0 ? mesh.num_nodes() : 0, mine, 0.2));
+  }
+  const QualitySummary q = combine(parts);
+  EXPECT_EQ(q.hexes, whole.hexes);
+  EXPECT_EQ(q.nodes, whole.nodes);
+  EXPECT_EQ(q.min_js, whole.min_js);
+  EXPECT_EQ(q.mean_js, whole.mean_js);  // exact: the fixed-point sums add up
+  EXPECT_EQ(q.inverted, whole.inverted);
+  EXPECT_EQ(q.below_threshold, whole.below_threshold);
+  EXPECT_EQ(q.histogram, whole.histogram);
+  EXPECT_EQ(q.worst, whole.worst);
+}
+
+}  // namespace
+}  // namespace hexsmooth
