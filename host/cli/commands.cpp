@@ -34,14 +34,10 @@ void write_text_atomically(const std::string& path, const std::string& text) {
   }
 }
 
-namespace {
-
 std::string base_name(const std::string& path) {
   const size_t slash = path.find_last_of('/');
   return slash == std::string::npos ? path : path.substr(slash + 1);
 }
-
-}  // namespace
 
 void print_phases(const std::vector<std::pair<std::string, double>>& before,
                   const SmoothReport& rep,

@@ -63,6 +63,9 @@ void print_phases(const std::vector<std::pair<std::string, double>>& before,
                   const SmoothReport& rep,
                   const std::vector<std::pair<std::string, double>>& after);
 
+// The file name without its folders (a histogram's title).
+std::string base_name(const std::string& path);
+
 // Writes a small text file (an SVG picture) through a temporary file and a rename.
 void write_text_atomically(const std::string& path, const std::string& text);
 

@@ -171,10 +171,11 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
   return run;
 }
 
-void print_run(const DistributedRun& run, const std::string& what, const SmoothOptions& o,
-               const OutputChoice& output) {
-  std::printf("%s  (method %s, %d ranks, %s decomposition, backend %s)\n", what.c_str(),
-              method_name(o.method), run.ranks, run.decomposition.c_str(),
+// source: what was smoothed (a file or a geometry's name), title: the histogram's.
+void print_run(const DistributedRun& run, const std::string& source, const std::string& title,
+               const SmoothOptions& o, const OutputChoice& output) {
+  std::printf("%s -> %s  (method %s, %d ranks, %s decomposition, backend %s)\n", source.c_str(),
+              output.path.c_str(), method_name(o.method), run.ranks, run.decomposition.c_str(),
               run.report.backend.c_str());
   std::printf("%s", format_before_after(run.before, run.after).c_str());
   print_phases(run.phases_before, run.report, run.phases_after);
@@ -189,8 +190,7 @@ void print_run(const DistributedRun& run, const std::string& what, const SmoothO
   if (output.checksum)
     std::printf("checksum %s\n", checksum_hex(coordinate_checksum(run.merged)).c_str());
   if (!output.histogram_svg.empty())
-    write_text_atomically(output.histogram_svg,
-                          histogram_svg(what.substr(0, what.find(" -> ")), run.before, &run.after));
+    write_text_atomically(output.histogram_svg, histogram_svg(title, run.before, &run.after));
 }
 
 // Checks the output before any work: one merged file of a known format, or Exodus pieces.
@@ -281,7 +281,7 @@ int run_smooth_mpi(SmoothArgs a) {
   const std::vector<int32_t> part = partition_hexes_metis(mesh, ranks);
   DistributedRun run = distributed_smooth(mesh, part, o, a, nullptr, output);
   write_merged(run, output);
-  if (run.rank == 0) print_run(run, a.input + " -> " + a.output, o, output);
+  if (run.rank == 0) print_run(run, a.input, base_name(a.input), o, output);
   return 0;
 }
 
@@ -333,7 +333,7 @@ int run_mesh_mpi(MeshArgs a) {
   run.phases_before.insert(run.phases_before.begin(), {"generate", generate_s});
   write_merged(run, output);
   if (run.rank != 0) return 0;
-  print_run(run, g.name + " -> " + a.output, o, output);
+  print_run(run, g.name, g.name, o, output);
   std::printf("generation: the largest rank's part had %lld of the mesh's %lld hexes (%.0f%%)\n",
               most, (long long)run.after.hexes, 100.0 * double(most) / double(run.after.hexes));
   return 0;
