@@ -43,7 +43,7 @@ class MpiHooks final : public ParallelHooks {
       }
       sets_.push_back(lists(send, recv));
     }
-    exchanges = messages = bytes = 0;
+    exchanges = messages = bytes = 0;  // the figures count the smoothing passes, not setup
   }
   const std::vector<int32_t>& send_nodes(int set) const override { return of(set).send; }
   const std::vector<int32_t>& recv_nodes(int set) const override { return of(set).recv; }

@@ -103,7 +103,6 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
   } else {
     setup.colours = colour_free_nodes(lp.mesh, lp.owned_node, hooks);
   }
-  hooks.exchanges = 0;
   run.phases_before.push_back({"local part", hooks.max(seconds_since(t0))});
   BoundaryModel local_model;  // the geometry model on this rank's nodes
   if (model) {
