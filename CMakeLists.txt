@@ -12,8 +12,8 @@ include(HexsmoothFlags)
 
 option(HEXSMOOTH_BUILD_TESTS "Build the test suite" ON)
 option(HEXSMOOTH_BUILD_BENCH "Build the benchmarks" ON)
-set(HEXSMOOTH_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
-    "Folder of the shared real meshes used by tests and benchmarks")
+set(HEXSMOOTH_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tests/data" CACHE PATH
+    "Folder of the real meshes used by tests and benchmarks (copied from ../shared/data)")
 
 find_package(CLI11 REQUIRED)
 find_package(OpenCL REQUIRED)
