@@ -40,6 +40,8 @@ add_custom_command(
   COMMENT "Embedding OpenCL kernels" VERBATIM)
 
 add_library(hexsmooth_core STATIC
+  host/util/input_file.cpp
+  host/util/temp_files.cpp
   host/mesh/hex_mesh.cpp
   host/mesh/checksum.cpp
   host/mesh/structured_grid.cpp

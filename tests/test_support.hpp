@@ -56,6 +56,10 @@ inline std::string slurp(const std::string& path) {
   return s.str();
 }
 
+inline void write_file(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
 inline bool path_exists(const std::string& path) {
   struct stat st;
   return stat(path.c_str(), &st) == 0;

@@ -14,24 +14,17 @@
 #include "quality/quality.hpp"
 #include "smooth/smoother.hpp"
 #include "util/errors.hpp"
+#include "util/temp_files.hpp"
 #include "util/timing.hpp"
 
 namespace hexsmooth {
 namespace {}  // namespace
 
 void write_text_atomically(const std::string& path, const std::string& text) {
-  const std::string temp = path + ".tmp";
-  {
-    std::ofstream f(temp, std::ios::binary);
-    if (!(f << text) || !f.flush()) {
-      std::remove(temp.c_str());
-      throw InputError(path + ": cannot write the histogram picture");
-    }
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    std::remove(temp.c_str());
+  TempOutput temp(path);
+  if (std::fwrite(text.data(), 1, text.size(), temp.file()) != text.size())
     throw InputError(path + ": cannot write the histogram picture");
-  }
+  temp.commit();
 }
 
 std::string base_name(const std::string& path) {
@@ -80,9 +73,12 @@ void resolve_smooth_args(SmoothArgs& a) {
   if (!parse_backend(a.backend, a.choice.kind))
     throw InputError("--backend " + a.backend +
                      ": unknown backend (use opencl, reference or auto)");
+  // The picture comes last: a folder it cannot go to must stop the run before the mesh is written.
+  if (!a.histogram_svg.empty()) TempOutput(a.histogram_svg).discard();
 }
 
 int run_quality(const QualityArgs& a) {
+  if (!a.histogram_svg.empty()) TempOutput(a.histogram_svg).discard();
   const HexMesh mesh = read_mesh(a.mesh);
   const QualitySummary q = summarize(mesh, hex_scaled_jacobians(mesh), a.threshold);
   if (a.json)

@@ -17,6 +17,7 @@
 #include "parallel/mpi_smooth.hpp"
 #endif
 #include "util/errors.hpp"
+#include "util/temp_files.hpp"
 
 using namespace hexsmooth;
 
@@ -163,6 +164,7 @@ int main(int argc, char** argv) {
   add_mesh(app, ma);
   add_smooth(app, sa);
   add_devices(app, da);
+  install_temp_cleanup();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -191,9 +193,11 @@ int main(int argc, char** argv) {
         throw InputError("under mpirun only `smooth` and `mesh` run distributed");
     } catch (const InputError& e) {
       std::fprintf(stderr, "hexsmooth: rank %d: %s\n", rank, e.what());
+      remove_temp_outputs();  // the other ranks get SIGTERM, which removes theirs
       MPI_Abort(MPI_COMM_WORLD, 2);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "hexsmooth: rank %d: failed: %s\n", rank, e.what());
+      remove_temp_outputs();
       MPI_Abort(MPI_COMM_WORLD, 1);
     }
     MPI_Finalize();

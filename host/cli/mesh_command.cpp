@@ -9,6 +9,7 @@
 #include "mesh/checksum.hpp"
 #include "quality/quality.hpp"
 #include "util/errors.hpp"
+#include "util/input_file.hpp"
 #include "util/timing.hpp"
 
 namespace hexsmooth {
@@ -28,6 +29,7 @@ void resolve_mesh_args(MeshArgs& a) {
   a.smooth.options.surface_opt = a.surface_opt == "on";
   if (a.cell_size > 0 && a.cells > 0) throw InputError("give --cell-size or --cells, not both");
   if (a.cell_size <= 0 && a.cells <= 0) a.cells = 32;
+  if (!a.geometry.empty()) check_input_file(a.geometry);
 }
 
 int run_mesh(MeshArgs a) {

@@ -14,6 +14,8 @@
 #include <string>
 
 #include "util/errors.hpp"
+#include "util/input_file.hpp"
+#include "util/temp_files.hpp"
 
 namespace hexsmooth {
 namespace {
@@ -118,24 +120,6 @@ void write_vtu(Out& o, const HexMesh& m, const std::vector<double>& js) {
   o << "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
 }
 
-std::string folder_of(const std::string& path) {
-  const size_t slash = path.find_last_of('/');
-  return slash == std::string::npos ? "." : path.substr(0, slash + 1);
-}
-
-// A temporary file beside the target; the caller renames it into place or removes it.
-FILE* open_temp(const std::string& path, std::string& temp_path) {
-  temp_path = path + ".tmp-XXXXXX";
-  const int fd = mkstemp(temp_path.data());
-  if (fd < 0)
-    throw InputError(path + ": cannot write here (" + std::strerror(errno) + " in " +
-                     folder_of(path) + ")");
-  const mode_t mask = umask(0);  // mkstemp makes 0600; give the result the usual permissions
-  umask(mask);
-  fchmod(fd, 0666 & ~mask);
-  return fdopen(fd, "wb");
-}
-
 // A message about the temporary file, naming the file the user asked for instead.
 std::string naming(std::string why, const std::string& temp, const std::string& path) {
   for (size_t at; !temp.empty() && (at = why.find(temp)) != std::string::npos;)
@@ -166,27 +150,20 @@ namespace {
 // removed. Returns whether it renamed.
 bool exodus_into_place(const std::string& path, const HexMesh& mesh, const NemesisMaps* maps,
                        const std::function<bool(bool)>& all_written) {
-  std::string temp;
+  TempOutput temp(path);
   std::exception_ptr failure;
   try {
-    std::fclose(open_temp(path, temp));
-    write_exodus(temp, mesh, maps);
+    temp.close();
+    write_exodus(temp.path(), mesh, maps);
   } catch (const InputError& e) {
-    failure = std::make_exception_ptr(InputError(naming(e.what(), temp, path)));
+    failure = std::make_exception_ptr(InputError(naming(e.what(), temp.path(), path)));
   } catch (...) {
     failure = std::current_exception();
   }
   const bool everyone = all_written ? all_written(!failure) : !failure;
-  if (failure || !everyone) {
-    if (!temp.empty()) std::remove(temp.c_str());
-    if (failure) std::rethrow_exception(failure);
-    return false;
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(temp.c_str());
-    throw InputError(path + ": write failed (" + why + ")");
-  }
+  if (failure) std::rethrow_exception(failure);  // temp's destructor removes the file
+  if (!everyone) return false;
+  temp.commit();
   return true;
 }
 
@@ -201,10 +178,7 @@ void check_output_path(const std::string& path) {
   const std::string ext = extension(path);
   if (ext != ".vtk" && ext != ".vtu" && ext != ".exo" && ext != ".e")
     throw InputError(path + ": unknown output format '" + ext + "' (use .vtk, .vtu, .exo or .e)");
-  std::string temp;
-  FILE* f = open_temp(path, temp);
-  std::fclose(f);
-  std::remove(temp.c_str());
+  TempOutput(path).discard();  // the folder is writable
 }
 
 void write_mesh(const std::string& path, const HexMesh& mesh, const std::vector<double>& hex_js) {
@@ -213,28 +187,22 @@ void write_mesh(const std::string& path, const HexMesh& mesh, const std::vector<
     exodus_into_place(path, mesh, nullptr, {});
     return;
   }
-  std::string temp;
-  FILE* f = open_temp(path, temp);
-  bool ok;
+  TempOutput temp(path);
   {
-    Out o(f);
+    Out o(temp.file());
     if (extension(path) == ".vtu")
       write_vtu(o, mesh, hex_js);
     else
       write_legacy(o, mesh, hex_js);
     o.flush();
-    ok = o.ok();
+    if (!o.ok()) throw InputError(path + ": write failed (" + std::strerror(errno) + ")");
   }
-  ok = (std::fclose(f) == 0) && ok;
-  if (!ok || std::rename(temp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::remove(temp.c_str());
-    throw InputError(path + ": write failed (" + why + ")");
-  }
+  temp.commit();
 }
 
 HexMesh read_mesh(const std::string& path) {
   const std::string ext = extension(path);
+  if (ext == ".vtk" || ext == ".exo" || ext == ".e") check_input_file(path);
   if (ext == ".vtk") {
     HexMesh mesh = read_vtk_legacy(path);
     if (!mesh.has_fixed_array) mesh.fixed = boundary_nodes(mesh);  // no fixed array: boundary fixed

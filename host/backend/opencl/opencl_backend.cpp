@@ -240,7 +240,7 @@ class OpenClBackend final : public SmoothBackend {
   cl::Buffer input(const std::vector<T>& host) {
     const size_t bytes = std::max<size_t>(host.size() * sizeof(T), sizeof(T));
     std::vector<unsigned char> staging(bytes + kGuardBytes, kGuardByte);
-    std::memcpy(staging.data(), host.data(), host.size() * sizeof(T));
+    if (!host.empty()) std::memcpy(staging.data(), host.data(), host.size() * sizeof(T));
     return cl::Buffer(rt_->context, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, staging.size(),
                       staging.data());
   }
