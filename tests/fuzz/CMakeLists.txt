@@ -1,0 +1,26 @@
+# One fuzz target per reader. With HEXSMOOTH_FUZZ (clang) each links libFuzzer for campaigns
+# (bench/fuzz.sh); otherwise each is a replay program, and ctest runs it over its seeds (the real
+# files in the repository, the hand-made malformed inputs) and its corpus of every input that ever
+# failed (tests/fuzz/corpus/TARGET/).
+set(HEXSMOOTH_FUZZ_SEEDS_vtk ${PROJECT_SOURCE_DIR}/tests/data/mesquite
+    ${PROJECT_SOURCE_DIR}/tests/malformed/vtk)
+set(HEXSMOOTH_FUZZ_SEEDS_exodus ${CMAKE_CURRENT_SOURCE_DIR}/seeds/exodus
+    ${PROJECT_SOURCE_DIR}/tests/malformed/exodus)
+set(HEXSMOOTH_FUZZ_SEEDS_spec ${PROJECT_SOURCE_DIR}/examples
+    ${PROJECT_SOURCE_DIR}/tests/malformed/spec)
+
+foreach(target vtk exodus spec)
+  set(exe fuzz_${target})
+  if(HEXSMOOTH_FUZZ)
+    add_executable(${exe} fuzz_${target}.cpp)
+    target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
+  else()
+    add_executable(${exe} fuzz_${target}.cpp replay_main.cpp)
+  endif()
+  target_link_libraries(${exe} PRIVATE hexsmooth_core)
+  target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  hexsmooth_set_flags(${exe})
+  add_test(NAME fuzz_replay_${target}
+           COMMAND ${exe} ${HEXSMOOTH_FUZZ_SEEDS_${target}} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+  set_tests_properties(fuzz_replay_${target} PROPERTIES LABELS fuzz TIMEOUT 300)
+endforeach()
