@@ -31,13 +31,19 @@ TEST(MeshCli, DefaultPartWritesExodusAndVtu) {
 
 TEST(MeshCli, NoSmoothWritesTheGeneratedMesh) {
   const std::string d = dir_for("nosmooth");
-  const auto r = run_cli("mesh " + std::string(HEXSMOOTH_SOURCE_DIR) +
-                         "/examples/sphere.json --cells 12 --no-smooth -o " + d + "/s.vtk");
+  const std::string sphere = std::string(HEXSMOOTH_SOURCE_DIR) + "/examples/sphere.json";
+  const auto r = run_cli("mesh " + sphere + " --cells 12 --no-smooth -o " + d + "/raw.vtk");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("laplace"), std::string::npos) << "smoothed although --no-smooth";
-  const auto q = run_cli("quality " + d + "/s.vtk");
-  EXPECT_EQ(q.output.find("inverted (Js <= 0): 0 "), std::string::npos)
-      << "the raw mesh should have inverted hexes";
+  const auto smoothed = run_cli("mesh -q " + sphere + " --cells 12 -o " + d + "/smooth.vtk");
+  ASSERT_EQ(smoothed.exit_code, 0) << smoothed.output;
+  // The generated mesh has inverted hexes at the projected boundary; smoothing removes them.
+  const auto raw_q = run_cli("quality --json " + d + "/raw.vtk");
+  const auto smooth_q = run_cli("quality --json " + d + "/smooth.vtk");
+  ASSERT_EQ(raw_q.exit_code, 0) << raw_q.output;
+  ASSERT_EQ(smooth_q.exit_code, 0) << smooth_q.output;
+  EXPECT_EQ(raw_q.output.find("\"inverted\": 0,"), std::string::npos) << raw_q.output;
+  EXPECT_NE(smooth_q.output.find("\"inverted\": 0,"), std::string::npos) << smooth_q.output;
 }
 
 struct BadMesh {
