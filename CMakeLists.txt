@@ -49,6 +49,7 @@ add_library(hexsmooth_core STATIC
   host/io/vtk_legacy_reader.cpp
   host/io/mesh_io.cpp
   host/io/exodus_io.cpp
+  host/io/netcdf_header.cpp
   host/io/mesh_pieces.cpp
   host/geometry/geometry.cpp
   host/generate/overlay_grid.cpp

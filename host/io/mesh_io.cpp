@@ -13,6 +13,7 @@
 #include <functional>
 #include <string>
 
+#include "io/netcdf_header.hpp"
 #include "util/errors.hpp"
 #include "util/input_file.hpp"
 #include "util/temp_files.hpp"
@@ -209,6 +210,7 @@ HexMesh read_mesh(const std::string& path) {
     return mesh;
   }
   if (ext == ".exo" || ext == ".e") {
+    check_netcdf_header(path, check_input_file(path));
     HexMesh mesh = read_exodus(path);
     if (!mesh.has_fixed_array) mesh.fixed = boundary_nodes(mesh);
     return mesh;

@@ -1,0 +1,117 @@
+// The netCDF classic header check: real Exodus files pass; headers that declare more than the
+// file holds (names, attribute values, dimensions, variables) are refused before the netCDF
+// library allocates what they declare.
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "io/mesh_io.hpp"
+#include "io/netcdf_header.hpp"
+#include "test_support.hpp"
+#include "util/errors.hpp"
+
+namespace hexsmooth {
+namespace {
+
+// Big-endian header bytes, built field by field.
+struct Bytes {
+  std::vector<unsigned char> b{'C', 'D', 'F', 1};
+  Bytes& u32(uint32_t v) {
+    for (int s = 24; s >= 0; s -= 8) b.push_back((v >> s) & 0xFF);
+    return *this;
+  }
+  Bytes& name(const std::string& n) {
+    u32(n.size());
+    b.insert(b.end(), n.begin(), n.end());
+    while (b.size() % 4) b.push_back(0);
+    return *this;
+  }
+};
+
+std::string write(const std::string& name, const Bytes& bytes, size_t pad = 0) {
+  const std::string path = test::fresh_dir("netcdf_" + name) + "/" + name + ".exo";
+  std::ofstream f(path, std::ios::binary);
+  f.write(reinterpret_cast<const char*>(bytes.b.data()), bytes.b.size());
+  for (size_t i = 0; i < pad; ++i) f.put(0);
+  return path;
+}
+
+void expect_refused(const std::string& path, const std::string& must_say) {
+  try {
+    read_mesh(path);
+    FAIL() << path << " was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(must_say), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+}
+
+// numrecs, one dimension "num_nodes" of length n, no attributes, no variables.
+Bytes one_dimension(uint32_t n) {
+  Bytes h;
+  h.u32(0).u32(10).u32(1).name("num_nodes").u32(n);
+  h.u32(0).u32(0);  // no global attributes
+  h.u32(0).u32(0);  // no variables
+  return h;
+}
+
+TEST(NetcdfHeader, RealExodusFilesPass) {
+  for (const char* f : {"sphere-5.exo", "bracket-6.exo", "hex_5_tangled.exo"}) {
+    const std::string path = std::string(HEXSMOOTH_SOURCE_DIR) + "/tests/fuzz/seeds/exodus/" + f;
+    EXPECT_NO_THROW(check_netcdf_header(path, test::slurp(path).size())) << f;
+  }
+}
+
+TEST(NetcdfHeader, NameLongerThanTheFileIsRefused) {
+  Bytes h;
+  h.u32(0).u32(10).u32(1).u32(3000000000u);  // a 3 GB dimension name
+  expect_refused(write("long_name", h, 64), "runs past the end of the file");
+}
+
+TEST(NetcdfHeader, MoreDimensionsThanTheFileHoldsAreRefused) {
+  Bytes h;
+  h.u32(0).u32(10).u32(100000000u);
+  expect_refused(write("many_dims", h), "100000000 dimensions cannot fit");
+}
+
+TEST(NetcdfHeader, AttributeValuesPastTheEndAreRefused) {
+  Bytes h;
+  h.u32(0).u32(0).u32(0);                                  // no dimensions
+  h.u32(12).u32(1).name("title").u32(6).u32(500000000u);  // 500M doubles
+  expect_refused(write("attr", h), "attribute values run past the end");
+}
+
+TEST(NetcdfHeader, VariableLargerThanTheFileIsRefused) {
+  Bytes h;
+  h.u32(0).u32(10).u32(1).name("num_nodes").u32(400000000u);
+  h.u32(0).u32(0);
+  h.u32(11).u32(1).name("coordx").u32(1).u32(0);  // coordx(num_nodes)
+  h.u32(0).u32(0);                                // no attributes
+  h.u32(6).u32(0).u32(200);                       // double, vsize, begin
+  expect_refused(write("big_var", h, 64), "a variable is larger than the file");
+}
+
+TEST(NetcdfHeader, UnknownDimensionAndVersionAreRefused) {
+  Bytes h;
+  h.u32(0).u32(10).u32(1).name("n").u32(4);
+  h.u32(0).u32(0);
+  h.u32(11).u32(1).name("v").u32(1).u32(7);  // dimension 7 of 1
+  expect_refused(write("bad_dimid", h, 64), "refers to dimension 7");
+  Bytes v;
+  v.b[3] = 9;
+  v.u32(0);
+  expect_refused(write("version", v), "version 9 is unknown");
+}
+
+TEST(NetcdfHeader, HeaderCutShortIsRefused) {
+  const Bytes full = one_dimension(8);
+  Bytes cut;
+  cut.b.assign(full.b.begin(), full.b.begin() + 14);
+  expect_refused(write("cut", cut), "the header ends early");
+}
+
+}  // namespace
+}  // namespace hexsmooth
