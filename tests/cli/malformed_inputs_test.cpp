@@ -64,8 +64,8 @@ std::string first_line(const std::string& path) {
 std::string command_for(const Malformed& m, const std::string& path, const std::string& out_dir) {
   const std::string args = test::path_exists(path + ".args") ? first_line(path + ".args") : "";
   if (m.kind == "vtk" || m.kind == "exodus") return "quality " + path + " " + args;
-  const bool sized = args.find("--cells") != std::string::npos ||
-                     args.find("--cell-size") != std::string::npos;
+  const bool sized =
+      args.find("--cells") != std::string::npos || args.find("--cell-size") != std::string::npos;
   return "mesh " + path + " --no-smooth -q --backend reference -o " + out_dir + "/out.vtk " +
          (sized ? "" : "--cells 8 ") + args;
 }
@@ -93,9 +93,8 @@ TEST_P(MalformedInput, ExitTwoWithOneLineNamingTheFile) {
                                                     << r.output;
   if (test::path_exists(path + ".expect")) {
     const std::string expect = first_line(path + ".expect");
-    EXPECT_NE(r.output.find(expect), std::string::npos)
-        << "expected '" << expect << "' in\n"
-        << r.output;
+    EXPECT_NE(r.output.find(expect), std::string::npos) << "expected '" << expect << "' in\n"
+                                                        << r.output;
   }
   EXPECT_TRUE(entries(out_dir).empty()) << "a failed run left a file behind";
 }
