@@ -1,9 +1,12 @@
 #include "geometry/geometry.hpp"
 
+#include <sys/stat.h>
+
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
+#include <set>
 
 #include "util/errors.hpp"
 
@@ -24,6 +27,118 @@ double Geometry::face(int surface, const double p[3], double grad[3]) const {
 namespace {
 
 using nlohmann::json;
+
+// What a spec may ask for. Each limit keeps a small file from crashing the parser, overrunning the
+// evaluator or asking for arithmetic that overflows; none is near what a real part needs.
+//
+// JSON nesting: a right-nested chain of 31 unions (the deepest tree the evaluator's stack allows)
+// nests 66 levels; recursion over 100 levels stays far from the C stack's limit.
+constexpr int kMaxJsonDepth = 100;
+constexpr int kMaxPrimitives = 1000;         // each point evaluates every one of them
+constexpr size_t kMaxSpecBytes = 16u << 20;  // a spec is a few KB
+constexpr double kMaxCoordinate = 1e12;      // |coordinate|, length or scale, in the file and
+                                             // in the world: squares and cubes stay finite
+constexpr double kMinLength = 1e-12;         // a radius, size, scale or axis component
+constexpr double kMinRelativeSize = 1e-9;    // the part's size against its distance from the
+                                             // origin: below it grid points would collapse
+constexpr size_t kEchoChars = 60;            // of a string or key echoed in a message
+
+// Text from the input made fit for a one-line message: printable ASCII ('?' for anything else),
+// at most `max` characters.
+std::string printable(const std::string& s, size_t max) {
+  std::string out;
+  for (size_t i = 0; i < s.size() && out.size() < max; ++i)
+    out += s[i] >= 0x20 && s[i] < 0x7f ? s[i] : '?';
+  if (s.size() > max) out += "...";
+  return out;
+}
+
+std::string key_text(const std::string& key) { return "'" + printable(key, kEchoChars) + "'"; }
+
+// A JSON path for a message: a deep one keeps its start and its end.
+std::string path_text(const std::string& path) {
+  if (path.size() <= 160) return printable(path, 160);
+  return printable(path.substr(0, 60), 60) + "..." + printable(path.substr(path.size() - 90), 90);
+}
+
+// What a value is, for "expected X, found Y": short and one line, never a dump of a large value.
+std::string describe(const json& j) {
+  if (j.is_object()) return "an object";
+  if (j.is_array()) return "a list of " + std::to_string(j.size());
+  if (j.is_string())
+    return "the string \"" + printable(j.get_ref<const std::string&>(), kEchoChars) + "\"";
+  return j.dump();  // null, true, false or a number
+}
+
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+// Watches the parser's events for what the finished document can no longer show: a duplicate key
+// (nlohmann keeps the last one silently) and nesting deeper than kMaxJsonDepth (refused while it
+// is read, so neither our recursive descent nor json::dump ever sees it). Knows the JSON path of
+// the value being read, for those errors and for a number out of double's range.
+class JsonWatch {
+ public:
+  explicit JsonWatch(std::string origin) : origin_(std::move(origin)) {}
+
+  bool operator()(json::parse_event_t event, json& parsed) {
+    using E = json::parse_event_t;
+    if (event == E::object_start || event == E::array_start || event == E::value) begin_value();
+    if (event == E::object_start || event == E::array_start) {
+      if (int(levels_.size()) >= kMaxJsonDepth)
+        fail(path(), "nested more than " + std::to_string(kMaxJsonDepth) + " levels deep");
+      levels_.push_back({event == E::object_start, "", 0, {}});
+    } else if (event == E::object_end || event == E::array_end) {
+      levels_.pop_back();
+    } else if (event == E::key) {
+      Level& l = levels_.back();
+      l.key = parsed.get<std::string>();
+      if (!l.keys.insert(l.key).second)
+        fail(container_path(), "duplicate key " + key_text(l.key) + " (give each key once)");
+    }
+    return true;
+  }
+
+  // The path of the value being read (or about to be): the pending key or list index.
+  std::string path() const {
+    std::string p;
+    for (const Level& l : levels_)
+      p += "/" + (l.object ? l.key : std::to_string(l.items > 0 ? l.items - 1 : 0));
+    return p;
+  }
+  std::string pending_path() const {
+    if (levels_.empty() || levels_.back().object) return path();
+    return container_path() + "/" + std::to_string(levels_.back().items);
+  }
+
+  [[noreturn]] void fail(const std::string& where, const std::string& msg) const {
+    throw InputError(origin_ + ": " + (where.empty() ? "" : path_text(where) + ": ") + msg);
+  }
+
+ private:
+  struct Level {
+    bool object;
+    std::string key;  // objects: the key being read
+    int64_t items;    // lists: elements begun
+    std::set<std::string> keys;
+  };
+
+  void begin_value() {
+    if (!levels_.empty() && !levels_.back().object) ++levels_.back().items;
+  }
+  std::string container_path() const {
+    std::string p;
+    for (size_t i = 0; i + 1 < levels_.size(); ++i)
+      p += "/" + (levels_[i].object ? levels_[i].key : std::to_string(levels_[i].items - 1));
+    return p;
+  }
+
+  std::string origin_;
+  std::vector<Level> levels_;
+};
 
 // p_world = s * R * q + t
 struct Similarity {
@@ -85,33 +200,50 @@ class Parser {
   Parser(std::string origin, Geometry& g) : origin_(std::move(origin)), g_(g) {}
 
   [[noreturn]] void fail(const std::string& where, const std::string& msg) const {
-    throw InputError(origin_ + ": " + (where.empty() ? "" : where + ": ") + msg);
+    throw InputError(origin_ + ": " + (where.empty() ? "" : path_text(where) + ": ") + msg);
   }
 
+  // A coordinate, length, scale or angle: finite and within kMaxCoordinate.
   double number(const json& j, const std::string& where) const {
-    if (!j.is_number()) fail(where, "expected a number, found " + j.dump());
+    if (!j.is_number()) fail(where, "expected a number, found " + describe(j));
     const double v = j.get<double>();
     if (!std::isfinite(v)) fail(where, "not a finite number");
+    if (std::fabs(v) > kMaxCoordinate)
+      fail(where, "out of range: " + short_number(v) + " (at most " + short_number(kMaxCoordinate) +
+                      " in magnitude)");
     return v;
   }
   double positive(const json& j, const std::string& where) const {
     const double v = number(j, where);
-    if (!(v > 0)) fail(where, "must be positive, found " + j.dump());
+    if (!(v > 0)) fail(where, "must be positive, found " + describe(j));
+    if (v < kMinLength)
+      fail(where, "too small: " + short_number(v) + " (at least " + short_number(kMinLength) + ")");
     return v;
   }
+  std::string string_value(const json& j, const std::string& where) const {
+    if (!j.is_string()) fail(where, "expected a string, found " + describe(j));
+    return j.get<std::string>();
+  }
   void vec3(const json& j, const std::string& where, double out[3]) const {
-    if (!j.is_array() || j.size() != 3) fail(where, "expected [x, y, z], found " + j.dump());
+    if (!j.is_array() || j.size() != 3) fail(where, "expected [x, y, z], found " + describe(j));
     for (int a = 0; a < 3; ++a) out[a] = number(j[a], where + "/" + std::to_string(a));
   }
-  void nonzero3(const json& j, const std::string& where, double out[3]) const {
+  // An axis or normal: its largest component must be long enough that the squares summed to
+  // normalize it cannot underflow to zero (which would give NaN).
+  void direction(const json& j, const std::string& where, double out[3]) const {
     vec3(j, where, out);
     if (out[0] == 0 && out[1] == 0 && out[2] == 0) fail(where, "the vector must not be zero");
+    const double longest = std::max({std::fabs(out[0]), std::fabs(out[1]), std::fabs(out[2])});
+    if (longest < kMinLength)
+      fail(where, "too short to give a direction (largest component " + short_number(longest) +
+                      ", at least " + short_number(kMinLength) + ")");
   }
 
-  // Emits the postfix program of a node; returns its world bounding box.
+  // Emits the postfix program of a node; returns its world bounding box. The recursion is as deep
+  // as the JSON, which JsonWatch has bounded by kMaxJsonDepth before this runs.
   void node(const json& j, const std::string& where, const Similarity& parent, double lo[3],
             double hi[3]) {
-    if (!j.is_object()) fail(where, "expected an object, found " + j.dump());
+    if (!j.is_object()) fail(where, "expected an object, found " + describe(j));
     Similarity scale, rotate, translate;
     static const char* kShapes[] = {"sphere",    "box",   "cylinder",     "cone",      "torus",
                                     "halfspace", "union", "intersection", "difference"};
@@ -120,7 +252,8 @@ class Parser {
       bool known_shape = false;
       for (const char* s : kShapes) known_shape |= key == s;
       if (known_shape) {
-        if (!shape.empty()) fail(where, "both '" + shape + "' and '" + key + "' in one node");
+        if (!shape.empty())
+          fail(where, "both " + key_text(shape) + " and " + key_text(key) + " in one node");
         shape = key;
       } else if (key == "translate") {
         vec3(value, where + "/translate", translate.t);
@@ -129,12 +262,14 @@ class Parser {
             value.size() != 2)
           fail(where + "/rotate", "expected {\"axis\": [x, y, z], \"degrees\": d}");
         double axis[3];
-        nonzero3(value["axis"], where + "/rotate/axis", axis);
+        direction(value["axis"], where + "/rotate/axis", axis);
         rotate = rotation(axis, number(value["degrees"], where + "/rotate/degrees") * M_PI / 180);
       } else if (key == "scale") {
         scale.s = positive(value, where + "/scale");
-      } else if (key != "name" && key != "surfaces") {
-        fail(where, "unknown key '" + key + "'");
+      } else if (key == "name") {
+        string_value(value, where + "/name");
+      } else if (key != "surfaces") {
+        fail(where, "unknown key " + key_text(key));
       }
     }
     if (shape.empty())
@@ -147,6 +282,8 @@ class Parser {
     if (shape == "union" || shape == "intersection" || shape == "difference") {
       if (!body.is_array() || body.size() < 2)
         fail(where + "/" + shape, "expected a list of at least two shapes");
+      if (j.contains("surfaces"))
+        fail(where, "'surfaces' names a primitive's surfaces; this is a " + shape);
       const int op = shape == "union"          ? HS_GEOM_UNION
                      : shape == "intersection" ? HS_GEOM_INTERSECTION
                                                : HS_GEOM_DIFFERENCE;
@@ -174,16 +311,45 @@ class Parser {
   double single_volume = -1;
 
  private:
+  // The evaluator keeps one value per primitive until an operation folds two into one, in a
+  // fixed array of HS_GEOM_MAX_STACK (kernels/common/geometry.h, which does not check): a program
+  // needing more would write past it. Tracked as the program is emitted, in evaluation order.
+  void push_value(const std::string& where) {
+    if (++stack_ > HS_GEOM_MAX_STACK)
+      fail(where, "the CSG tree needs more than " + std::to_string(HS_GEOM_MAX_STACK) +
+                      " values on the evaluator's stack: nest lists less deeply in later items "
+                      "(union [a, union [b, c]] is union [a, b, c])");
+  }
+
   void emit_op(int op) {
     std::vector<double> ins(HS_GEOM_STRIDE, 0.0);
     ins[0] = op;
     g_.program.insert(g_.program.end(), ins.begin(), ins.end());
     ++g_.count;
+    --stack_;  // two values in, one out
+  }
+
+  // A primitive's world frame and box must stay in range whatever its transforms multiply to.
+  void check_world(const Similarity& world, const double lo[3], const double hi[3],
+                   const std::string& where) const {
+    if (!(world.s >= kMinLength && world.s <= kMaxCoordinate))
+      fail(where, "the transforms scale it by " + short_number(world.s) + " (from " +
+                      short_number(kMinLength) + " to " + short_number(kMaxCoordinate) + ")");
+    for (int a = 0; a < 3; ++a) {
+      const double reach =
+          std::max({std::fabs(world.t[a]), std::isinf(lo[a]) ? 0 : std::fabs(lo[a]),
+                    std::isinf(hi[a]) ? 0 : std::fabs(hi[a])});
+      if (!(reach <= kMaxCoordinate))
+        fail(where, "reaches " + short_number(reach) + " after its transforms (at most " +
+                        short_number(kMaxCoordinate) + " from the origin)");
+    }
   }
 
   void primitive(const std::string& kind, const json& body, const std::string& where, const json& j,
                  const Similarity& frame, double lo[3], double hi[3]) {
-    if (!body.is_object()) fail(where, "expected an object of parameters");
+    if (!body.is_object()) fail(where, "expected an object of parameters, found " + describe(body));
+    if (++primitives > kMaxPrimitives)
+      fail(where, "more than " + std::to_string(kMaxPrimitives) + " primitives");
     auto need = [&](const char* key) -> const json& {
       if (!body.contains(key)) fail(where, std::string("missing '") + key + "'");
       return body[key];
@@ -192,7 +358,7 @@ class Parser {
       for (const auto& [key, v] : body.items()) {
         bool ok = false;
         for (const char* a : allowed) ok |= key == a;
-        if (!ok) fail(where, "unknown key '" + key + "' for " + kind);
+        if (!ok) fail(where, "unknown key " + key_text(key) + " for " + kind);
       }
     };
     Similarity place;  // primitive's own centre and axis
@@ -204,12 +370,12 @@ class Parser {
     if (kind == "halfspace") {
       check_keys({"point", "normal"});
       vec3(need("point"), where + "/point", place.t);
-      nonzero3(need("normal"), where + "/normal", axis);
+      direction(need("normal"), where + "/normal", axis);
       prim = HS_PRIM_HALFSPACE;
       ext[0] = ext[1] = ext[2] = INFINITY;
     } else {
       if (body.contains("center")) vec3(body["center"], where + "/center", place.t);
-      if (body.contains("axis")) nonzero3(body["axis"], where + "/axis", axis);
+      if (body.contains("axis")) direction(body["axis"], where + "/axis", axis);
       if (kind == "sphere") {
         check_keys({"center", "radius"});
         prim = HS_PRIM_SPHERE;
@@ -219,9 +385,10 @@ class Parser {
       } else if (kind == "box") {
         check_keys({"center", "size"});
         prim = HS_PRIM_BOX;
-        vec3(need("size"), where + "/size", ext);
+        const json& size = need("size");
+        vec3(size, where + "/size", ext);
         for (int a = 0; a < 3; ++a) {
-          if (!(ext[a] > 0)) fail(where + "/size", "sizes must be positive");
+          positive(size[a], where + "/size/" + std::to_string(a));
           par[a] = ext[a] / 2, ext[a] /= 2;
         }
         volume = 8 * par[0] * par[1] * par[2];
@@ -259,6 +426,8 @@ class Parser {
         for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
       }
     }
+    check_world(world, lo, hi, where);
+    push_value(where);
 
     std::vector<double> ins(HS_GEOM_STRIDE, 0.0);
     ins[0] = HS_GEOM_PRIMITIVE;
@@ -271,7 +440,6 @@ class Parser {
     for (int k = 0; k < 6; ++k) ins[16 + k] = par[k];
     g_.program.insert(g_.program.end(), ins.begin(), ins.end());
     ++g_.count;
-    ++primitives;
     single_volume = volume < 0 ? -1 : volume * world.s * world.s * world.s;
 
     // Surface names: the node's "surfaces" list, else "<name>.<face>".
@@ -282,12 +450,11 @@ class Parser {
                                        {""},
                                        {""}};
     const int n = hs_prim_surface_count(prim);
-    const std::string base = j.contains("name") && j["name"].is_string()
-                                 ? j["name"].get<std::string>()
-                                 : kind + std::to_string(primitives);
+    const std::string base =
+        j.contains("name") ? j["name"].get<std::string>() : kind + std::to_string(primitives);
     if (j.contains("surfaces")) {
       const json& names = j["surfaces"];
-      if (!names.is_array() || int(names.size()) != n)
+      if (!names.is_array() || names.size() != size_t(n))
         fail(where, kind + " has " + std::to_string(n) +
                         " surface(s): 'surfaces' must list that many names");
       for (const auto& s : names) {
@@ -302,6 +469,7 @@ class Parser {
 
   std::string origin_;
   Geometry& g_;
+  int stack_ = 0;  // values on the evaluator's stack after the instructions emitted so far
 };
 
 std::pair<int, int> line_column(const std::string& text, size_t byte) {
@@ -315,50 +483,120 @@ std::pair<int, int> line_column(const std::string& text, size_t byte) {
   return {line, col};
 }
 
-}  // namespace
+// Where the message of a parse error starts ("[json.exception...] parse error at line 2, column
+// 39: syntax error ..." -> "syntax error ..."): we give the line and column ourselves.
+std::string parse_error_text(const std::string& what) {
+  size_t from = what.find("column ");
+  from = what.find(": ", from == std::string::npos ? 0 : from);
+  return printable(from == std::string::npos ? what : what.substr(from + 2), 160);
+}
 
-Geometry parse_geometry(const std::string& text, const std::string& origin) {
-  json doc;
+// The document, read under JsonWatch. Malformed JSON gets line and column; a number beyond
+// double's range (nlohmann refuses 1e999 with out_of_range) the JSON path.
+json read_json(const std::string& text, const std::string& origin) {
+  JsonWatch watch(origin);
   try {
-    doc = json::parse(text);
+    return json::parse(text, [&watch](int, json::parse_event_t e, json& v) { return watch(e, v); });
   } catch (const json::parse_error& e) {
     const auto [line, col] = line_column(text, e.byte > 0 ? e.byte - 1 : 0);
-    std::string what = e.what();
-    const size_t cut = what.find(": syntax error");
-    if (cut != std::string::npos) what = what.substr(cut + 2);
     throw InputError(origin + ":" + std::to_string(line) + ":" + std::to_string(col) +
-                     ": malformed JSON (" + what + ")");
+                     ": malformed JSON (" + parse_error_text(e.what()) + ")");
+  } catch (const json::out_of_range& e) {
+    const std::string what = e.what();
+    const size_t from = what.find("] ");
+    watch.fail(watch.pending_path(),
+               "number out of range (" +
+                   printable(from == std::string::npos ? what : what.substr(from + 2), 80) + ")");
   }
-  Geometry g;
-  Parser p(origin, g);
-  if (!doc.is_object()) p.fail("", "expected an object with a \"geometry\"");
-  for (const auto& [key, v] : doc.items())
-    if (key != "name" && key != "geometry" && key != "volume" && key != "description")
-      p.fail("", "unknown key '" + key + "' (expected name, description, geometry, volume)");
-  if (!doc.contains("geometry")) p.fail("", "no \"geometry\"");
-  g.name = doc.value("name", std::string("geometry"));
-  double lo[3], hi[3];
-  p.node(doc["geometry"], "/geometry", Similarity{}, lo, hi);
+}
+
+// The analytic volume given in the file (only checked against, never trusted for sizing).
+double claimed_volume(const Parser& p, const json& j) {
+  if (!j.is_number()) p.fail("/volume", "expected a number, found " + describe(j));
+  const double v = j.get<double>();
+  if (!(v > 0)) p.fail("/volume", "must be positive, found " + describe(j));
+  const double most = kMaxCoordinate * kMaxCoordinate * kMaxCoordinate;
+  if (!(v <= most)) p.fail("/volume", "out of range: " + short_number(v));
+  return v;
+}
+
+// The world box must be bounded, not empty, and large enough against its distance from the
+// origin that the grid's points, h apart, stay distinct doubles.
+void check_box(const Parser& p, const double lo[3], const double hi[3]) {
+  double longest = 0, farthest = 0;
   for (int a = 0; a < 3; ++a) {
     if (!std::isfinite(lo[a]) || !std::isfinite(hi[a]))
       p.fail("/geometry", "the volume is unbounded (intersect half-spaces with a bounded shape)");
     if (!(hi[a] > lo[a]))
       p.fail("/geometry", "the volume is empty (its bounding box has no extent)");
-    g.lo[a] = lo[a], g.hi[a] = hi[a];
+    longest = std::max(longest, hi[a] - lo[a]);
+    farthest = std::max({farthest, std::fabs(lo[a]), std::fabs(hi[a])});
   }
+  char buf[160];
+  if (longest < kMinLength) {
+    std::snprintf(buf, sizeof buf, "the geometry is too small (%.0e across, at least %.0e)",
+                  longest, kMinLength);
+    p.fail("/geometry", buf);
+  }
+  if (longest < kMinRelativeSize * farthest) {
+    std::snprintf(buf, sizeof buf,
+                  "the geometry (%.0e across) is too small for its distance from the origin "
+                  "(%.0e): move it nearer",
+                  longest, farthest);
+    p.fail("/geometry", buf);
+  }
+}
+
+}  // namespace
+
+Geometry parse_geometry(const std::string& text, const std::string& origin) {
+  const json doc = read_json(text, origin);
+  Geometry g;
+  g.origin = origin;
+  Parser p(origin, g);
+  if (!doc.is_object())
+    p.fail("", "expected an object with a \"geometry\", found " + describe(doc));
+  for (const auto& [key, v] : doc.items())
+    if (key != "name" && key != "geometry" && key != "volume" && key != "description")
+      p.fail("",
+             "unknown key " + key_text(key) + " (expected name, description, geometry, volume)");
+  if (!doc.contains("geometry")) p.fail("", "no \"geometry\"");
+  g.name = doc.contains("name") ? p.string_value(doc["name"], "/name") : "geometry";
+  if (doc.contains("description")) p.string_value(doc["description"], "/description");
+  double lo[3], hi[3];
+  try {
+    p.node(doc["geometry"], "/geometry", Similarity{}, lo, hi);
+  } catch (const json::exception& e) {  // not expected: every value's type is checked first
+    throw InputError(origin + ": " + printable(e.what(), 160));
+  }
+  check_box(p, lo, hi);
+  for (int a = 0; a < 3; ++a) g.lo[a] = lo[a], g.hi[a] = hi[a];
   if (doc.contains("volume"))
-    g.volume = p.positive(doc["volume"], "/volume");
+    g.volume = claimed_volume(p, doc["volume"]);
   else if (p.primitives == 1)
     g.volume = p.single_volume;
   return g;
 }
 
 Geometry load_geometry(const std::string& path) {
+  struct stat st;
+  if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw InputError(path + ": is a directory, not a geometry spec");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError(path + ": cannot open file");
-  std::stringstream s;
-  s << f.rdbuf();
-  return parse_geometry(s.str(), path);
+  // At most one block past the limit: a huge file (or an endless device) is refused, not read.
+  std::string text;
+  std::vector<char> block(1 << 16);
+  while (text.size() <= kMaxSpecBytes) {
+    f.read(block.data(), std::streamsize(block.size()));
+    text.append(block.data(), size_t(f.gcount()));
+    if (!f) break;
+  }
+  if (f.bad()) throw InputError(path + ": cannot read file");
+  if (text.size() > kMaxSpecBytes)
+    throw InputError(path + ": larger than " + std::to_string(kMaxSpecBytes >> 20) +
+                     " MiB, too large for a geometry spec");
+  return parse_geometry(text, path);
 }
 
 const char* default_geometry_json() {

@@ -11,11 +11,14 @@ namespace hexsmooth {
 
 struct Geometry {
   std::string name;
+  std::string origin;                      // where the spec came from (a path), for messages
   std::vector<double> program;             // HS_GEOM_STRIDE doubles per instruction
   int count = 0;                           // instructions
   std::vector<std::string> surface_names;  // by surface id
   std::array<double, 3> lo{}, hi{};        // bounding box of the volume
-  double volume = -1;  // analytic volume where known (one primitive, or "volume" in the file)
+  // Analytic volume where known (one primitive, or "volume" in the file): for checks only; the
+  // memory guard never trusts it.
+  double volume = -1;
 
   // phi (< 0 inside), gradient and active surface id.
   double eval(const double p[3], double grad[3], int* surface) const;
@@ -25,7 +28,11 @@ struct Geometry {
 };
 
 // Parses a geometry spec; `origin` names it in error messages (a path). Throws InputError with
-// line and column for malformed JSON, and the JSON path for unknown keys or bad values.
+// line and column for malformed JSON, and the JSON path for unknown keys, duplicate keys or bad
+// values. Refused too (limits in geometry.cpp): nesting deeper than 100 levels, a CSG tree that
+// needs more than HS_GEOM_MAX_STACK values on the evaluator's stack, more than 1000 primitives,
+// lengths outside 1e-12 .. 1e12 (after the transforms too), a part smaller than 1e-9 of its
+// distance from the origin, and files over 16 MiB.
 Geometry parse_geometry(const std::string& text, const std::string& origin);
 Geometry load_geometry(const std::string& path);
 
