@@ -23,6 +23,8 @@ find_path(EXODUS_INCLUDE_DIR exodusII.h REQUIRED)
 find_library(EXODUS_LIBRARY exoIIv2c REQUIRED)
 find_library(NETCDF_LIBRARY netcdf REQUIRED)
 find_library(METIS_LIBRARY metis REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(MPI COMPONENTS CXX)
 
 # Kernel sources, includes inlined, embedded as one string (cmake/EmbedKernels.cmake).
@@ -46,10 +48,13 @@ add_library(hexsmooth_core STATIC
   host/mesh/checksum.cpp
   host/mesh/structured_grid.cpp
   host/quality/quality.cpp
+  host/quality/metrics_file.cpp
   host/io/vtk_legacy_reader.cpp
   host/io/mesh_io.cpp
   host/io/exodus_io.cpp
   host/io/netcdf_header.cpp
+  host/io/vtk_arrays.cpp
+  host/io/vtu_reader.cpp
   host/io/mesh_pieces.cpp
   host/geometry/geometry.cpp
   host/generate/overlay_grid.cpp
@@ -67,7 +72,7 @@ add_library(hexsmooth_core STATIC
 target_include_directories(hexsmooth_core PUBLIC host kernels)
 target_include_directories(hexsmooth_core PRIVATE ${EXODUS_INCLUDE_DIR})
 target_link_libraries(hexsmooth_core PUBLIC OpenCL::OpenCL nlohmann_json::nlohmann_json
-                      ${EXODUS_LIBRARY} ${NETCDF_LIBRARY} ${METIS_LIBRARY})
+                      ${EXODUS_LIBRARY} ${NETCDF_LIBRARY} ${METIS_LIBRARY} pugixml::pugixml ZLIB::ZLIB)
 hexsmooth_set_flags(hexsmooth_core)
 
 add_executable(hexsmooth host/cli/main.cpp host/cli/commands.cpp host/cli/mesh_command.cpp host/cli/merge_command.cpp

@@ -11,7 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${RUNS:-1000000}
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(vtk exodus spec)
+[ ${#targets[@]} -eq 0 ] && targets=(vtk vtu exodus spec)
 
 if ! command -v clang++-14 >/dev/null || [ ! -e /usr/lib/llvm-14/lib/clang/14.0.6/lib/linux/libclang_rt.fuzzer-x86_64.a ]; then
   sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
@@ -24,6 +24,7 @@ cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}" >/dev/nul
 
 declare -A seeds=(
   [vtk]="tests/data/mesquite tests/malformed/vtk"
+  [vtu]="tests/data/meshio tests/malformed/vtu"
   [exodus]="tests/fuzz/seeds/exodus tests/malformed/exodus"
   [spec]="examples tests/malformed/spec"
 )

@@ -13,6 +13,7 @@ packages=(
   nlohmann-json3-dev        # geometry specs
   libexodusii-dev           # Exodus II meshes
   libmetis-dev              # graph partitions for distributed runs
+  libpugixml-dev zlib1g-dev # reading .vtu (VTK XML, zlib-compressed data)
   openmpi-bin libopenmpi-dev   # distributed runs (mpirun)
   python3-meshio python3-netcdf4   # a test opens our Exodus output in meshio (/usr/bin/python3)
 )

@@ -17,9 +17,11 @@ function(hexsmooth_add_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 DISCOVERY_MODE PRE_TEST)
 endfunction()
 
-hexsmooth_add_test(test_quality quality/metric_test.cpp quality/summary_test.cpp)
+hexsmooth_add_test(test_quality quality/metric_test.cpp quality/summary_test.cpp
+                   quality/hex_metrics_test.cpp)
 hexsmooth_add_test(test_mesh mesh/adjacency_test.cpp)
-hexsmooth_add_test(test_io io/vtk_reader_test.cpp io/writer_test.cpp io/netcdf_header_test.cpp)
+hexsmooth_add_test(test_io io/vtk_reader_test.cpp io/writer_test.cpp io/netcdf_header_test.cpp
+                   io/vtu_reader_test.cpp)
 hexsmooth_add_test(test_smooth smooth/smooth_test.cpp smooth/colouring_test.cpp)
 hexsmooth_add_test(test_cli cli/cli_test.cpp cli/devices_test.cpp cli/mesh_cli_test.cpp)
 hexsmooth_add_test(test_malformed cli/malformed_inputs_test.cpp cli/signal_test.cpp)

@@ -11,6 +11,7 @@
 #include "io/mesh_io.hpp"
 #include "mesh/checksum.hpp"
 #include "mesh/structured_grid.hpp"
+#include "quality/metrics_file.hpp"
 #include "quality/quality.hpp"
 #include "smooth/smoother.hpp"
 #include "util/errors.hpp"
@@ -75,10 +76,12 @@ void resolve_smooth_args(SmoothArgs& a) {
                      ": unknown backend (use opencl, reference or auto)");
   // The picture comes last: a folder it cannot go to must stop the run before the mesh is written.
   if (!a.histogram_svg.empty()) TempOutput(a.histogram_svg).discard();
+  if (!a.metrics.empty()) check_metrics_path(a.metrics);
 }
 
 int run_quality(const QualityArgs& a) {
   if (!a.histogram_svg.empty()) TempOutput(a.histogram_svg).discard();
+  if (!a.metrics.empty()) check_metrics_path(a.metrics);
   const HexMesh mesh = read_mesh(a.mesh);
   const QualitySummary q = summarize(mesh, hex_scaled_jacobians(mesh), a.threshold);
   if (a.json)
@@ -87,6 +90,7 @@ int run_quality(const QualityArgs& a) {
     std::printf("%s: %s", a.mesh.c_str(), format_quality_table(q).c_str());
   if (!a.histogram_svg.empty())
     write_text_atomically(a.histogram_svg, histogram_svg(base_name(a.mesh), q, nullptr));
+  if (!a.metrics.empty()) write_metrics(a.metrics, mesh);
   return 0;
 }
 
@@ -112,6 +116,7 @@ int run_smooth(SmoothArgs a) {
   const QualitySummary after = summarize(mesh, js, o.threshold);
   t0 = std::chrono::steady_clock::now();
   write_mesh(a.output, mesh, js);
+  if (!a.metrics.empty()) write_metrics(a.metrics, mesh);
   const double write_s = seconds_since(t0);
 
   const long long fixed = std::count(mesh.fixed.begin(), mesh.fixed.end(), 1);

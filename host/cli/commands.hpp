@@ -15,6 +15,7 @@ struct QualityArgs {
   bool json = false;
   double threshold = 0.2;
   std::string histogram_svg;
+  std::string metrics;  // per-hex metrics, .csv or .npy
 };
 
 struct MergeArgs {
@@ -36,6 +37,7 @@ struct SmoothArgs {
   bool quiet = false;
   bool per_rank = false;  // under mpirun: one Exodus piece per rank instead of one merged file
   std::string histogram_svg;
+  std::string metrics;  // per-hex metrics of the result, .csv or .npy
 };
 
 struct MeshArgs {

@@ -45,6 +45,9 @@ void add_quality(CLI::App& app, QualityArgs& a) {
       ->capture_default_str()
       ->check(CLI::Range(-1.0, 1.0));
   cmd->add_option("--histogram-svg", a.histogram_svg, "Also draw the histogram to this SVG file");
+  cmd->add_option("--metrics", a.metrics,
+                  "Write per-hex metrics (id, scaled Jacobian, edge ratio, skew, volume) to this "
+                  ".csv or .npy file");
 }
 
 void add_smooth_options(CLI::App* cmd, SmoothArgs& a);
@@ -145,6 +148,9 @@ void add_smooth_options(CLI::App* cmd, SmoothArgs& a) {
                 "communication maps) instead of rank 0 writing one merged file");
   cmd->add_option("--histogram-svg", a.histogram_svg,
                   "Draw the before/after histogram to this SVG");
+  cmd->add_option("--metrics", a.metrics,
+                  "Write the result's per-hex metrics (id, scaled Jacobian, edge ratio, skew, "
+                  "volume) to this .csv or .npy file");
 }
 
 }  // namespace

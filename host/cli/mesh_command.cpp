@@ -7,6 +7,7 @@
 #include "generate/hex_generator.hpp"
 #include "io/mesh_io.hpp"
 #include "mesh/checksum.hpp"
+#include "quality/metrics_file.hpp"
 #include "quality/quality.hpp"
 #include "util/errors.hpp"
 #include "util/input_file.hpp"
@@ -76,6 +77,7 @@ int run_mesh(MeshArgs a) {
   const QualitySummary after = summarize(mesh, js, o.threshold);
   t0 = std::chrono::steady_clock::now();
   for (const std::string& out : outputs) write_mesh(out, mesh, js);
+  if (!a.smooth.metrics.empty()) write_metrics(a.smooth.metrics, mesh);
   const double write_s = seconds_since(t0);
   std::printf("%s", format_before_after(before, after).c_str());
   print_phases({{"geometry", parse_s}, {"generate", generate_s}}, rep, {{"write", write_s}});

@@ -215,8 +215,13 @@ HexMesh read_mesh(const std::string& path) {
     if (!mesh.has_fixed_array) mesh.fixed = boundary_nodes(mesh);
     return mesh;
   }
+  if (ext == ".vtu") {
+    HexMesh mesh = read_vtu(path);
+    if (!mesh.has_fixed_array) mesh.fixed = boundary_nodes(mesh);
+    return mesh;
+  }
   throw InputError(path + ": unknown input format '" + ext +
-                   "' (hexsmooth reads .vtk, .exo and .e)");
+                   "' (hexsmooth reads .vtk, .vtu, .exo and .e)");
 }
 
 }  // namespace hexsmooth

@@ -1,7 +1,7 @@
-// host/io: reading and writing hex meshes. Legacy VTK (ASCII and binary) and Exodus II (.exo, .e)
-// in; legacy VTK, VTK XML (.vtu) and Exodus II out; the format follows the file extension. Every
-// writer goes through a temporary file in the target folder that is renamed at the end, so an
-// output is never left half-written.
+// host/io: reading and writing hex meshes. Legacy VTK (ASCII and binary), VTK XML (.vtu) and
+// Exodus II (.exo, .e), in and out; the format follows the file extension. Every writer goes
+// through a temporary file in the target folder that is renamed at the end, so an output is never
+// left half-written.
 #pragma once
 
 #include <functional>
@@ -18,6 +18,7 @@ std::string extension(const std::string& path);
 // Reads a mesh; throws InputError naming the file (and line) on anything malformed.
 HexMesh read_mesh(const std::string& path);
 HexMesh read_vtk_legacy(const std::string& path);
+HexMesh read_vtu(const std::string& path);  // VTK XML: ascii, base64 or appended, zlib or not
 HexMesh read_exodus(const std::string& path);
 // One rank's piece of a distributed mesh, the Nemesis way (as Sculpt and nem_slice write them):
 // the hexes the rank owns and their nodes, with global ids, plus the node communication maps

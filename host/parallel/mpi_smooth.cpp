@@ -17,6 +17,7 @@
 #include "parallel/local_part.hpp"
 #include "parallel/mpi_comm.hpp"
 #include "parallel/rank_piece.hpp"
+#include "quality/metrics_file.hpp"
 #include "quality/quality.hpp"
 #include "smooth/colouring.hpp"
 #include "util/byte_pack.hpp"
@@ -73,6 +74,7 @@ struct OutputChoice {
   bool per_rank = false;
   bool checksum = false;
   std::string histogram_svg;  // rank 0 draws the before/after histogram
+  std::string metrics;        // rank 0 writes the merged mesh's per-hex metrics
 };
 
 // Smooths the local part of `mesh` (the whole mesh, or the part of it this rank generated: every
@@ -150,7 +152,7 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
   if (output.per_rank)  // renamed into place only once every rank has written its piece
     write_exodus_piece(piece_path(output.path, ranks, rank), piece, maps,
                        [&](bool written) { return hooks.min(written ? 1.0 : 0.0) > 0; });
-  if (!output.per_rank || output.checksum) {  // rank 0 puts the pieces together
+  if (!output.per_rank || output.checksum || !output.metrics.empty()) {  // rank 0 merges
     BytePacker pack;
     pack_piece(pack, piece, maps);
     const std::vector<std::vector<char>> all = gather_bytes(pack.bytes(), rank, ranks);
@@ -190,11 +192,12 @@ void print_run(const DistributedRun& run, const std::string& source, const std::
     std::printf("checksum %s\n", checksum_hex(coordinate_checksum(run.merged)).c_str());
   if (!output.histogram_svg.empty())
     write_text_atomically(output.histogram_svg, histogram_svg(title, run.before, &run.after));
+  if (!output.metrics.empty()) write_metrics(output.metrics, run.merged);
 }
 
 // Checks the output before any work: one merged file of a known format, or Exodus pieces.
 OutputChoice output_choice(const SmoothArgs& a, const std::string& output) {
-  OutputChoice out{output, a.per_rank, a.checksum, a.histogram_svg};
+  OutputChoice out{output, a.per_rank, a.checksum, a.histogram_svg, a.metrics};
   const std::string ext = extension(output);
   if (a.per_rank && ext != ".exo" && ext != ".e")
     throw InputError(output + ": --per-rank writes Exodus pieces; give an .exo or .e name");

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -158,6 +159,47 @@ TEST(Cli, PerRankAndMergeRefuseWhatTheyCannotDo) {
   EXPECT_EQ(m.exit_code, 2) << m.output;
   EXPECT_NE(m.output.find(dir + "/none.exo: no per-rank pieces"), std::string::npos) << m.output;
   EXPECT_FALSE(test::path_exists(dir + "/merged.exo"));
+}
+
+}  // namespace
+}  // namespace hexsmooth
+
+namespace hexsmooth {
+namespace {
+
+// --metrics on quality, smooth and mesh: one row per hex in global-id order (CSV with a header,
+// NPY with named fields); a format it does not know is refused before any work.
+TEST(Cli, MetricsFilesHaveOneRowPerHex) {
+  const std::string dir = test::fresh_dir("cli_metrics");
+  const std::string pave = test::mesquite("pave2.e.vtk");
+  const auto q = test::run_cli("quality " + pave + " --metrics " + dir + "/q.csv");
+  ASSERT_EQ(q.exit_code, 0) << q.output;
+  const std::string csv = test::slurp(dir + "/q.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "hex_id,scaled_jacobian,edge_ratio,skew,volume");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2704 + 1);
+  EXPECT_EQ(csv.substr(csv.find('\n') + 1, 2), "1,");  // global id 1 first
+
+  const auto s = test::run_cli("smooth -q " + pave + " -o " + dir + "/p.vtu --backend reference" +
+                               " --metrics " + dir + "/s.npy");
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  const std::string npy = test::slurp(dir + "/s.npy");
+  ASSERT_GT(npy.size(), 128u);
+  EXPECT_EQ(npy.substr(0, 6), "\x93NUMPY");
+  EXPECT_NE(npy.find("'shape': (2704,)"), std::string::npos);
+  const size_t header = 10 + (uint8_t(npy[8]) | uint8_t(npy[9]) << 8);
+  EXPECT_EQ(npy.size(), header + 2704 * 40);
+
+  const auto m = test::run_cli("mesh -q --cells 8 --backend reference -o " + dir +
+                               "/m.exo --metrics " + dir + "/m.csv");
+  ASSERT_EQ(m.exit_code, 0) << m.output;
+  EXPECT_TRUE(test::path_exists(dir + "/m.csv"));
+
+  const auto bad = test::run_cli("smooth -q " + pave + " -o " + dir + "/x.vtu --metrics " + dir +
+                                 "/x.txt");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("unknown format '.txt' (use .csv or .npy)"), std::string::npos)
+      << bad.output;
+  EXPECT_FALSE(test::path_exists(dir + "/x.vtu"));
 }
 
 }  // namespace

@@ -4,12 +4,14 @@
 # failed (tests/fuzz/corpus/TARGET/).
 set(HEXSMOOTH_FUZZ_SEEDS_vtk ${PROJECT_SOURCE_DIR}/tests/data/mesquite
     ${PROJECT_SOURCE_DIR}/tests/malformed/vtk)
+set(HEXSMOOTH_FUZZ_SEEDS_vtu ${PROJECT_SOURCE_DIR}/tests/data/meshio
+    ${PROJECT_SOURCE_DIR}/tests/malformed/vtu)
 set(HEXSMOOTH_FUZZ_SEEDS_exodus ${CMAKE_CURRENT_SOURCE_DIR}/seeds/exodus
     ${PROJECT_SOURCE_DIR}/tests/malformed/exodus)
 set(HEXSMOOTH_FUZZ_SEEDS_spec ${PROJECT_SOURCE_DIR}/examples
     ${PROJECT_SOURCE_DIR}/tests/malformed/spec)
 
-foreach(target vtk exodus spec)
+foreach(target vtk vtu exodus spec)
   set(exe fuzz_${target})
   if(HEXSMOOTH_FUZZ)
     add_executable(${exe} fuzz_${target}.cpp)
