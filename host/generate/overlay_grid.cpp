@@ -13,8 +13,12 @@ namespace hexsmooth {
 namespace {
 
 // Bytes per hex of the generated and smoothed mesh, measured (docs/mesh-generation.md), with
-// margin.
+// margin; and per grid cell for the fractions, keep flags and component labels.
 constexpr double kBytesPerHex = 1000;
+constexpr double kBytesPerCell = 6;
+// The most cells in a grid, whatever the memory: ids (a pillow hex's is cells + 6 x cell + face)
+// and the mesh's counts stay far from overflowing.
+constexpr int64_t kMaxCells = 2000000000;
 
 double physical_memory() {
   return double(sysconf(_SC_PHYS_PAGES)) * double(sysconf(_SC_PAGE_SIZE));
@@ -24,6 +28,35 @@ std::string gib(double bytes) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.1f GiB", bytes / (1 << 30));
   return buf;
+}
+
+std::string size_option(double cell_size, int cells) {
+  if (cells > 0) return "--cells " + std::to_string(cells);
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "--cell-size %g", cell_size);
+  return buf;
+}
+
+// Refuses, before anything is allocated, a grid of n[0] x n[1] x n[2] cells that could not be
+// counted or whose mesh might not fit in memory. Every cell may become a hex (a box fills its
+// grid), so all are counted: a volume claimed in the spec is not trusted (1e-9 once let a
+// 5.7 GB run through and a larger one die of bad_alloc).
+void check_grid_fits(const double n[3], const std::string& what) {
+  for (int a = 0; a < 3; ++a)
+    if (!(n[a] <= double(kMaxCells)))  // NaN too
+      throw InputError(what + ": more than " + std::to_string(kMaxCells) + " cells along an axis");
+  int64_t total = 0;
+  const bool counted =
+      checked_count(int64_t(n[0]), int64_t(n[1]), int64_t(n[2]), &total) && total <= kMaxCells;
+  const double bytes = n[0] * n[1] * n[2] * (kBytesPerHex + kBytesPerCell);
+  if (counted && bytes <= 0.75 * physical_memory()) return;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, ": a grid of %.0f x %.0f x %.0f = %.3g cells would need about ",
+                n[0], n[1], n[2], n[0] * n[1] * n[2]);
+  throw InputError(what + buf + gib(bytes) + ", " +
+                   (counted
+                        ? "more than this machine can give (" + gib(physical_memory()) + ")"
+                        : "beyond the " + std::to_string(kMaxCells) + " cells a grid may have"));
 }
 
 }  // namespace
@@ -45,21 +78,7 @@ GridSize size_grid(const Geometry& g, double cell_size, int cells) {
   }
   double n[3];
   for (int a = 0; a < 3; ++a) n[a] = std::ceil(extent[a] / s.h - 1e-9) + 2;  // one cell of padding
-  const double total = n[0] * n[1] * n[2];
-  // Hexes: the volume's cells (its analytic volume where known, else the whole box) and a pillow
-  // layer; plus a few bytes per grid cell for the fractions.
-  const double inside = g.volume > 0 ? g.volume / (s.h * s.h * s.h) : total;
-  const double bytes =
-      std::min(total, 1.5 * inside + 4 * std::cbrt(total) * std::cbrt(total)) * kBytesPerHex +
-      total * 6;
-  if (total > 2e9 || bytes > 0.75 * physical_memory()) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.3g", total);
-    throw InputError(std::string(cells > 0 ? "--cells " + std::to_string(cells)
-                                           : "--cell-size " + std::to_string(cell_size)) +
-                     ": a grid of " + buf + " cells would need about " + gib(bytes) +
-                     ", more than this machine can give (" + gib(physical_memory()) + ")");
-  }
+  check_grid_fits(n, (g.origin.empty() ? "" : g.origin + ": ") + size_option(cell_size, cells));
   s.nx = int(n[0]), s.ny = int(n[1]), s.nz = int(n[2]);
   for (int a = 0; a < 3; ++a) s.origin[a] = 0.5 * (g.lo[a] + g.hi[a]) - 0.5 * n[a] * s.h;
   return s;

@@ -4,28 +4,49 @@
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "geometry/geometry.hpp"
 
 namespace hexsmooth {
 
+// a * b * c for counts (>= 0), false where it does not fit in 64 bits.
+inline bool checked_count(int64_t a, int64_t b, int64_t c, int64_t* out) {
+  int64_t ab;
+  return a >= 0 && b >= 0 && c >= 0 && !__builtin_mul_overflow(a, b, &ab) &&
+         !__builtin_mul_overflow(ab, c, out);
+}
+
 struct GridSize {
   int nx = 0, ny = 0, nz = 0;  // cells
   double h = 0;                // cell size
   double origin[3] = {0, 0, 0};
-  int64_t cells() const { return int64_t(nx) * ny * nz; }
+  // Checked: size_grid refuses a grid long before these overflow, so an overflow_error means a
+  // GridSize made some other way (a bug, not bad input).
+  int64_t cells() const { return count(nx, ny, nz); }
+  int64_t points() const { return count(int64_t(nx) + 1, int64_t(ny) + 1, int64_t(nz) + 1); }
   int64_t cell(int i, int j, int k) const { return i + int64_t(nx) * (j + int64_t(ny) * k); }
   int64_t point(int i, int j, int k) const {
-    return i + int64_t(nx + 1) * (j + int64_t(ny + 1) * k);
+    return i + (int64_t(nx) + 1) * (j + (int64_t(ny) + 1) * k);
   }
-  int64_t points() const { return int64_t(nx + 1) * (ny + 1) * (nz + 1); }
+
+ private:
+  static int64_t count(int64_t a, int64_t b, int64_t c) {
+    int64_t n;
+    if (!checked_count(a, b, c, &n))
+      throw std::overflow_error("grid of " + std::to_string(a) + " x " + std::to_string(b) + " x " +
+                                std::to_string(c) + ": the count overflows 64 bits");
+    return n;
+  }
 };
 
 // The Cartesian grid over the geometry's bounding box padded by one cell, from a cell size or a
 // cell count along the longest axis (exactly one of them > 0). Throws InputError for a cell size
 // larger than the geometry or a grid whose mesh would not fit in this machine's memory (before
-// allocating anything, with the estimate).
+// allocating anything, with the estimate). The estimate counts every grid cell as a hex: it is
+// what the grid allocates, and no volume claimed in the spec is trusted.
 GridSize size_grid(const Geometry& g, double cell_size, int cells);
 
 // A box of cells [lo, hi) in the grid's cell index space.

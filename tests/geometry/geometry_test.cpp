@@ -5,12 +5,15 @@
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 
+#include "generate/overlay_grid.hpp"
 #include "util/errors.hpp"
 
 extern "C" {
@@ -433,6 +436,41 @@ TEST(Limits, LoadGeometryRefusesDirectoriesAndHugeFiles) {
         << e.what();
   }
   std::remove(big.c_str());
+}
+
+TEST(MemoryGuard, NeverTrustsTheVolumeInTheFile) {
+  // The claimed volume would make the mesh look tiny; the grid of 1202^3 cells is what would be
+  // allocated (and every cell may become a hex).
+  const Geometry g =
+      parse_geometry(R"({"volume": 1e-9, "geometry": {"sphere": {"radius": 1}}})", "v.json");
+  try {
+    size_grid(g, 0, 1200);
+    ADD_FAILURE() << "a grid of 1.7e9 cells was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--cells 1200: a grid of 1202 x 1202 x 1202 = 1.74e+09 "
+                                         "cells would need about"),
+              std::string::npos)
+        << e.what();
+  }
+  const GridSize s = size_grid(g, 0, 16);  // sizing itself is unchanged
+  EXPECT_EQ(s.nx, 18);
+}
+
+TEST(MemoryGuard, CellCountsUseCheckedArithmetic) {
+  GridSize s;
+  s.nx = INT_MAX, s.ny = 1, s.nz = 1;
+  EXPECT_EQ(s.points(), (int64_t(INT_MAX) + 1) * 4);
+  s.nx = s.ny = s.nz = INT_MAX;
+  EXPECT_THROW(s.cells(), std::overflow_error);
+  EXPECT_THROW(s.points(), std::overflow_error);
+  const Geometry g = parse_geometry(R"({"geometry": {"sphere": {"radius": 1}}})", "s.json");
+  try {
+    size_grid(g, 1e-300, 0);
+    ADD_FAILURE() << "a cell size of 1e-300 was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--cell-size 1e-300: more than"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
