@@ -325,6 +325,7 @@ class VtuReader {
       fail(d, "the compressed header declares " + std::to_string(blocks) + " blocks");
     const uint64_t header_bytes = (3 + blocks) * hb;
     const std::string header = decode_prefix(d, s, 0, header_bytes);
+    check_block_sizes(d, header, expected);
     const std::string data =
         decode_prefix(d, s, base64_chars(header_bytes), compressed_bytes(header, blocks));
     return inflate_blocks(d, header, data, expected);
@@ -372,8 +373,9 @@ class VtuReader {
                   " bytes, expected " + std::to_string(expected));
   }
 
-  std::string inflate_blocks(const pugi::xml_node& d, const std::string& header,
-                             const std::string& data, uint64_t expected) {
+  // The compressed header's block sizes must add up to what the array needs.
+  void check_block_sizes(const pugi::xml_node& d, const std::string& header,
+                         uint64_t expected) const {
     const int hb = format_.header_bytes;
     const uint64_t blocks = unsigned_at(header.data(), hb);
     const uint64_t block_size = unsigned_at(header.data() + hb, hb);
@@ -387,6 +389,15 @@ class VtuReader {
       total += last_size ? last_size : block_size;
     }
     check_byte_count(d, total, expected);
+  }
+
+  std::string inflate_blocks(const pugi::xml_node& d, const std::string& header,
+                             const std::string& data, uint64_t expected) {
+    check_block_sizes(d, header, expected);
+    const int hb = format_.header_bytes;
+    const uint64_t blocks = unsigned_at(header.data(), hb);
+    const uint64_t block_size = unsigned_at(header.data() + hb, hb);
+    const uint64_t last_size = unsigned_at(header.data() + 2 * hb, hb);
     std::string out(expected, '\0');
     uint64_t in_pos = 0, out_pos = 0;
     for (uint64_t b = 0; b < blocks; ++b) {

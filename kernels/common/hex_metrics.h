@@ -56,7 +56,8 @@ HS_INLINE double hs_hex_skew(const double c[24]) {
 
 /* Volume of the trilinear hex: the integral of det J over the reference cube [0,1]^3, by 2x2x2
  * Gauss points, exact since det J has degree at most 2 in each reference coordinate. 1 for the
- * unit cube; negative where the hex is inverted. */
+ * unit cube; negative where the hex is inverted; the volumes of a mesh add up to its volume.
+ * (verdict's hex volume is the Jacobian at the centre, exact only for parallelepipeds.) */
 HS_INLINE double hs_hex_volume(const double c[24]) {
   const double g[2] = {0.5 - 0.5 / 1.7320508075688772, 0.5 + 0.5 / 1.7320508075688772};
   /* Reference coordinates of the corners, VTK order. */

@@ -60,6 +60,34 @@ INSTANTIATE_TEST_SUITE_P(Encodings, MeshioVtu,
                            return s;
                          });
 
+// VTK 9's own writer (tests/data/vtk9/make_files.py), in the encodings ParaView uses.
+class Vtk9Vtu : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(Vtk9Vtu, ReadsTheMeshItWasWrittenFrom) {
+  const HexMesh original = read_mesh(test::mesquite("hex_5_tangled.vtk"));
+  const HexMesh m =
+      read_mesh(std::string(HEXSMOOTH_DATA_DIR) + "/vtk9/hex_5_tangled-" + GetParam() + ".vtu");
+  ASSERT_EQ(m.num_hexes(), original.num_hexes());
+  EXPECT_EQ(m.hex_nodes, original.hex_nodes);
+  EXPECT_EQ(m.fixed, original.fixed);
+  for (int i = 0; i < m.num_nodes(); ++i) {  // VTK read the points as float
+    EXPECT_EQ(m.x[i], double(float(original.x[i])));
+    EXPECT_EQ(m.y[i], double(float(original.y[i])));
+    EXPECT_EQ(m.z[i], double(float(original.z[i])));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Encodings, Vtk9Vtu,
+                         ::testing::Values("appended-raw", "appended-raw-zlib", "appended-base64",
+                                           "appended-base64-zlib", "inline-base64",
+                                           "inline-base64-zlib"),
+                         [](const auto& info) {
+                           std::string s = info.param;
+                           for (char& c : s)
+                             if (c == '-') c = '_';
+                           return s;
+                         });
+
 std::string write_vtu(const std::string& name, const std::string& text) {
   const std::string path = test::fresh_dir("vtu_" + name) + "/" + name + ".vtu";
   test::write_file(path, text);
