@@ -1,86 +1,158 @@
 // Legacy VTK unstructured-grid reader, ASCII and BINARY (big-endian), the dialects of the shared
 // Mesquite meshes included: SCALARS with or without a component count and LOOKUP_TABLE, FIELD data,
 // float or double points, old-style CELLS or the 5.x OFFSETS/CONNECTIVITY form.
+//
+// The file is trusted for nothing. Anything wrong is one InputError line, "PATH:LINE: what", LINE
+// being the line of the offending token (in BINARY files the line as an editor counts it, newline
+// bytes inside binary data included), with echoed tokens cut to 40 printable characters. Counts
+// are multiplied with overflow checks and allocate no more than the rest of the file can hold;
+// every value is checked as it is read (integers where VTK means integers, finite coordinates,
+// node indices in range); each section appears once.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <string_view>
 
 #include "io/mesh_io.hpp"
+#include "util/checked.hpp"
 #include "util/errors.hpp"
 
 namespace hexsmooth {
 namespace {
 
 constexpr int kVtkHexahedron = 12;
+constexpr int64_t kMaxCount = INT32_MAX;  // HexMesh indexes nodes and hexes with int32_t
+constexpr double kExactIntegers = 9007199254740992.0;  // 2^53: doubles hold every integer below
+constexpr size_t kEchoChars = 40;  // longest piece of a token shown in a message
 
-const char* vtk_cell_name(int type) {
-  switch (type) {
-    case 1:
-      return "vertex";
-    case 3:
-      return "line";
-    case 5:
-      return "triangle";
-    case 7:
-      return "polygon";
-    case 8:
-      return "pixel";
-    case 9:
-      return "quad";
-    case 10:
-      return "tetra";
-    case 11:
-      return "voxel";
-    case 12:
-      return "hexahedron";
-    case 13:
-      return "wedge";
-    case 14:
-      return "pyramid";
-    case 25:
-      return "quadratic hexahedron";
-    default:
-      return "unknown";
+// VTK's name of a cell type, for messages; type is an integer.
+const char* vtk_cell_name(double type) {
+  static const char* const kNames[] = {"empty",      "vertex",   "poly vertex",    "line",
+                                       "poly line",  "triangle", "triangle strip", "polygon",
+                                       "pixel",      "quad",     "tetra",          "voxel",
+                                       "hexahedron", "wedge",    "pyramid"};
+  if (type >= 0 && type < 15) return kNames[static_cast<int>(type)];
+  return type == 25 ? "quadratic hexahedron" : "unknown";
+}
+
+// Text from the file as it may appear in a one-line message: control and non-ASCII bytes as \xNN
+// (a binary token cannot break the line), at most `limit` characters of it.
+std::string printable(std::string_view t, size_t limit) {
+  std::string s;
+  for (size_t i = 0; i < t.size() && i < limit; ++i) {
+    const unsigned char c = static_cast<unsigned char>(t[i]);
+    if (c >= 0x20 && c < 0x7f) {
+      s += static_cast<char>(c);
+    } else {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02X", c);
+      s += hex;
+    }
   }
+  if (t.size() > limit) s += "...";
+  return s;
+}
+std::string quoted(std::string_view token) { return "'" + printable(token, kEchoChars) + "'"; }
+
+// A value as a message shows it: 12, 9000000000000000000, 1.5, nan, -inf.
+std::string number(double v) {
+  if (std::isfinite(v) && v == std::floor(v) && std::fabs(v) < 9223372036854775808.0)
+    return std::to_string(static_cast<int64_t>(v));
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
 }
 
-// Bytes per value of a legacy type name in BINARY files; 0 for names we do not know.
-int type_size(std::string_view t) {
-  if (t == "double" || t == "long" || t == "unsigned_long" || t == "vtktypeint64" ||
-      t == "vtktypeuint64" || t == "vtkIdType")
-    return 8;
-  if (t == "float" || t == "int" || t == "unsigned_int" || t == "vtktypeint32" ||
-      t == "vtktypeuint32")
-    return 4;
-  if (t == "short" || t == "unsigned_short") return 2;
-  if (t == "char" || t == "unsigned_char" || t == "signed_char") return 1;
-  return 0;
+bool is_integer(double v) { return std::isfinite(v) && v == std::floor(v); }
+
+// A legacy VTK data type: bytes per value in BINARY files, and which values it holds.
+struct DataType {
+  const char* name;
+  int size;
+  bool is_float, is_signed;
+
+  // Whether v is a value of this type (any number for the float types).
+  bool holds(double v) const {
+    if (is_float) return true;
+    const double top = std::ldexp(1.0, 8 * size - (is_signed ? 1 : 0));  // exact power of two
+    return is_integer(v) && v >= (is_signed ? -top : 0.0) && v < top;
+  }
+  std::string a_name() const {
+    return (std::strchr("aeiou", name[0]) ? "an " : "a ") + std::string(name);
+  }
+};
+
+// The names VTK's own reader accepts ("long" as on LP64; vtkIdType as the 32-bit int that the
+// legacy writer writes), plus vtktypeint32/uint32.
+// clang-format off
+constexpr DataType kTypes[] = {
+    {"float", 4, true, true},           {"double", 8, true, true},
+    {"int", 4, false, true},            {"unsigned_int", 4, false, false},
+    {"char", 1, false, true},           {"signed_char", 1, false, true},
+    {"unsigned_char", 1, false, false}, {"short", 2, false, true},
+    {"unsigned_short", 2, false, false}, {"long", 8, false, true},
+    {"unsigned_long", 8, false, false}, {"vtkIdType", 4, false, true},
+    {"vtktypeint32", 4, false, true},   {"vtktypeuint32", 4, false, false},
+    {"vtktypeint64", 8, false, true},   {"vtktypeuint64", 8, false, false}};
+// clang-format on
+const DataType& kFloat = kTypes[0];
+const DataType& kInt = kTypes[2];
+const DataType& kUnsignedChar = kTypes[6];
+
+// The type a file token names, ignoring case as VTK does; nullptr for any other name.
+const DataType* find_type(std::string_view name) {
+  for (const DataType& t : kTypes)
+    if (name.size() == std::strlen(t.name) &&
+        std::equal(name.begin(), name.end(), t.name, [](char a, char b) {
+          return std::tolower(uint8_t(a)) == std::tolower(uint8_t(b));
+        }))
+      return &t;
+  return nullptr;
 }
+
+// No extra requirement on an array's values beyond its type.
+struct AnyValue {
+  std::string operator()(double, uint64_t) const { return {}; }
+};
 
 class Cursor {
  public:
-  Cursor(std::string path, std::string text) : path_(std::move(path)), text_(std::move(text)) {}
+  Cursor(const std::string& path, std::string text)
+      : path_(printable(path, std::string::npos)), text_(std::move(text)) {}
 
-  [[noreturn]] void fail(const std::string& msg) const {
-    throw InputError(path_ + ":" + std::to_string(line_) + ": " + msg);
+  [[noreturn]] void fail(const std::string& msg) const { fail_at(line_, msg); }
+  [[noreturn]] void fail_at(int64_t line, const std::string& msg) const {
+    throw InputError(path_ + ":" + std::to_string(line) + ": " + msg);
   }
+  int64_t line() const { return line_; }
+  // At the end of the file: the line of its last byte, where "unexpected end of file" is.
+  [[noreturn]] void fail_at_end(const std::string& msg) const {
+    fail_at(line_ - (!text_.empty() && text_.back() == '\n' ? 1 : 0), msg);
+  }
+  void set_binary(bool binary) { binary_ = binary; }
+  bool binary() const { return binary_; }
   bool at_end() {
     skip_space();
     return pos_ >= text_.size();
   }
   std::string_view token(const char* what) {
     skip_space();
-    if (pos_ >= text_.size()) fail(std::string("unexpected end of file, expected ") + what);
+    if (pos_ >= text_.size()) fail_at_end(std::string("unexpected end of file, expected ") + what);
     const size_t begin = pos_;
     while (pos_ < text_.size() && !is_space(text_[pos_])) ++pos_;
     return std::string_view(text_).substr(begin, pos_ - begin);
   }
   std::string_view peek_token() {
     const size_t pos = pos_;
-    const int line = line_;
+    const int64_t line = line_;
     skip_space();
     size_t end = pos_;
     while (end < text_.size() && !is_space(text_[end])) ++end;
@@ -89,43 +161,57 @@ class Cursor {
     line_ = line;
     return t;
   }
+  // The next token if it is on the current line, else "" (a header's optional last field: its data
+  // starts on the next line, and in BINARY files that data is not text).
+  std::string_view peek_on_this_line() {
+    size_t begin = pos_;
+    while (begin < text_.size() && (text_[begin] == ' ' || text_[begin] == '\t')) ++begin;
+    size_t end = begin;
+    while (end < text_.size() && !is_space(text_[end])) ++end;
+    return std::string_view(text_).substr(begin, end - begin);
+  }
+  // The rest of the current line, without its line break; "" at the end of the file.
   std::string line_text() {
     const size_t end = text_.find('\n', pos_);
     std::string s = text_.substr(pos_, end == std::string::npos ? std::string::npos : end - pos_);
+    if (end != std::string::npos) ++line_;
     pos_ = end == std::string::npos ? text_.size() : end + 1;
-    ++line_;
     if (!s.empty() && s.back() == '\r') s.pop_back();
     return s;
   }
+  bool at_end_of_text() const { return pos_ >= text_.size(); }
   int64_t integer(const char* what) {
     std::string_view t = token(what);
     int64_t v = 0;
     auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     if (ec != std::errc() || end != t.data() + t.size())
-      fail(std::string("expected ") + what + ", found '" + std::string(t) + "'");
+      fail(std::string("expected ") + what + ", found " + quoted(t));
     return v;
   }
-  // Reads count values of the given legacy type as doubles (exact for integers below 2^53).
-  std::vector<double> values(size_t count, std::string_view type, bool binary, const char* what) {
-    std::vector<double> out(count);
-    if (binary) {
-      read_binary(out, type, what);
-      return out;
-    }
-    for (size_t i = 0; i < count; ++i) {
-      skip_space();
-      if (pos_ >= text_.size())
-        fail(std::string("unexpected end of file in ") + what + " (read " + std::to_string(i) +
-             " of " + std::to_string(count) + " values)");
-      const size_t begin = pos_;
-      while (pos_ < text_.size() && !is_space(text_[pos_])) ++pos_;
-      auto [end, ec] = std::from_chars(text_.data() + begin, text_.data() + pos_, out[i]);
-      if (ec != std::errc() || end != text_.data() + pos_)
-        fail(std::string("expected a number in ") + what + " (value " + std::to_string(i + 1) +
-             " of " + std::to_string(count) + "), found '" + text_.substr(begin, pos_ - begin) +
-             "'");
-    }
-    return out;
+  // A count or size: an integer, not negative.
+  int64_t count(const char* what) {
+    const int64_t v = integer(what);
+    if (v < 0) fail(std::string(what) + " must not be negative, found " + std::to_string(v));
+    return v;
+  }
+  // A data type name for the array `what`.
+  const DataType& data_type(const std::string& what) {
+    const std::string_view t = token(("the " + what + " data type").c_str());
+    const DataType* type = find_type(t);
+    if (!type)
+      fail("unknown data type " + quoted(t) + " for " + what +
+           " (expected float, double, int, long, unsigned_char, vtktypeint64, ...)");
+    return *type;
+  }
+
+  // Reads `count` values of `type` as doubles (exact for integers below 2^53). Each must be a value
+  // of its type; check(value, index) says what else is wrong with it ("" when nothing), with the
+  // cursor on the value's line. Allocates for no more values than the rest of the file can hold.
+  template <class Check = AnyValue>
+  std::vector<double> values(uint64_t count, const DataType& type, const std::string& what,
+                             Check&& check = {}) {
+    return binary_ ? binary_values(count, type, what, check)
+                   : ascii_values(count, type, what, check);
   }
 
  private:
@@ -136,47 +222,103 @@ class Cursor {
       ++pos_;
     }
   }
-  void read_binary(std::vector<double>& out, std::string_view type, const char* what) {
+  uint64_t bytes_left() const { return text_.size() - pos_; }
+  std::string value_place(const std::string& what, uint64_t i, uint64_t count) const {
+    return what + " (value " + std::to_string(i + 1) + " of " + std::to_string(count) + ")";
+  }
+
+  template <class Check>
+  std::vector<double> ascii_values(uint64_t count, const DataType& type, const std::string& what,
+                                   Check& check) {
+    std::vector<double> out;
+    // Each value takes a byte and a separator: a count beyond (bytes left + 1) / 2 cannot be
+    // there, and reading stops at the end of the file, naming where, without having allocated it.
+    out.reserve(std::min<uint64_t>(count, (bytes_left() + 1) / 2));
+    for (uint64_t i = 0; i < count; ++i) {
+      skip_space();
+      if (pos_ >= text_.size())
+        fail_at_end("unexpected end of file in " + what + " (read " + std::to_string(i) + " of " +
+                    std::to_string(count) + " values)");
+      const size_t begin = pos_;
+      while (pos_ < text_.size() && !is_space(text_[pos_])) ++pos_;
+      const std::string_view t = std::string_view(text_).substr(begin, pos_ - begin);
+      double v = 0;
+      auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+      if (ec != std::errc() || end != t.data() + t.size())
+        fail("expected a number in " + value_place(what, i, count) + ", found " + quoted(t));
+      if (!type.holds(v))
+        fail("expected " + type.a_name() + " in " + value_place(what, i, count) + ", found " +
+             quoted(t));
+      const std::string problem = check(v, i);
+      if (!problem.empty()) fail(problem);
+      out.push_back(v);
+    }
+    return out;
+  }
+
+  template <class Check>
+  std::vector<double> binary_values(uint64_t count, const DataType& type, const std::string& what,
+                                    Check& check) {
     // Binary data starts right after the newline that ends the header line.
     while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
     if (pos_ < text_.size()) ++pos_, ++line_;
-    const int size = type_size(type);
-    if (size == 0) fail("unsupported data type '" + std::string(type) + "' in " + what);
-    if (text_.size() - pos_ < out.size() * size)
-      fail(std::string("unexpected end of file in binary ") + what + " (need " +
-           std::to_string(out.size() * size) + " bytes, " + std::to_string(text_.size() - pos_) +
-           " left)");
+    uint64_t bytes = 0;
+    const bool fits = checked_mul<uint64_t>(count, type.size, &bytes);
+    if (!fits || bytes > bytes_left())
+      fail("unexpected end of file in binary " + what + " (need " +
+           (fits ? std::to_string(bytes) : "more than 2^64") + " bytes, " +
+           std::to_string(bytes_left()) + " left)");
+    std::vector<double> out(count);  // count <= bytes left
     const unsigned char* p = reinterpret_cast<const unsigned char*>(text_.data()) + pos_;
-    for (size_t i = 0; i < out.size(); ++i, p += size) {
+    for (uint64_t i = 0; i < count; ++i, p += type.size) {
       uint64_t bits = 0;
-      for (int b = 0; b < size; ++b) bits = (bits << 8) | p[b];  // big-endian
-      out[i] = decode(bits, type, size);
+      for (int b = 0; b < type.size; ++b) bits = (bits << 8) | p[b];  // big-endian
+      out[i] = decode(bits, type);
+      const std::string problem = check(out[i], i);
+      if (!problem.empty()) fail(problem);
+      line_ += std::count(p, p + type.size, '\n');
     }
-    pos_ += out.size() * size;
+    pos_ += bytes;
+    return out;
   }
-  static double decode(uint64_t bits, std::string_view type, int size) {
-    if (type == "double") {
+  static double decode(uint64_t bits, const DataType& type) {
+    if (type.is_float && type.size == 8) {
       double d;
       std::memcpy(&d, &bits, 8);
       return d;
     }
-    if (type == "float") {
+    if (type.is_float) {
       const uint32_t b32 = static_cast<uint32_t>(bits);
       float f;
       std::memcpy(&f, &b32, 4);
       return f;
     }
-    const bool is_unsigned =
-        type.rfind("unsigned", 0) == 0 || type == "vtktypeuint64" || type == "vtktypeuint32";
-    if (is_unsigned || size == 8) return static_cast<double>(static_cast<int64_t>(bits));
-    const int shift = 64 - 8 * size;  // sign-extend
+    if (!type.is_signed) return static_cast<double>(bits);
+    const int shift = 64 - 8 * type.size;  // sign-extend
     return static_cast<double>(static_cast<int64_t>(bits << shift) >> shift);
   }
 
-  std::string path_;
+  std::string path_;  // printable, for messages
   std::string text_;
   size_t pos_ = 0;
-  int line_ = 1;
+  int64_t line_ = 1;
+  bool binary_ = false;
+};
+
+// count_a * count_b values, refused when the product does not fit in 64 bits.
+// Both are counts already checked to be non-negative.
+uint64_t times(const Cursor& in, int64_t a, int64_t b, const std::string& what) {
+  uint64_t n = 0;
+  if (!checked_mul<uint64_t>(static_cast<uint64_t>(a), static_cast<uint64_t>(b), &n))
+    in.fail(what + ": " + std::to_string(a) + " x " + std::to_string(b) +
+            " values overflow 64 bits");
+  return n;
+}
+
+// A kept array: its values and the line of its header (0: none in the file).
+struct Kept {
+  std::vector<double> values;
+  int64_t line = 0;
 };
 
 struct Sections {
@@ -184,210 +326,400 @@ struct Sections {
   std::vector<int64_t> cell_offsets;  // CSR over cell_conn
   std::vector<double> cell_conn;
   std::vector<double> cell_types;
-  std::vector<double> fixed, point_gid, cell_gid;
-  bool has_points = false, has_cells = false, has_types = false;
+  Kept fixed, point_gid, cell_gid;
+  // The line of each section's keyword, 0 while it has not been seen.
+  int64_t points_line = 0, cells_line = 0, types_line = 0, point_data_line = 0, cell_data_line = 0;
+
+  int64_t num_points() const { return static_cast<int64_t>(points.size() / 3); }
+  int64_t num_cells() const { return static_cast<int64_t>(cell_offsets.size()) - 1; }
 };
 
-void read_cells(Cursor& in, Sections& s, bool binary) {
-  const int64_t n = in.integer("the number of cells");
-  const int64_t size = in.integer("the CELLS list size");
-  if (n < 0 || size < 0) in.fail("negative CELLS counts");
-  if (in.peek_token() == "OFFSETS") {  // VTK 5.x: n offsets, size connectivity entries
-    in.token("OFFSETS");
-    const std::string otype(in.token("the OFFSETS type"));
-    std::vector<double> off = in.values(n, otype, binary, "OFFSETS");
-    if (in.token("CONNECTIVITY") != "CONNECTIVITY") in.fail("expected CONNECTIVITY after OFFSETS");
-    const std::string ctype(in.token("the CONNECTIVITY type"));
-    s.cell_conn = in.values(size, ctype, binary, "CONNECTIVITY");
-    if (n == 0 || off.front() != 0 || off.back() != double(size))
-      in.fail("OFFSETS do not match CONNECTIVITY size");
-    s.cell_offsets.assign(off.begin(), off.end());
-    for (size_t i = 1; i < s.cell_offsets.size(); ++i)
-      if (s.cell_offsets[i] < s.cell_offsets[i - 1])
-        in.fail("OFFSETS decrease at cell " + std::to_string(i));
-  } else {
-    std::vector<double> raw = in.values(size, "int", binary, "CELLS");
-    s.cell_offsets.assign(1, 0);
-    size_t pos = 0;
-    for (int64_t c = 0; c < n; ++c) {
-      if (pos >= raw.size())
-        in.fail("CELLS declares size " + std::to_string(size) + " but cell " + std::to_string(c) +
-                " of " + std::to_string(n) + " starts past its end");
-      const int64_t npts = static_cast<int64_t>(raw[pos]);
-      if (npts < 0 || pos + 1 + npts > raw.size())
-        in.fail("CELLS declares size " + std::to_string(size) + " but cell " + std::to_string(c) +
-                " with " + std::to_string(npts) + " nodes runs past its end");
-      s.cell_conn.insert(s.cell_conn.end(), raw.begin() + pos + 1, raw.begin() + pos + 1 + npts);
-      pos += 1 + npts;
-      s.cell_offsets.push_back(static_cast<int64_t>(s.cell_conn.size()));
-    }
-    if (pos != raw.size())
-      in.fail("CELLS declares size " + std::to_string(size) + " but its " + std::to_string(n) +
-              " cells use " + std::to_string(pos));
+// Each section may appear once: a second POINTS would no longer match the POINT_DATA of the first.
+void first_time(const Cursor& in, int64_t& seen_line, const std::string& section) {
+  if (seen_line != 0)
+    in.fail("a second " + section + " section (the first is on line " + std::to_string(seen_line) +
+            ")");
+  seen_line = in.line();
+}
+
+void refuse_beyond_index(const Cursor& in, int64_t n, const char* what) {
+  if (n > kMaxCount)
+    in.fail(std::to_string(n) + " " + what + " is more than hexsmooth can index (" +
+            std::to_string(kMaxCount) + ")");
+}
+
+// Why cell c, of VTK type `type` with npts nodes (-1: not known yet), is not a hexahedron; "" if it
+// is.
+std::string not_a_hex(uint64_t c, double type, int64_t npts) {
+  if (type == kVtkHexahedron && (npts == 8 || npts < 0)) return {};
+  return "cell " + std::to_string(c) + " is VTK type " + number(type) + " (" + vtk_cell_name(type) +
+         (npts < 0 ? "" : ", " + std::to_string(npts) + " nodes") +
+         "); only hexahedra (type 12) are supported";
+}
+
+// Why `v` is not a node index of a mesh with nn points (-1: POINTS not read yet); "" if it is one.
+std::string not_a_node(int64_t cell, double v, int64_t nn) {
+  if (v >= 0 && (nn < 0 ? v < kMaxCount : v < double(nn))) return {};
+  return "cell " + std::to_string(cell) + " refers to node " + number(v) +
+         (nn < 0 ? "" : ", but there are " + std::to_string(nn) + " points");
+}
+
+void read_points(Cursor& in, Sections& s) {
+  const int64_t n = in.integer("the number of points");
+  if (n <= 0) in.fail("POINTS count must be positive, found " + std::to_string(n));
+  refuse_beyond_index(in, n, "points");
+  const DataType& type = in.data_type("POINTS");
+  s.points = in.values(times(in, n, 3, "POINTS"), type, "POINTS", [](double v, uint64_t i) {
+    if (std::isfinite(v)) return std::string();
+    return "point " + std::to_string(i / 3) + " has a non-finite coordinate (" + number(v) + ")";
+  });
+}
+
+// Old-style CELLS: each cell is its node count followed by that many node indices.
+void read_cell_list(Cursor& in, Sections& s, int64_t n, int64_t size) {
+  const std::string declared = "CELLS declares size " + std::to_string(size);
+  const int64_t nn = s.points_line ? s.num_points() : -1;
+  int64_t cell = -1;
+  uint64_t next_count = 0;  // where the next cell's node count is
+  // Counts are checked as they come, so no cell runs past the list.
+  const std::vector<double> raw =
+      in.values(size, kInt, "CELLS", [&](double v, uint64_t i) -> std::string {
+        if (i != next_count) return not_a_node(cell, v, nn);
+        if (++cell == n)
+          return declared + " but its " + std::to_string(n) + " cells use " + std::to_string(i);
+        if (v < 0 || v > double(size) - double(i) - 1)
+          return declared + " but cell " + std::to_string(cell) + " with " + number(v) +
+                 " nodes runs past its end";
+        next_count = i + 1 + static_cast<uint64_t>(v);
+        return {};
+      });
+  if (cell + 1 < n)
+    in.fail(declared + " but cell " + std::to_string(cell + 1) + " of " + std::to_string(n) +
+            " starts past its end");
+  s.cell_offsets.assign(1, 0);
+  s.cell_conn.reserve(raw.size() - static_cast<size_t>(n));
+  for (size_t pos = 0; pos < raw.size(); pos += 1 + static_cast<size_t>(raw[pos])) {
+    s.cell_conn.insert(s.cell_conn.end(), raw.begin() + pos + 1,
+                       raw.begin() + pos + 1 + static_cast<size_t>(raw[pos]));
+    s.cell_offsets.push_back(static_cast<int64_t>(s.cell_conn.size()));
   }
-  s.has_cells = true;
 }
 
-// One attribute array (SCALARS, FIELD member, VECTORS...) of `tuples` tuples.
-void keep_array(Sections& s, bool point_data, std::string_view name, std::vector<double>&& v) {
-  if (point_data && name == "fixed")
-    s.fixed = std::move(v);
-  else if (point_data && name == "GLOBAL_ID")
-    s.point_gid = std::move(v);
-  else if (!point_data && name == "GLOBAL_ID")
-    s.cell_gid = std::move(v);
+// VTK 5.x: CELLS n size, then n offsets (one more than the cells) and size connectivity entries.
+void read_offsets_connectivity(Cursor& in, Sections& s, int64_t n, int64_t size) {
+  in.token("OFFSETS");
+  if (n == 0) in.fail("CELLS 0 with OFFSETS: the offsets need at least their leading 0");
+  const DataType& otype = in.data_type("OFFSETS");
+  double last = 0;
+  const std::vector<double> off =
+      in.values(n, otype, "OFFSETS", [&](double v, uint64_t i) -> std::string {
+        if (!is_integer(v)) return "expected an integer in OFFSETS, found " + number(v);
+        if (i == 0 && v != 0) return "OFFSETS must start at 0, found " + number(v);
+        if (v < last)
+          return "OFFSETS decrease at cell " + std::to_string(i) + " (" + number(v) + " after " +
+                 number(last) + ")";
+        if (v > double(size))
+          return "OFFSETS value " + number(v) + " is past the CONNECTIVITY size " +
+                 std::to_string(size);
+        last = v;
+        return {};
+      });
+  if (last != double(size))
+    in.fail("OFFSETS end at " + number(last) + ", not at the CONNECTIVITY size " +
+            std::to_string(size));
+  const std::string_view keyword = in.token("CONNECTIVITY");
+  if (keyword != "CONNECTIVITY")
+    in.fail("expected CONNECTIVITY after OFFSETS, found " + quoted(keyword));
+  const DataType& ctype = in.data_type("CONNECTIVITY");
+  const int64_t nn = s.points_line ? s.num_points() : -1;
+  s.cell_conn = in.values(size, ctype, "CONNECTIVITY", [&](double v, uint64_t i) -> std::string {
+    if (!is_integer(v)) return "expected an integer in CONNECTIVITY, found " + number(v);
+    const int64_t cell = std::upper_bound(off.begin(), off.end(), double(i)) - off.begin() - 1;
+    return not_a_node(cell, v, nn);
+  });
+  s.cell_offsets.assign(off.begin(), off.end());  // integers in [0, size]
 }
 
-void read_attributes(Cursor& in, Sections& s, bool binary, bool point_data, int64_t tuples,
-                     std::string_view keyword) {
+void read_cells(Cursor& in, Sections& s) {
+  const int64_t n = in.count("the number of cells");
+  const int64_t size = in.count("the CELLS list size");
+  const bool vtk5 = in.peek_token() == "OFFSETS";
+  refuse_beyond_index(in, vtk5 ? n - 1 : n, "cells");
+  if (vtk5)
+    read_offsets_connectivity(in, s, n, size);
+  else
+    read_cell_list(in, s, n, size);
+}
+
+void read_cell_types(Cursor& in, Sections& s) {
+  const int64_t n = in.count("the number of cell types");
+  if (s.cells_line && n != s.num_cells())
+    in.fail("CELL_TYPES " + std::to_string(n) + " does not match the " +
+            std::to_string(s.num_cells()) + " cells");
+  refuse_beyond_index(in, n, "cell types");
+  s.cell_types = in.values(n, kInt, "CELL_TYPES", [&](double v, uint64_t c) {
+    return not_a_hex(c, v, s.cells_line ? s.cell_offsets[c + 1] - s.cell_offsets[c] : -1);
+  });
+}
+
+// POINT_DATA n or CELL_DATA n: n must be the number of points or cells, read before.
+int64_t start_attributes(Cursor& in, Sections& s, bool point_data) {
+  const char* keyword = point_data ? "POINT_DATA" : "CELL_DATA";
+  first_time(in, point_data ? s.point_data_line : s.cell_data_line, keyword);
+  if (point_data ? !s.points_line : !s.cells_line)
+    in.fail(std::string(keyword) + (point_data ? " before POINTS" : " before CELLS"));
+  const int64_t tuples = in.integer("the number of tuples");
+  const int64_t expected = point_data ? s.num_points() : s.num_cells();
+  if (tuples != expected)
+    in.fail(std::string(keyword) + " " + std::to_string(tuples) + " does not match the " +
+            std::to_string(expected) + (point_data ? " points" : " cells"));
+  return tuples;
+}
+
+// Where a named attribute array goes, if we keep it: point `fixed`, point or cell GLOBAL_ID.
+Kept* kept_array(Sections& s, bool point_data, std::string_view name) {
+  if (point_data && name == "fixed") return &s.fixed;
+  if (name == "GLOBAL_ID") return point_data ? &s.point_gid : &s.cell_gid;
+  return nullptr;
+}
+
+// Reads one attribute array of `count` values; a kept one (single component, one tuple per point
+// or cell) must hold flags or ids, and appear once.
+void read_array(Cursor& in, Sections& s, bool point_data, const std::string& name, int64_t line,
+                uint64_t count, const DataType& type, const std::string& what, bool keepable) {
+  Kept* kept = keepable ? kept_array(s, point_data, name) : nullptr;
+  if (kept && kept->line != 0)
+    in.fail_at(line, "a second " + std::string(point_data ? "point" : "cell") + " array " +
+                         quoted(name) + " (the first is on line " + std::to_string(kept->line) +
+                         ")");
+  const bool ids = kept && name == "GLOBAL_ID";
+  std::vector<double> v = in.values(count, type, what, [&](double x, uint64_t i) -> std::string {
+    if (!kept) return {};
+    const std::string place = what + " value " + std::to_string(i + 1);
+    if (ids && !(is_integer(x) && x >= 0 && x < kExactIntegers))
+      return place + " is not a global id (an integer from 0 to 2^53), found " + number(x);
+    if (!std::isfinite(x)) return place + " is not a finite number, found " + number(x);
+    return {};
+  });
+  if (kept) *kept = {std::move(v), line};
+}
+
+// Skips a METADATA block: the rest of its line, then lines up to an empty one.
+void skip_metadata(Cursor& in) {
+  in.line_text();
+  while (!in.at_end_of_text() && !in.line_text().empty()) {
+  }
+}
+
+// FIELD name count, then per array: name components tuples type, values. Under POINT_DATA or
+// CELL_DATA (tuples >= 0) every array has one tuple per point or cell; dataset-level field data
+// (TIME, CYCLE, ...) is read and dropped.
+void read_field(Cursor& in, Sections& s, bool point_data, int64_t tuples) {
+  in.token("the FIELD name");
+  const int64_t arrays = in.count("the FIELD array count");
+  for (int64_t a = 0; a < arrays; ++a) {
+    if (in.peek_token() == "METADATA") {  // VTK 5.1 writes it after an array
+      in.token("METADATA");
+      skip_metadata(in);
+    }
+    const std::string name(in.token("the field array name"));
+    if (name == "NULL_ARRAY") continue;  // VTK's placeholder for an array it could not write
+    const int64_t line = in.line();
+    const std::string what = "FIELD array " + quoted(name);
+    const int64_t ncomp = in.integer("the field component count");
+    if (ncomp < 1)
+      in.fail(what + " component count must be positive, found " + std::to_string(ncomp));
+    const int64_t ntuples = in.count("the field tuple count");
+    if (tuples >= 0 && ntuples != tuples)
+      in.fail(what + " has " + std::to_string(ntuples) + " tuples, but " +
+              (point_data ? "POINT_DATA" : "CELL_DATA") + " has " + std::to_string(tuples));
+    const DataType& type = in.data_type(what);
+    read_array(in, s, point_data, name, line, times(in, ncomp, ntuples, what), type, what,
+               tuples >= 0 && ncomp == 1);
+  }
+}
+
+void read_attributes(Cursor& in, Sections& s, bool point_data, int64_t tuples,
+                     const std::string& keyword) {
+  const int64_t line = in.line();
   if (keyword == "SCALARS") {
     const std::string name(in.token("the SCALARS name"));
-    const std::string type(in.token("the SCALARS type"));
-    int64_t ncomp = 1;
-    const std::string_view next = in.peek_token();
-    if (!next.empty() && next.find_first_not_of("0123456789") == std::string_view::npos)
+    const std::string what = "SCALARS " + quoted(name);
+    const DataType& type = in.data_type(what);
+    int64_t ncomp = 1;  // optional, on the SCALARS line
+    const std::string_view next = in.peek_on_this_line();
+    if (!next.empty() && next != "LOOKUP_TABLE") {
       ncomp = in.integer("the SCALARS component count");
+      if (ncomp < 1 || ncomp > 4)
+        in.fail("SCALARS component count must be 1 to 4, found " + std::to_string(ncomp));
+    }
     if (in.peek_token() == "LOOKUP_TABLE") {
       in.token("LOOKUP_TABLE");
       in.token("the lookup table name");
     }
-    std::vector<double> v = in.values(tuples * ncomp, type, binary, ("SCALARS " + name).c_str());
-    if (ncomp == 1) keep_array(s, point_data, name, std::move(v));
-  } else if (keyword == "VECTORS" || keyword == "NORMALS" || keyword == "TENSORS") {
+    read_array(in, s, point_data, name, line, times(in, tuples, ncomp, what), type, what,
+               ncomp == 1);
+  } else if (keyword == "VECTORS" || keyword == "NORMALS" || keyword == "TENSORS" ||
+             keyword == "TENSORS6") {
     const std::string name(in.token("the array name"));
-    const std::string type(in.token("the array type"));
-    in.values(tuples * (keyword == "TENSORS" ? 9 : 3), type, binary, std::string(keyword).c_str());
+    const std::string what = keyword + " " + quoted(name);
+    const DataType& type = in.data_type(what);
+    const int ncomp = keyword == "TENSORS" ? 9 : keyword == "TENSORS6" ? 6 : 3;
+    in.values(times(in, tuples, ncomp, what), type, what);
   } else if (keyword == "FIELD") {
-    in.token("the FIELD name");
-    const int64_t arrays = in.integer("the FIELD array count");
-    for (int64_t a = 0; a < arrays; ++a) {
-      const std::string name(in.token("the field array name"));
-      const int64_t ncomp = in.integer("the field component count");
-      const int64_t ntuples = in.integer("the field tuple count");
-      const std::string type(in.token("the field array type"));
-      std::vector<double> v =
-          in.values(ncomp * ntuples, type, binary, ("FIELD array " + name).c_str());
-      if (ncomp == 1 && ntuples == tuples) keep_array(s, point_data, name, std::move(v));
-    }
-  } else if (keyword == "LOOKUP_TABLE") {
+    read_field(in, s, point_data, tuples);
+  } else if (keyword == "LOOKUP_TABLE") {  // a colour table: size RGBA entries
     in.token("the lookup table name");
-    const int64_t size = in.integer("the lookup table size");
-    in.values(4 * size, binary ? "unsigned_char" : "float", binary, "LOOKUP_TABLE");
+    const int64_t size = in.count("the lookup table size");
+    in.values(times(in, size, 4, "LOOKUP_TABLE"), in.binary() ? kUnsignedChar : kFloat,
+              "LOOKUP_TABLE");
   } else {
-    in.fail("unknown keyword '" + std::string(keyword) + "' in " +
+    in.fail("unknown keyword " + quoted(keyword) + " in " +
             (point_data ? "POINT_DATA" : "CELL_DATA"));
   }
 }
 
-HexMesh assemble(Cursor& in, Sections& s, const std::string& path) {
-  if (!s.has_points) in.fail("no POINTS section");
-  if (!s.has_cells) in.fail("no CELLS section");
-  if (!s.has_types) in.fail("no CELL_TYPES section");
-  const size_t ncells = s.cell_offsets.size() - 1;
-  if (s.cell_types.size() != ncells)
-    in.fail("CELL_TYPES has " + std::to_string(s.cell_types.size()) + " entries for " +
-            std::to_string(ncells) + " cells");
-  if (ncells == 0) in.fail("the file has no cells");
+// The first duplicate among ids, or -1.
+int64_t first_duplicate(std::vector<int64_t> ids) {
+  std::sort(ids.begin(), ids.end());
+  const auto dup = std::adjacent_find(ids.begin(), ids.end());
+  return dup == ids.end() ? -1 : *dup;
+}
+
+std::vector<int64_t> global_ids(const Cursor& in, const Kept& gid, const char* what) {
+  std::vector<int64_t> ids(gid.values.begin(), gid.values.end());  // integers below 2^53
+  const int64_t dup = first_duplicate(ids);
+  if (dup >= 0)
+    in.fail_at(gid.line,
+               std::string(what) + " global id " + std::to_string(dup) + " appears more than once");
+  return ids;
+}
+
+HexMesh assemble(Cursor& in, Sections& s) {
+  if (!s.points_line) in.fail_at_end("no POINTS section before the end of the file");
+  if (!s.cells_line) in.fail_at_end("no CELLS section before the end of the file");
+  if (!s.types_line) in.fail_at_end("no CELL_TYPES section before the end of the file");
+  const int64_t ncells = s.num_cells();
+  if (static_cast<int64_t>(s.cell_types.size()) != ncells)
+    in.fail_at(s.types_line, "CELL_TYPES has " + std::to_string(s.cell_types.size()) +
+                                 " entries for " + std::to_string(ncells) + " cells");
+  if (ncells == 0) in.fail_at(s.cells_line, "the file has no cells");
   HexMesh mesh;
-  const size_t nn = s.points.size() / 3;
+  const int64_t nn = s.num_points();
   mesh.x.resize(nn), mesh.y.resize(nn), mesh.z.resize(nn);
-  for (size_t i = 0; i < nn; ++i) {
+  for (int64_t i = 0; i < nn; ++i)
     mesh.x[i] = s.points[3 * i], mesh.y[i] = s.points[3 * i + 1], mesh.z[i] = s.points[3 * i + 2];
-    if (!std::isfinite(mesh.x[i]) || !std::isfinite(mesh.y[i]) || !std::isfinite(mesh.z[i]))
-      throw InputError(path + ": point " + std::to_string(i) + " has a non-finite coordinate");
-  }
+  // Checked again here for files whose CELL_TYPES or CELLS came before CELLS or POINTS.
   mesh.hex_nodes.reserve(8 * ncells);
-  for (size_t c = 0; c < ncells; ++c) {
-    const int type = static_cast<int>(s.cell_types[c]);
-    const int64_t npts = s.cell_offsets[c + 1] - s.cell_offsets[c];
-    if (type != kVtkHexahedron || npts != 8)
-      throw InputError(path + ": cell " + std::to_string(c) + " is VTK type " +
-                       std::to_string(type) + " (" + vtk_cell_name(type) + ", " +
-                       std::to_string(npts) + " nodes); only hexahedra (type 12) are supported");
+  for (int64_t c = 0; c < ncells; ++c) {
+    const std::string problem =
+        not_a_hex(c, s.cell_types[c], s.cell_offsets[c + 1] - s.cell_offsets[c]);
+    if (!problem.empty()) in.fail_at(s.types_line, problem);
     for (int64_t j = s.cell_offsets[c]; j < s.cell_offsets[c + 1]; ++j) {
-      const double v = s.cell_conn[j];
-      if (!(v >= 0 && v < double(nn)) || v != std::floor(v))
-        throw InputError(path + ": cell " + std::to_string(c) + " refers to node " +
-                         std::to_string(v) + ", but there are " + std::to_string(nn) + " points");
-      mesh.hex_nodes.push_back(static_cast<int32_t>(v));
+      const std::string bad_node = not_a_node(c, s.cell_conn[j], nn);
+      if (!bad_node.empty()) in.fail_at(s.cells_line, bad_node);
+      mesh.hex_nodes.push_back(static_cast<int32_t>(s.cell_conn[j]));
     }
   }
   mesh.fixed.assign(nn, 0);
-  if (!s.fixed.empty()) {
+  if (s.fixed.line != 0) {
     mesh.has_fixed_array = true;
-    for (size_t i = 0; i < nn; ++i) mesh.fixed[i] = s.fixed[i] != 0.0;
+    for (int64_t i = 0; i < nn; ++i) mesh.fixed[i] = s.fixed.values[i] != 0.0;  // one per point
   }
-  mesh.node_gid.assign(s.point_gid.begin(), s.point_gid.end());
-  mesh.hex_gid.assign(s.cell_gid.begin(), s.cell_gid.end());
+  mesh.node_gid = global_ids(in, s.point_gid, "node");
+  mesh.hex_gid = global_ids(in, s.cell_gid, "hex");
   try {
     ensure_global_ids(mesh);
   } catch (const std::runtime_error& e) {
-    throw InputError(path + ": " + e.what());
+    in.fail_at_end(e.what());
   }
   return mesh;
+}
+
+// The whole file. Only a regular file is read, and by its size: a directory has no text, and a
+// FIFO or /dev/zero would block or never end.
+std::string read_regular_file(const std::string& path) {
+  const std::string shown = printable(path, std::string::npos);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);  // a FIFO must not block
+  if (fd < 0) throw InputError(shown + ": cannot open file (" + std::strerror(errno) + ")");
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st;
+  if (::fstat(fd, &st) != 0)
+    throw InputError(shown + ": cannot open file (" + std::strerror(errno) + ")");
+  if (S_ISDIR(st.st_mode)) throw InputError(shown + ": is a directory, not a file");
+  if (!S_ISREG(st.st_mode))
+    throw InputError(shown + ": not a regular file (a device, FIFO or socket cannot be read)");
+  std::string text(static_cast<size_t>(st.st_size), '\0');
+  size_t got = 0;
+  while (got < text.size()) {
+    const ssize_t n = ::read(fd, &text[got], text.size() - got);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw InputError(shown + ": read failed (" + std::strerror(errno) + ")");
+    if (n == 0) break;  // the file shrank meanwhile: what is there is what we read
+    got += static_cast<size_t>(n);
+  }
+  text.resize(got);
+  return text;
+}
+
+// The four header lines: version, title, ASCII or BINARY, DATASET UNSTRUCTURED_GRID. Returns
+// whether the file is BINARY.
+bool read_header(Cursor& in) {
+  if (in.at_end_of_text()) in.fail("empty file, not a legacy VTK file");
+  if (in.line_text().rfind("# vtk DataFile Version", 0) != 0)
+    in.fail_at(1, "not a legacy VTK file (first line must start with '# vtk DataFile Version')");
+  if (in.at_end_of_text()) in.fail_at_end("unexpected end of file, expected the title line");
+  in.line_text();
+  if (in.at_end_of_text()) in.fail_at_end("unexpected end of file, expected ASCII or BINARY");
+  const int64_t mode_line = in.line();
+  const std::string mode = in.line_text();
+  const bool binary = mode.rfind("BINARY", 0) == 0;
+  if (!binary && mode.rfind("ASCII", 0) != 0)
+    in.fail_at(mode_line, "expected ASCII or BINARY, found " + quoted(mode));
+  const std::string_view dataset = in.token("DATASET");
+  if (dataset != "DATASET") in.fail("expected DATASET, found " + quoted(dataset));
+  const std::string_view kind = in.token("the dataset type");
+  if (kind != "UNSTRUCTURED_GRID")
+    in.fail("dataset is " + quoted(kind) + "; only UNSTRUCTURED_GRID is supported");
+  return binary;
 }
 
 }  // namespace
 
 HexMesh read_vtk_legacy(const std::string& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw InputError(path + ": cannot open file (" + std::strerror(errno) + ")");
-  std::ostringstream buf;
-  buf << file.rdbuf();
-  Cursor in(path, buf.str());
-  if (in.line_text().rfind("# vtk DataFile Version", 0) != 0)
-    throw InputError(
-        path + ":1: not a legacy VTK file (first line must start with '# vtk DataFile Version')");
-  in.line_text();  // title
-  const std::string mode = in.line_text();
-  bool binary = false;
-  if (mode.rfind("BINARY", 0) == 0)
-    binary = true;
-  else if (mode.rfind("ASCII", 0) != 0)
-    in.fail("expected ASCII or BINARY, found '" + mode + "'");
-  if (in.token("DATASET") != "DATASET") in.fail("expected DATASET");
-  const std::string_view dataset = in.token("the dataset type");
-  if (dataset != "UNSTRUCTURED_GRID")
-    in.fail("dataset is " + std::string(dataset) + "; only UNSTRUCTURED_GRID is supported");
-
+  Cursor in(path, read_regular_file(path));
+  in.set_binary(read_header(in));
   Sections s;
   int attributes = 0;  // 0 none, 1 point data, 2 cell data
   int64_t tuples = 0;
   while (!in.at_end()) {
     const std::string keyword(in.token("a section keyword"));
     if (keyword == "POINTS") {
-      const int64_t n = in.integer("the number of points");
-      if (n <= 0) in.fail("POINTS count must be positive, found " + std::to_string(n));
-      const std::string type(in.token("the POINTS type"));
-      s.points = in.values(3 * n, type, binary, "POINTS");
-      s.has_points = true;
+      first_time(in, s.points_line, keyword);
+      read_points(in, s);
     } else if (keyword == "CELLS") {
-      read_cells(in, s, binary);
+      first_time(in, s.cells_line, keyword);
+      read_cells(in, s);
     } else if (keyword == "CELL_TYPES") {
-      const int64_t n = in.integer("the number of cell types");
-      if (s.has_cells && size_t(n) != s.cell_offsets.size() - 1)
-        in.fail("CELL_TYPES " + std::to_string(n) + " does not match the " +
-                std::to_string(s.cell_offsets.size() - 1) + " cells");
-      s.cell_types = in.values(n, "int", binary, "CELL_TYPES");
-      s.has_types = true;
+      first_time(in, s.types_line, keyword);
+      read_cell_types(in, s);
     } else if (keyword == "POINT_DATA" || keyword == "CELL_DATA") {
       attributes = keyword == "POINT_DATA" ? 1 : 2;
-      tuples = in.integer("the number of tuples");
-      const size_t expected = attributes == 1 ? s.points.size() / 3 : s.cell_types.size();
-      if (size_t(tuples) != expected)
-        in.fail(keyword + " " + std::to_string(tuples) + " does not match the " +
-                std::to_string(expected) + (attributes == 1 ? " points" : " cells"));
+      tuples = start_attributes(in, s, attributes == 1);
     } else if (keyword == "METADATA") {
-      in.line_text();  // rest of the METADATA line; the block ends at an empty line
-      for (std::string l = in.line_text(); !l.empty(); l = in.line_text()) {
-      }
+      skip_metadata(in);
     } else if (attributes != 0) {
-      read_attributes(in, s, binary, attributes == 1, tuples, keyword);
+      read_attributes(in, s, attributes == 1, tuples, keyword);
+    } else if (keyword == "FIELD") {  // dataset field data, before any POINT_DATA or CELL_DATA
+      read_field(in, s, false, -1);
     } else {
-      in.fail("unknown keyword '" + keyword + "'");
+      in.fail("unknown keyword " + quoted(keyword));
     }
   }
-  return assemble(in, s, path);
+  return assemble(in, s);
 }
 
 }  // namespace hexsmooth
