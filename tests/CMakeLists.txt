@@ -30,11 +30,18 @@ hexsmooth_add_test(test_geometry geometry/geometry_test.cpp)
 hexsmooth_add_test(test_generate generate/generate_test.cpp io/exodus_test.cpp io/pieces_test.cpp)
 hexsmooth_add_test(test_geometry_smoothing smooth/geometry_smoothing_test.cpp)
 
-# Distributed runs under mpirun (label mpi): same bits as the serial run at 1, 2, 3, 4 and 6 ranks.
+# Distributed runs under mpirun (label mpi), one ctest case per scenario of mpi/mpi_scenarios.sh:
+# the same bits as the serial run at 1, 2, 3, 4 and 6 ranks, pieces, merge, failures.
 if(MPI_CXX_FOUND)
-  add_test(NAME mpi_same_bits_any_rank_count
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/run_mpi_tests.sh $<TARGET_FILE:hexsmooth>
-                   ${HEXSMOOTH_DATA_DIR})
-  set_tests_properties(mpi_same_bits_any_rank_count PROPERTIES LABELS mpi TIMEOUT 600 RUN_SERIAL TRUE)
+  execute_process(COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_scenarios.sh --list
+                  OUTPUT_VARIABLE HEXSMOOTH_MPI_SCENARIOS OUTPUT_STRIP_TRAILING_WHITESPACE)
+  string(REPLACE "\n" ";" HEXSMOOTH_MPI_SCENARIOS "${HEXSMOOTH_MPI_SCENARIOS}")
+  foreach(scenario ${HEXSMOOTH_MPI_SCENARIOS})
+    add_test(NAME mpi.${scenario}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/mpi_scenarios.sh $<TARGET_FILE:hexsmooth>
+                     ${HEXSMOOTH_DATA_DIR} ${scenario})
+    set_tests_properties(mpi.${scenario} PROPERTIES LABELS mpi TIMEOUT 600 RUN_SERIAL TRUE)
+  endforeach()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS mpi/mpi_scenarios.sh)
 endif()
 add_subdirectory(fuzz)
