@@ -1,6 +1,8 @@
 // The netCDF classic header check: real Exodus files pass; headers that declare more than the
 // file holds (names, attribute values, dimensions, variables) are refused before the netCDF
 // library allocates what they declare.
+#include "io/netcdf_header.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -9,16 +11,17 @@
 #include <vector>
 
 #include "io/mesh_io.hpp"
-#include "io/netcdf_header.hpp"
 #include "test_support.hpp"
 #include "util/errors.hpp"
 
 namespace hexsmooth {
 namespace {
 
+const unsigned char kMagic[4] = {'C', 'D', 'F', 1};
+
 // Big-endian header bytes, built field by field.
 struct Bytes {
-  std::vector<unsigned char> b{'C', 'D', 'F', 1};
+  std::vector<unsigned char> b = std::vector<unsigned char>(std::begin(kMagic), std::end(kMagic));
   Bytes& u32(uint32_t v) {
     for (int s = 24; s >= 0; s -= 8) b.push_back((v >> s) & 0xFF);
     return *this;
@@ -79,7 +82,7 @@ TEST(NetcdfHeader, MoreDimensionsThanTheFileHoldsAreRefused) {
 
 TEST(NetcdfHeader, AttributeValuesPastTheEndAreRefused) {
   Bytes h;
-  h.u32(0).u32(0).u32(0);                                  // no dimensions
+  h.u32(0).u32(0).u32(0);                                 // no dimensions
   h.u32(12).u32(1).name("title").u32(6).u32(500000000u);  // 500M doubles
   expect_refused(write("attr", h), "attribute values run past the end");
 }
