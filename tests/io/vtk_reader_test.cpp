@@ -128,6 +128,16 @@ TEST(VtkReader, Vtk5OffsetsConnectivity) {
 
 // ---- Files built by hand for the cases below. ----
 
+// ASan, TSan and MSan reserve terabytes of address space: no `ulimit -v` under them.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+constexpr bool kSanitized = __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) ||
+                            __has_feature(memory_sanitizer);
+#else
+constexpr bool kSanitized = false;
+#endif
+
 // A one-hex ASCII file in sections, with the lines they take: header 1-4, POINTS 5-6, CELLS 7-8,
 // CELL_TYPES 9-10; what follows kHex starts on line 11.
 const std::string kHead = "# vtk DataFile Version 3.0\nbad\nASCII\nDATASET UNSTRUCTURED_GRID\n";
@@ -288,9 +298,7 @@ TEST(VtkReaderRefuses, CountsLargerThanTheFileCanHold) {
 // The same through the CLI with the address space capped at 1 GB: the 2.4 GB these files used to
 // ask for before they were refused ended in std::bad_alloc and exit code 1.
 TEST(VtkReaderRefuses, DeclaredSizesAllocateNothingTheFileCannotHold) {
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-  GTEST_SKIP() << "sanitizers reserve more address space than the cap";
-#endif
+  if (kSanitized) GTEST_SKIP() << "sanitizers reserve more address space than the cap";
   const std::string files[] = {
       kBinHead + "POINTS 100000000 double\n" + be64({0}),
       kHead + "POINTS 2000000000 float\n0 0 0\n",
