@@ -7,34 +7,12 @@
 namespace hexsmooth {
 
 const char* vtk_cell_name(int64_t type) {
-  switch (type) {
-    case 1:
-      return "vertex";
-    case 3:
-      return "line";
-    case 5:
-      return "triangle";
-    case 7:
-      return "polygon";
-    case 8:
-      return "pixel";
-    case 9:
-      return "quad";
-    case 10:
-      return "tetra";
-    case 11:
-      return "voxel";
-    case 12:
-      return "hexahedron";
-    case 13:
-      return "wedge";
-    case 14:
-      return "pyramid";
-    case 25:
-      return "quadratic hexahedron";
-    default:
-      return "unknown";
-  }
+  static const char* const kNames[] = {"empty",      "vertex",   "poly vertex",    "line",
+                                       "poly line",  "triangle", "triangle strip", "polygon",
+                                       "pixel",      "quad",     "tetra",          "voxel",
+                                       "hexahedron", "wedge",    "pyramid"};
+  if (type >= 0 && type < 15) return kNames[type];
+  return type == 25 ? "quadratic hexahedron" : "unknown";
 }
 
 namespace {

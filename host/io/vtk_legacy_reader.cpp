@@ -22,8 +22,10 @@
 #include <string_view>
 
 #include "io/mesh_io.hpp"
+#include "io/vtk_arrays.hpp"
 #include "util/checked.hpp"
 #include "util/errors.hpp"
+#include "util/input_file.hpp"
 
 namespace hexsmooth {
 namespace {
@@ -32,16 +34,6 @@ constexpr int kVtkHexahedron = 12;
 constexpr int64_t kMaxCount = INT32_MAX;  // HexMesh indexes nodes and hexes with int32_t
 constexpr double kExactIntegers = 9007199254740992.0;  // 2^53: doubles hold every integer below
 constexpr size_t kEchoChars = 40;  // longest piece of a token shown in a message
-
-// VTK's name of a cell type, for messages; type is an integer.
-const char* vtk_cell_name(double type) {
-  static const char* const kNames[] = {"empty",      "vertex",   "poly vertex",    "line",
-                                       "poly line",  "triangle", "triangle strip", "polygon",
-                                       "pixel",      "quad",     "tetra",          "voxel",
-                                       "hexahedron", "wedge",    "pyramid"};
-  if (type >= 0 && type < 15) return kNames[static_cast<int>(type)];
-  return type == 25 ? "quadratic hexahedron" : "unknown";
-}
 
 // Text from the file as it may appear in a one-line message: control and non-ASCII bytes as \xNN
 // (a binary token cannot break the line), at most `limit` characters of it.
@@ -352,7 +344,8 @@ void refuse_beyond_index(const Cursor& in, int64_t n, const char* what) {
 // is.
 std::string not_a_hex(uint64_t c, double type, int64_t npts) {
   if (type == kVtkHexahedron && (npts == 8 || npts < 0)) return {};
-  return "cell " + std::to_string(c) + " is VTK type " + number(type) + " (" + vtk_cell_name(type) +
+  return "cell " + std::to_string(c) + " is VTK type " + number(type) + " (" +
+         vtk_cell_name(static_cast<int64_t>(type)) +
          (npts < 0 ? "" : ", " + std::to_string(npts) + " nodes") +
          "); only hexahedra (type 12) are supported";
 }
@@ -636,35 +629,6 @@ HexMesh assemble(Cursor& in, Sections& s) {
   return mesh;
 }
 
-// The whole file. Only a regular file is read, and by its size: a directory has no text, and a
-// FIFO or /dev/zero would block or never end.
-std::string read_regular_file(const std::string& path) {
-  const std::string shown = printable(path, std::string::npos);
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);  // a FIFO must not block
-  if (fd < 0) throw InputError(shown + ": cannot open file (" + std::strerror(errno) + ")");
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
-  struct stat st;
-  if (::fstat(fd, &st) != 0)
-    throw InputError(shown + ": cannot open file (" + std::strerror(errno) + ")");
-  if (S_ISDIR(st.st_mode)) throw InputError(shown + ": is a directory, not a file");
-  if (!S_ISREG(st.st_mode))
-    throw InputError(shown + ": not a regular file (a device, FIFO or socket cannot be read)");
-  std::string text(static_cast<size_t>(st.st_size), '\0');
-  size_t got = 0;
-  while (got < text.size()) {
-    const ssize_t n = ::read(fd, &text[got], text.size() - got);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) throw InputError(shown + ": read failed (" + std::strerror(errno) + ")");
-    if (n == 0) break;  // the file shrank meanwhile: what is there is what we read
-    got += static_cast<size_t>(n);
-  }
-  text.resize(got);
-  return text;
-}
-
 // The four header lines: version, title, ASCII or BINARY, DATASET UNSTRUCTURED_GRID. Returns
 // whether the file is BINARY.
 bool read_header(Cursor& in) {
@@ -690,7 +654,7 @@ bool read_header(Cursor& in) {
 }  // namespace
 
 HexMesh read_vtk_legacy(const std::string& path) {
-  Cursor in(path, read_regular_file(path));
+  Cursor in(path, read_input_file(path));
   in.set_binary(read_header(in));
   Sections s;
   int attributes = 0;  // 0 none, 1 point data, 2 cell data

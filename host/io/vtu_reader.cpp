@@ -9,7 +9,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <fstream>
 #include <limits>
 #include <pugixml.hpp>
 #include <string_view>
@@ -428,13 +427,6 @@ class VtuReader {
 
 }  // namespace
 
-HexMesh read_vtu(const std::string& path) {
-  const uint64_t size = check_input_file(path);
-  std::ifstream f(path, std::ios::binary);
-  std::string text(size, '\0');
-  if (!f.read(text.data(), std::streamsize(size)))
-    throw InputError(path + ": cannot read the file");
-  return VtuReader(path, std::move(text)).read();
-}
+HexMesh read_vtu(const std::string& path) { return VtuReader(path, read_input_file(path)).read(); }
 
 }  // namespace hexsmooth
