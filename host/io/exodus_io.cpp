@@ -1,14 +1,20 @@
 // Exodus II (libexodusii, Debian's Exodus 6.02): one element block of HEX8, named node sets and
 // side sets, global ids as the node and element id maps (id = global id + 1), double coordinates. A
-// node set named "fixed" carries the fixed flags.
+// node set named "fixed" carries the fixed flags. The reader takes any number of blocks of 8-node
+// hexahedra (HEX8, hex8, HEXAHEDRON, ...) and checks every count, id and index the file gives
+// before using it; anything wrong is an InputError naming the file and the entry.
 #include <exodusII.h>
+#include <netcdf.h>
+#include <sys/stat.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 
 #include "io/mesh_io.hpp"
+#include "io/netcdf_header.hpp"
 #include "util/errors.hpp"
 
 namespace hexsmooth {
@@ -17,8 +23,11 @@ namespace {
 constexpr int kNameLength = 80;
 
 void check(int status, const std::string& path, const char* what) {
-  if (status < 0)
-    throw InputError(path + ": Exodus " + what + " failed (error " + std::to_string(status) + ")");
+  if (status >= 0) return;
+  // exerrval holds the netCDF (negative) or Exodus (positive) error the call ended with.
+  const std::string why =
+      exerrval < 0 ? nc_strerror(exerrval) : "error " + std::to_string(exerrval);
+  throw InputError(path + ": Exodus " + what + " failed (" + why + ")");
 }
 
 void put_names(int exo, ex_entity_type type, const std::vector<std::string>& names,
@@ -34,15 +43,11 @@ void put_names(int exo, ex_entity_type type, const std::vector<std::string>& nam
   check(ex_put_names(exo, type, ptrs.data()), path, "ex_put_names");
 }
 
-std::vector<std::string> get_names(int exo, ex_entity_type type, int count) {
-  std::vector<std::vector<char>> storage(count, std::vector<char>(kNameLength + 1, '\0'));
-  std::vector<char*> ptrs;
-  for (auto& s : storage) ptrs.push_back(s.data());
-  std::vector<std::string> out;
-  if (count > 0 && ex_get_names(exo, type, ptrs.data()) >= 0)
-    for (auto& s : storage) out.emplace_back(s.data());
-  out.resize(count);
-  return out;
+// The name of one block or set, "" when the file gives none.
+std::string entity_name(int exo, ex_entity_type type, int64_t id) {
+  char name[kNameLength + 1] = {0};
+  if (ex_get_name(exo, type, id, name) < 0) return "";
+  return name;
 }
 
 }  // namespace
@@ -173,32 +178,454 @@ void write_exodus(const std::string& path, const HexMesh& m, const NemesisMaps* 
 
 namespace {
 
-void get_nemesis(int exo, const std::string& path, NemesisMaps& nem) {
-  char ftype[4] = {0};
-  int in_file = 0;
-  if (ex_get_init_info(exo, &nem.ranks, &in_file, ftype) < 0 || ftype[0] != 'p' || nem.ranks < 1)
-    throw InputError(path + ": not a Nemesis piece of a distributed mesh (no parallel info)");
-  int nn = 0, ne = 0, nb = 0, nns = 0, nss = 0;
-  check(ex_get_init_global(exo, &nn, &ne, &nb, &nns, &nss), path, "ex_get_init_global");
-  nem.global_nodes = nn, nem.global_hexes = ne;
-  int ni = 0, nbor = 0, next = 0, ei = 0, eb = 0, ncmaps = 0, ecmaps = 0;
-  check(ex_get_loadbal_param(exo, &ni, &nbor, &next, &ei, &eb, &ncmaps, &ecmaps, 0), path,
-        "ex_get_loadbal_param");
-  std::vector<int> ids(ncmaps), counts(ncmaps), eids(ecmaps), ecounts(ecmaps);
-  if (ncmaps > 0)
-    check(ex_get_cmap_params(exo, ids.data(), counts.data(), eids.data(), ecounts.data(), 0), path,
-          "ex_get_cmap_params");
-  for (int i = 0; i < ncmaps; ++i) {
-    std::vector<int> nodes(counts[i]), procs(counts[i]);
-    if (counts[i] > 0)
-      check(ex_get_node_cmap(exo, ids[i], nodes.data(), procs.data(), 0), path, "ex_get_node_cmap");
-    nem.neighbours.push_back(ids[i]);
-    nem.shared.emplace_back();
-    for (int n : nodes) nem.shared.back().push_back(n - 1);
+// ---- Reading. Every count, id and index the file gives is checked before it is used: counts
+// against what the file's size can hold (nothing is allocated beyond it), indices against the
+// entities they name. Counts are read through Exodus's 64-bit API so none wraps on the way. ----
+
+// Exodus's own messages would be extra lines on stderr (and EX_ABORT would exit with its own
+// code); the InputErrors below say what is wrong in one line instead.
+void quiet_exodus_library() { ex_opts(0); }
+
+uint64_t file_length(const std::string& path) {
+  struct stat st;
+  if (stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
+    throw InputError(path + ": cannot open as an Exodus II file (missing or not a regular file)");
+  return uint64_t(st.st_size);
+}
+
+// The file as read: its path and size in messages, and the largest count it can hold.
+struct Source {
+  int exo;
+  std::string path;
+  uint64_t bytes;
+  int64_t max_count;  // see count_limit
+
+  // n, a count the file gives for `unit`s of `what`, checked against what the file can hold.
+  size_t count(int64_t n, const std::string& what, const char* unit) const {
+    if (n < 0)
+      throw InputError(path + ": " + what + " has a negative number of " + unit + " (" +
+                       std::to_string(n) + ")");
+    if (n > max_count)
+      throw InputError(path + ": " + what + " holds " + std::to_string(n) + " " + unit +
+                       ", more than a file of " + std::to_string(bytes) + " bytes can hold");
+    return size_t(n);
+  }
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(path + ": " + what); }
+};
+
+// No node, element, block or set entry takes less than a byte of the file (a 4-byte int at least,
+// unless a netCDF-4 file compresses it; one that holds more than an entry per byte is refused
+// too, as the project's inputs rule says). Local indices are int32.
+int64_t count_limit(uint64_t bytes) { return int64_t(std::min<uint64_t>(bytes, INT32_MAX)); }
+
+uint64_t padded4(uint64_t n) { return n + (4 - n % 4) % 4; }
+
+// netCDF reads the bytes missing from a cut classic file as zeros, without an error: a truncated
+// file would pass as a mesh of zeros (and a "fixed" set of node 0). netCDF-c writes a file out to
+// its full length even without fill, so the header and every variable's data are all in it; a
+// shorter file was cut. This is the least length the header, as the library parsed it, implies:
+// the header's own bytes plus each variable's data padded to 4 (alignment gaps only add to it).
+// netCDF-4 files are HDF5, which checks its own end of file when it opens one; they give 0.
+uint64_t classic_minimum_length(int nc) {
+  int format = 0, ndims = 0, nvars = 0, ngatts = 0, unlimited = -1;
+  if (nc_inq_format(nc, &format) || nc_inq(nc, &ndims, &nvars, &ngatts, &unlimited) ||
+      (format != NC_FORMAT_CLASSIC && format != NC_FORMAT_64BIT_OFFSET && format != NC_FORMAT_CDF5))
+    return 0;
+  const uint64_t count = format == NC_FORMAT_CDF5 ? 8 : 4;  // counts, lengths, sizes
+  const uint64_t offset = format == NC_FORMAT_CLASSIC ? 4 : 8;
+  bool overflow = false;  // sizes that wrap come only from a corrupt file
+  const auto add = [&](uint64_t& sum, uint64_t a) {
+    overflow |= __builtin_add_overflow(sum, a, &sum);
+  };
+  const auto mul = [&](uint64_t a, uint64_t b) {
+    uint64_t r = 0;
+    overflow |= __builtin_mul_overflow(a, b, &r);
+    return r;
+  };
+  uint64_t header = 4 + count + 3 * (4 + count);  // magic, numrecs; 3 list heads (tag, count)
+  uint64_t data = 0, record = 0;                  // fixed variables; one record of them all
+  const auto name = [&](const char* s) { add(header, count + padded4(std::strlen(s))); };
+  const auto attributes = [&](int var, int n) {
+    for (int a = 0; a < n; ++a) {
+      char att[NC_MAX_NAME + 1] = {0};
+      nc_type type = 0;
+      size_t len = 0, size = 0;
+      nc_inq_attname(nc, var, a, att);
+      nc_inq_att(nc, var, att, &type, &len);
+      nc_inq_type(nc, type, nullptr, &size);
+      name(att);
+      add(header, 4 + count + padded4(mul(len, size)));  // type, count, values
+    }
+  };
+  std::vector<size_t> dim_len(size_t(std::max(ndims, 0)));
+  for (int d = 0; d < ndims; ++d) {
+    char dim[NC_MAX_NAME + 1] = {0};
+    nc_inq_dim(nc, d, dim, &dim_len[d]);
+    name(dim);
+    add(header, count);
+  }
+  attributes(NC_GLOBAL, ngatts);
+  for (int v = 0; v < nvars; ++v) {
+    char var[NC_MAX_NAME + 1] = {0};
+    nc_type type = 0;
+    int rank = 0, natts = 0, dims[NC_MAX_VAR_DIMS] = {0};
+    size_t values = 0;
+    nc_inq_var(nc, v, var, &type, &rank, dims, &natts);
+    nc_inq_type(nc, type, nullptr, &values);
+    name(var);
+    add(header, count + uint64_t(rank) * count + 4 + count);  // rank, dimension ids, list head
+    attributes(v, natts);
+    add(header, 4 + count + offset);  // type, vsize, begin
+    bool is_record = false;
+    for (int r = 0; r < rank; ++r)
+      if (dims[r] == unlimited)
+        is_record = true;
+      else
+        values = mul(values, dim_len[dims[r]]);
+    add(is_record ? record : data, padded4(values));
+  }
+  add(header, data);
+  add(header, mul(unlimited >= 0 ? dim_len[unlimited] : 0, record));
+  return overflow ? UINT64_MAX : header;
+}
+
+void refuse_truncated(const Source& in) {
+  const uint64_t need = classic_minimum_length(in.exo);
+  if (need > in.bytes)
+    in.fail("truncated: its data runs past the end of the file (the netCDF header and data need " +
+            (need == UINT64_MAX ? std::string("more bytes than a file can have")
+                                : "at least " + std::to_string(need) + " bytes") +
+            "; the file has " + std::to_string(in.bytes) + ")");
+}
+
+// Exodus 6.02 reads some variables whole (nc_get_var) into a buffer sized by the count it got
+// from a dimension: a variable with other dimensions would write past the buffer (coordinates
+// twice too long) or leave part of it unread (zeros). So a variable about to be read must hold
+// exactly the values the counts say. An absent one is left to Exodus (an error, or a default map).
+void refuse_other_length(const Source& in, const std::string& var, uint64_t expected) {
+  int id = -1, rank = 0, dims[NC_MAX_VAR_DIMS] = {0};
+  if (nc_inq_varid(in.exo, var.c_str(), &id) != NC_NOERR) return;
+  nc_inq_varndims(in.exo, id, &rank);
+  nc_inq_vardimid(in.exo, id, dims);
+  uint64_t values = 1;
+  bool overflow = false;
+  for (int r = 0; r < rank; ++r) {
+    size_t len = 0;
+    nc_inq_dimlen(in.exo, dims[r], &len);
+    overflow |= __builtin_mul_overflow(values, uint64_t(len), &values);
+  }
+  if (overflow || values != expected)
+    in.fail("netCDF variable " + var + " holds " +
+            (overflow ? "too many" : std::to_string(values)) + " values where the counts say " +
+            std::to_string(expected));
+}
+
+// Whether a value appears more than once in ids; if so, repeated is one such value.
+bool has_repeats(std::vector<int64_t> ids, int64_t& repeated) {
+  std::sort(ids.begin(), ids.end());
+  const auto dup = std::adjacent_find(ids.begin(), ids.end());
+  if (dup != ids.end()) repeated = *dup;
+  return dup != ids.end();
+}
+
+// Exodus finds blocks, sets and maps by id: each id must appear once.
+void refuse_duplicate_ids(const Source& in, const std::vector<int64_t>& ids, const char* what) {
+  int64_t id = 0;
+  if (has_repeats(ids, id))
+    in.fail(std::string(what) + " id " + std::to_string(id) + " appears more than once");
+}
+
+// The ids of the n blocks or sets of one kind.
+std::vector<int64_t> entity_ids(const Source& in, ex_entity_type type, int64_t n,
+                                const char* what) {
+  std::vector<int64_t> ids(static_cast<size_t>(n), 0);
+  refuse_other_length(in,
+                      type == EX_ELEM_BLOCK ? "eb_prop1"
+                      : type == EX_NODE_SET ? "ns_prop1"
+                                            : "ss_prop1",
+                      ids.size());
+  if (n > 0) check(ex_get_ids(in.exo, type, ids.data()), in.path, what);
+  refuse_duplicate_ids(in, ids, what);
+  return ids;
+}
+
+std::string upper(std::string s) {
+  for (char& c : s) c = char(std::toupper(static_cast<unsigned char>(c)));
+  while (!s.empty() && s.back() == ' ') s.pop_back();  // Fortran writers pad with blanks
+  return s;
+}
+
+// The names Exodus writers give an 8-node hexahedron (Cubit, SEACAS/IOSS, meshio, automesh).
+bool is_hex8(const std::string& type, int64_t nodes_per_element) {
+  const std::string t = upper(type);
+  return nodes_per_element == 8 &&
+         (t == "HEX" || t == "HEX8" || t == "HEXAHEDRON" || t == "HEXAHEDRON8");
+}
+
+void read_coordinates(const Source& in, int64_t nn, HexMesh& m) {
+  m.x.resize(size_t(nn)), m.y.resize(size_t(nn)), m.z.resize(size_t(nn));
+  for (const char* var : {"coordx", "coordy", "coordz"}) refuse_other_length(in, var, m.x.size());
+  refuse_other_length(in, "coord", 3 * m.x.size());  // the older layout, all three in one
+  check(ex_get_coord(in.exo, m.x.data(), m.y.data(), m.z.data()), in.path, "ex_get_coord");
+  for (int64_t i = 0; i < nn; ++i)
+    for (const auto& [axis, value] : {std::pair{"x", m.x[i]}, {"y", m.y[i]}, {"z", m.z[i]}})
+      if (!std::isfinite(value))
+        in.fail("node " + std::to_string(i + 1) + " has a non-finite " + axis + " coordinate (" +
+                std::to_string(value) + ")");
+}
+
+// One element block's size, checked: 8-node hexahedra, no more than the file can hold.
+struct Block {
+  int64_t id;
+  size_t count, index;  // index: the block's position, from 0 (its variables are connect<index+1>)
+};
+
+// Exodus 6.02's ex_get_block copies the element type attribute whole into a buffer of
+// MAX_STR_LENGTH + 1 chars, so a longer one (the attribute of connectivity variable connect<i>,
+// i counting blocks from 1) is refused before the call.
+void refuse_long_element_type(const Source& in, size_t index, const std::string& block) {
+  const std::string var = "connect" + std::to_string(index + 1);
+  int varid = -1;
+  size_t len = 0;
+  if (nc_inq_varid(in.exo, var.c_str(), &varid) == NC_NOERR &&
+      nc_inq_attlen(in.exo, varid, "elem_type", &len) == NC_NOERR && len > MAX_STR_LENGTH)
+    in.fail(block + " has an element type name of " + std::to_string(len) +
+            " characters; Exodus allows " + std::to_string(MAX_STR_LENGTH));
+}
+
+Block block_size(const Source& in, int64_t id, size_t index) {
+  const std::string block = "element block " + std::to_string(id);
+  refuse_long_element_type(in, index, block);
+  char type[MAX_STR_LENGTH + 1] = {0};
+  int64_t count = 0, per = 0, edges = 0, faces = 0, attrs = 0;
+  check(ex_get_block(in.exo, EX_ELEM_BLOCK, id, type, &count, &per, &edges, &faces, &attrs),
+        in.path, "ex_get_block");
+  const size_t n = in.count(count, block, "elements");
+  if (n > 0 && !is_hex8(type, per))  // an empty block (a rank's piece can hold none) has no type
+    in.fail(block + " is " + type + " with " + std::to_string(per) +
+            " nodes; only 8-node hexahedra (HEX8) are supported");
+  return {id, n, index};
+}
+
+// The element blocks' hexes, in block order (Exodus numbers elements across blocks that way);
+// the sizes are all checked before any connectivity is read.
+void read_blocks(const Source& in, int64_t nblocks, int64_t nn, int64_t ne, HexMesh& m) {
+  const std::vector<int64_t> ids = entity_ids(in, EX_ELEM_BLOCK, nblocks, "element block");
+  if (nblocks > 0) m.sets.block_name = entity_name(in.exo, EX_ELEM_BLOCK, ids[0]);
+  std::vector<Block> blocks;
+  int64_t hexes = 0;  // at most nblocks * INT32_MAX: no overflow
+  for (size_t b = 0; b < ids.size(); ++b)
+    hexes += int64_t(blocks.emplace_back(block_size(in, ids[b], b)).count);
+  if (hexes != ne)
+    in.fail("the element blocks hold " + std::to_string(hexes) + " elements; the file says " +
+            std::to_string(ne));
+  m.hex_nodes.reserve(size_t(ne) * 8);
+  for (const Block& b : blocks) {
+    if (b.count == 0) continue;
+    std::vector<int64_t> conn(b.count * 8);
+    refuse_other_length(in, "connect" + std::to_string(b.index + 1), conn.size());
+    check(ex_get_conn(in.exo, EX_ELEM_BLOCK, b.id, conn.data(), nullptr, nullptr), in.path,
+          "ex_get_conn");
+    for (size_t i = 0; i < conn.size(); ++i) {
+      if (conn[i] < 1 || conn[i] > nn)
+        in.fail("element block " + std::to_string(b.id) + ", element " + std::to_string(i / 8 + 1) +
+                " refers to node " + std::to_string(conn[i]) + "; the mesh has nodes 1.." +
+                std::to_string(nn));
+      m.hex_nodes.push_back(int32_t(conn[i] - 1));
+    }
   }
 }
 
-HexMesh read_exodus_file(const std::string& path, NemesisMaps* nem);
+// Exodus ids (from 1, each once) as global ids (from 0). A file without a map gets 1..n from
+// the library.
+std::vector<int64_t> read_id_map(const Source& in, ex_entity_type type, int64_t n,
+                                 const char* what) {
+  std::vector<int64_t> ids(static_cast<size_t>(n));
+  refuse_other_length(in, type == EX_NODE_MAP ? "node_num_map" : "elem_num_map", ids.size());
+  if (n > 0) check(ex_get_id_map(in.exo, type, ids.data()), in.path, what);
+  for (size_t i = 0; i < ids.size(); ++i)
+    if (ids[i] < 1)
+      in.fail(std::string(what) + " entry " + std::to_string(i + 1) + " is id " +
+              std::to_string(ids[i]) + "; ids start at 1");
+  int64_t repeated = 0;
+  if (has_repeats(ids, repeated))
+    in.fail(std::string(what) + ": id " + std::to_string(repeated) + " appears more than once");
+  for (int64_t& id : ids) --id;
+  return ids;
+}
+
+// One set's entries (node or element numbers from 1) and, for a side set, its sides.
+struct SetEntries {
+  std::string label;  // "node set 'fixed' (id 3)" in messages
+  std::vector<int64_t> entries, sides;
+};
+
+// The set of id, the index-th of its kind from 0 (its variables are node_ns<index+1> and
+// elem_ss / side_ss<index+1>).
+SetEntries read_set(const Source& in, ex_entity_type type, int64_t id, size_t index,
+                    const std::string& name) {
+  const bool side = type == EX_SIDE_SET;
+  SetEntries s{
+      std::string(side ? "side set '" : "node set '") + name + "' (id " + std::to_string(id) + ")",
+      {},
+      {}};
+  int64_t count = 0, df = 0;
+  check(ex_get_set_param(in.exo, type, id, &count, &df), in.path, "set sizes");
+  in.count(count, s.label, "entries");
+  s.entries.resize(size_t(count));
+  s.sides.resize(side ? size_t(count) : 0);
+  const std::string suffix = std::to_string(index + 1);
+  refuse_other_length(in, (side ? "elem_ss" : "node_ns") + suffix, s.entries.size());
+  if (side) refuse_other_length(in, "side_ss" + suffix, s.sides.size());
+  if (count > 0)
+    check(ex_get_set(in.exo, type, id, s.entries.data(), side ? s.sides.data() : nullptr), in.path,
+          side ? "side set" : "node set");
+  return s;
+}
+
+// Entry i of s must name one of 1..n `unit`s.
+int32_t set_index(const Source& in, const SetEntries& s, size_t i, int64_t n, const char* unit) {
+  if (s.entries[i] < 1 || s.entries[i] > n)
+    in.fail(s.label + " entry " + std::to_string(i + 1) + " is " + unit + " " +
+            std::to_string(s.entries[i]) + "; the mesh has " + unit + "s 1.." + std::to_string(n));
+  return int32_t(s.entries[i] - 1);
+}
+
+void read_node_sets(const Source& in, int64_t nns, int64_t nn, HexMesh& m) {
+  const std::vector<int64_t> ids = entity_ids(in, EX_NODE_SET, nns, "node set");
+  for (size_t s = 0; s < ids.size(); ++s) {
+    const std::string name = entity_name(in.exo, EX_NODE_SET, ids[s]);
+    const SetEntries set = read_set(in, EX_NODE_SET, ids[s], s, name);
+    NodeSet out{name, {}};
+    for (size_t i = 0; i < set.entries.size(); ++i)
+      out.nodes.push_back(set_index(in, set, i, nn, "node"));
+    if (out.name == "fixed") {  // the fixed flags, not a set of its own
+      m.has_fixed_array = true;
+      for (int32_t n : out.nodes) m.fixed[n] = 1;
+    } else {
+      m.sets.node_sets.push_back(std::move(out));
+    }
+  }
+}
+
+void read_side_sets(const Source& in, int64_t nss, int64_t ne, HexMesh& m) {
+  const std::vector<int64_t> ids = entity_ids(in, EX_SIDE_SET, nss, "side set");
+  for (size_t s = 0; s < ids.size(); ++s) {
+    const std::string name = entity_name(in.exo, EX_SIDE_SET, ids[s]);
+    const SetEntries set = read_set(in, EX_SIDE_SET, ids[s], s, name);
+    SideSet out{name, {}, {}};
+    for (size_t i = 0; i < set.entries.size(); ++i) {
+      out.hexes.push_back(set_index(in, set, i, ne, "element"));
+      if (set.sides[i] < 1 || set.sides[i] > 6)
+        in.fail(set.label + " entry " + std::to_string(i + 1) + " has side " +
+                std::to_string(set.sides[i]) + "; hex sides are 1..6");
+      out.sides.push_back(uint8_t(set.sides[i]));
+    }
+    m.sets.side_sets.push_back(std::move(out));
+  }
+}
+
+void get_nemesis(const Source& in, int64_t nn, NemesisMaps& nem) {
+  char ftype[4] = {0};
+  int in_file = 0;
+  if (ex_get_init_info(in.exo, &nem.ranks, &in_file, ftype) < 0 || ftype[0] != 'p' || nem.ranks < 1)
+    in.fail("not a Nemesis piece of a distributed mesh (no parallel info)");
+  int64_t gn = 0, ge = 0, nb = 0, nns = 0, nss = 0;
+  check(ex_get_init_global(in.exo, &gn, &ge, &nb, &nns, &nss), in.path, "ex_get_init_global");
+  if (gn < 0 || ge < 0) in.fail("negative global sizes in its Nemesis info");
+  nem.global_nodes = gn, nem.global_hexes = ge;
+  int64_t ni = 0, nbor = 0, next = 0, ei = 0, eb = 0, ncmaps = 0, ecmaps = 0;
+  check(ex_get_loadbal_param(in.exo, &ni, &nbor, &next, &ei, &eb, &ncmaps, &ecmaps, 0), in.path,
+        "ex_get_loadbal_param");
+  const size_t nc = in.count(ncmaps, "the Nemesis info", "node communication maps");
+  const size_t ec = in.count(ecmaps, "the Nemesis info", "element communication maps");
+  std::vector<int64_t> ids(nc), counts(nc), eids(ec), ecounts(ec);
+  for (const char* var : {"n_comm_ids", "n_comm_stat", "n_comm_data_idx"})
+    refuse_other_length(in, var, nc);
+  for (const char* var : {"e_comm_ids", "e_comm_stat", "e_comm_data_idx"})
+    refuse_other_length(in, var, ec);
+  if (ncmaps > 0)
+    check(ex_get_cmap_params(in.exo, ids.data(), counts.data(), eids.data(), ecounts.data(), 0),
+          in.path, "ex_get_cmap_params");
+  // ex_get_node_cmap finds a map by id: a repeated id would read one map's nodes into another's
+  // buffer. The id is the neighbouring rank.
+  refuse_duplicate_ids(in, ids, "communication map");
+  for (size_t i = 0; i < ids.size(); ++i) {
+    const std::string map = "communication map " + std::to_string(ids[i]);
+    if (ids[i] < 0 || ids[i] >= nem.ranks)
+      in.fail(map + " does not name a rank (0.." + std::to_string(nem.ranks - 1) + ")");
+    const size_t count = in.count(counts[i], map, "nodes");
+    std::vector<int64_t> nodes(count), procs(count);
+    if (count > 0)
+      check(ex_get_node_cmap(in.exo, ids[i], nodes.data(), procs.data(), 0), in.path,
+            "ex_get_node_cmap");
+    nem.neighbours.push_back(int(ids[i]));
+    nem.shared.emplace_back();
+    for (size_t k = 0; k < nodes.size(); ++k) {
+      if (nodes[k] < 1 || nodes[k] > nn)
+        in.fail(map + " entry " + std::to_string(k + 1) + " is node " + std::to_string(nodes[k]) +
+                "; the piece has nodes 1.." + std::to_string(nn));
+      nem.shared.back().push_back(int32_t(nodes[k] - 1));
+    }
+  }
+}
+
+void read_mesh_parts(const Source& in, NemesisMaps* nem, HexMesh& m) {
+  char title[MAX_LINE_LENGTH + 1] = {0};
+  int64_t dim = 0, nn = 0, ne = 0, nblocks = 0, nns = 0, nss = 0;
+  check(ex_get_init(in.exo, title, &dim, &nn, &ne, &nblocks, &nns, &nss), in.path, "ex_get_init");
+  if (dim != 3) in.fail("the mesh is " + std::to_string(dim) + "-dimensional; hexsmooth needs 3");
+  in.count(nn, "the mesh", "nodes");
+  in.count(ne, "the mesh", "elements");
+  in.count(nblocks, "the mesh", "element blocks");
+  in.count(nns, "the mesh", "node sets");
+  in.count(nss, "the mesh", "side sets");
+  if (!nem && nn == 0) in.fail("the file has no nodes");
+  if (!nem && ne == 0) in.fail("the file has no elements");
+  read_coordinates(in, nn, m);
+  read_blocks(in, nblocks, nn, ne, m);
+  m.node_gid = read_id_map(in, EX_NODE_MAP, nn, "node id map");
+  m.hex_gid = read_id_map(in, EX_ELEM_MAP, ne, "element id map");
+  m.fixed.assign(size_t(nn), 0);
+  read_node_sets(in, nns, nn, m);
+  read_side_sets(in, nss, ne, m);
+  if (nem) get_nemesis(in, nn, *nem);
+}
+
+// netCDF is asked first whether it can open the file: when it cannot open a netCDF-4 (HDF5) file
+// (a truncated one, say), ex_open prints three lines of its own to stderr.
+void refuse_what_netcdf_cannot_open(const std::string& path) {
+  int nc = -1;
+  const int status = nc_open(path.c_str(), NC_NOWRITE, &nc);
+  if (status != NC_NOERR)
+    throw InputError(path + ": cannot open as an Exodus II file (" + nc_strerror(status) + ")");
+  nc_close(nc);
+}
+
+HexMesh read_exodus_file(const std::string& path, NemesisMaps* nem) {
+  quiet_exodus_library();
+  const uint64_t bytes = file_length(path);
+  check_netcdf_header(path, bytes);  // before the library allocates what the header declares
+  refuse_what_netcdf_cannot_open(path);
+  int cpu_ws = sizeof(double), io_ws = 0;
+  float version = 0;
+  const int exo = ex_open(path.c_str(), EX_READ | EX_ALL_INT64_API, &cpu_ws, &io_ws, &version);
+  if (exo < 0)
+    throw InputError(path + ": cannot open as an Exodus II file (netCDF, but not Exodus)");
+  HexMesh m;
+  try {
+    ex_set_max_name_length(exo, kNameLength);
+    // Exodus 6 returns the netCDF id as its own, so the netCDF inquiries work on it.
+    const Source in{exo, path, bytes, count_limit(bytes)};
+    refuse_truncated(in);
+    read_mesh_parts(in, nem, m);
+  } catch (...) {
+    ex_close(exo);
+    throw;
+  }
+  ex_close(exo);
+  return m;
+}
 
 }  // namespace
 
@@ -207,115 +634,5 @@ HexMesh read_exodus(const std::string& path) { return read_exodus_file(path, nul
 HexMesh read_exodus_piece(const std::string& path, NemesisMaps& maps) {
   return read_exodus_file(path, &maps);
 }
-
-namespace {
-
-HexMesh read_exodus_file(const std::string& path, NemesisMaps* nem) {
-  int cpu_ws = sizeof(double), io_ws = 0;
-  float version = 0;
-  const int exo = ex_open(path.c_str(), EX_READ, &cpu_ws, &io_ws, &version);
-  if (exo < 0)
-    throw InputError(path +
-                     ": cannot open as an Exodus II file (missing, truncated or not Exodus)");
-  HexMesh m;
-  try {
-    ex_set_max_name_length(exo, kNameLength);
-    char title[MAX_LINE_LENGTH + 1] = {0};
-    int dim, nn, ne, nblocks, nns, nss;
-    check(ex_get_init(exo, title, &dim, &nn, &ne, &nblocks, &nns, &nss), path, "ex_get_init");
-    if (dim != 3)
-      throw InputError(path + ": the mesh is " + std::to_string(dim) +
-                       "-dimensional; hexsmooth needs 3");
-    if (!nem && (nn <= 0 || ne <= 0))
-      throw InputError(path + ": the file has no nodes or no elements");
-    m.x.resize(nn), m.y.resize(nn), m.z.resize(nn);
-    check(ex_get_coord(exo, m.x.data(), m.y.data(), m.z.data()), path, "ex_get_coord");
-    for (int i = 0; i < nn; ++i)
-      if (!std::isfinite(m.x[i]) || !std::isfinite(m.y[i]) || !std::isfinite(m.z[i]))
-        throw InputError(path + ": node " + std::to_string(i) + " has a non-finite coordinate");
-    std::vector<int> block_ids(nblocks);
-    check(ex_get_ids(exo, EX_ELEM_BLOCK, block_ids.data()), path, "block ids");
-    for (int b = 0; b < nblocks; ++b) {
-      char type[MAX_STR_LENGTH + 1] = {0};
-      int count, per, edges, faces, attrs;
-      check(ex_get_block(exo, EX_ELEM_BLOCK, block_ids[b], type, &count, &per, &edges, &faces,
-                         &attrs),
-            path, "ex_get_block");
-      if (b == 0) m.sets.block_name = get_names(exo, EX_ELEM_BLOCK, nblocks)[0];
-      if (count == 0) continue;  // an empty block (a rank's piece can hold no hexes)
-      if (per != 8 || std::strncmp(type, "HEX", 3) != 0)
-        throw InputError(path + ": element block " + std::to_string(block_ids[b]) + " is " + type +
-                         " with " + std::to_string(per) +
-                         " nodes; only 8-node hexahedra are supported");
-      std::vector<int> conn(size_t(count) * 8);
-      if (count)
-        check(ex_get_conn(exo, EX_ELEM_BLOCK, block_ids[b], conn.data(), nullptr, nullptr), path,
-              "ex_get_conn");
-      for (int c : conn) {
-        if (c < 1 || c > nn)
-          throw InputError(path + ": an element refers to node " + std::to_string(c) + " of " +
-                           std::to_string(nn));
-        m.hex_nodes.push_back(c - 1);
-      }
-    }
-    std::vector<int> ids(nn);
-    if (ex_get_id_map(exo, EX_NODE_MAP, ids.data()) >= 0)
-      for (int i = 0; i < nn; ++i) m.node_gid.push_back(ids[i] - 1);
-    ids.assign(ne, 0);
-    if (ex_get_id_map(exo, EX_ELEM_MAP, ids.data()) >= 0)
-      for (int i = 0; i < ne; ++i) m.hex_gid.push_back(ids[i] - 1);
-    m.fixed.assign(nn, 0);
-    if (nns > 0) {
-      std::vector<int> set_ids(nns);
-      check(ex_get_ids(exo, EX_NODE_SET, set_ids.data()), path, "node set ids");
-      const std::vector<std::string> names = get_names(exo, EX_NODE_SET, nns);
-      for (int s = 0; s < nns; ++s) {
-        int count, df;
-        check(ex_get_set_param(exo, EX_NODE_SET, set_ids[s], &count, &df), path, "node set");
-        std::vector<int> nodes(count);
-        if (count)
-          check(ex_get_set(exo, EX_NODE_SET, set_ids[s], nodes.data(), nullptr), path, "node set");
-        NodeSet set{names[s], {}};
-        for (int n : nodes) set.nodes.push_back(n - 1);
-        if (set.name == "fixed") {
-          m.has_fixed_array = true;
-          for (int32_t n : set.nodes) m.fixed[n] = 1;
-        } else {
-          m.sets.node_sets.push_back(std::move(set));
-        }
-      }
-    }
-    if (nss > 0) {
-      std::vector<int> set_ids(nss);
-      check(ex_get_ids(exo, EX_SIDE_SET, set_ids.data()), path, "side set ids");
-      const std::vector<std::string> names = get_names(exo, EX_SIDE_SET, nss);
-      for (int s = 0; s < nss; ++s) {
-        int count, df;
-        check(ex_get_set_param(exo, EX_SIDE_SET, set_ids[s], &count, &df), path, "side set");
-        std::vector<int> elems(count), sides(count);
-        if (count)
-          check(ex_get_set(exo, EX_SIDE_SET, set_ids[s], elems.data(), sides.data()), path,
-                "side set");
-        SideSet set{names[s], {}, {}};
-        for (int i = 0; i < count; ++i)
-          set.hexes.push_back(elems[i] - 1), set.sides.push_back(uint8_t(sides[i]));
-        m.sets.side_sets.push_back(std::move(set));
-      }
-    }
-    if (nem) get_nemesis(exo, path, *nem);
-  } catch (...) {
-    ex_close(exo);
-    throw;
-  }
-  ex_close(exo);
-  try {
-    ensure_global_ids(m);
-  } catch (const std::runtime_error& e) {
-    throw InputError(path + ": " + e.what());
-  }
-  return m;
-}
-
-}  // namespace
 
 }  // namespace hexsmooth
