@@ -8,6 +8,7 @@
 #include <cstring>
 #include <map>
 #include <set>
+#include <stdexcept>
 
 #include "io/mesh_io.hpp"
 #include "util/errors.hpp"
@@ -19,6 +20,78 @@ bool all_digits(const std::string& s) {
   return !s.empty() && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
+// Closes the folder however find_pieces leaves it.
+struct DirCloser {
+  DIR* dir;
+  ~DirCloser() { closedir(dir); }
+};
+
+// The rank count P of a file BASE.P.R; more digits than an int holds are refused, not wrapped.
+int rank_count(const std::string& base, const std::string& file, const std::string& digits) {
+  if (digits.size() > 9)
+    throw InputError(base + ": " + file + " names a rank count of " + digits + "; remove it");
+  return std::stoi(digits);
+}
+
+// What merge follows in a piece must index the piece's own nodes and hexes: pieces made in
+// memory come through no reader's checks. name names the piece in messages.
+void check_piece_arrays(const HexMesh& piece, const std::string& name) {
+  const size_t nn = piece.x.size(), nh = piece.hex_nodes.size() / 8;
+  if (piece.y.size() != nn || piece.z.size() != nn || piece.fixed.size() != nn ||
+      piece.node_gid.size() != nn || piece.hex_gid.size() != nh || piece.hex_nodes.size() % 8)
+    throw InputError(name + ": the piece's node and hex arrays differ in length");
+  for (int32_t n : piece.hex_nodes)
+    if (n < 0 || size_t(n) >= nn)
+      throw InputError(name + ": a hex refers to node " + std::to_string(n) + " of a piece with " +
+                       std::to_string(nn) + " nodes");
+}
+
+void check_piece_sets(const HexMesh& piece, const std::string& name) {
+  const size_t nn = piece.x.size(), nh = piece.hex_nodes.size() / 8;
+  const auto entry = [&](const std::string& set, size_t i) {
+    return name + ": " + set + " entry " + std::to_string(i + 1);
+  };
+  for (const NodeSet& s : piece.sets.node_sets)
+    for (size_t i = 0; i < s.nodes.size(); ++i)
+      if (s.nodes[i] < 0 || size_t(s.nodes[i]) >= nn)
+        throw InputError(entry("node set '" + s.name + "'", i) + " is node " +
+                         std::to_string(s.nodes[i]) + " of a piece with " + std::to_string(nn) +
+                         " nodes");
+  for (const SideSet& s : piece.sets.side_sets) {
+    const std::string set = "side set '" + s.name + "'";
+    if (s.sides.size() != s.hexes.size())
+      throw InputError(name + ": " + set + " has " + std::to_string(s.hexes.size()) +
+                       " hexes and " + std::to_string(s.sides.size()) + " sides");
+    for (size_t i = 0; i < s.hexes.size(); ++i) {
+      if (s.hexes[i] < 0 || size_t(s.hexes[i]) >= nh)
+        throw InputError(entry(set, i) + " is hex " + std::to_string(s.hexes[i]) +
+                         " of a piece with " + std::to_string(nh) + " hexes");
+      if (s.sides[i] < 1 || s.sides[i] > 6)
+        throw InputError(entry(set, i) + " has side " + std::to_string(s.sides[i]) +
+                         "; hex sides are 1..6");
+    }
+  }
+}
+
+// Piece p of ranks: each communication map names another rank and nodes of this piece.
+void check_piece_maps(const HexMesh& piece, const NemesisMaps& maps, int p, int ranks,
+                      const std::string& name) {
+  if (maps.neighbours.size() != maps.shared.size())
+    throw InputError(name + ": its communication maps name " +
+                     std::to_string(maps.neighbours.size()) + " ranks for " +
+                     std::to_string(maps.shared.size()) + " node lists");
+  for (size_t i = 0; i < maps.neighbours.size(); ++i) {
+    const std::string map =
+        name + ": communication map with rank " + std::to_string(maps.neighbours[i]);
+    if (maps.neighbours[i] < 0 || maps.neighbours[i] >= ranks || maps.neighbours[i] == p)
+      throw InputError(map + ": not another rank of 0.." + std::to_string(ranks - 1));
+    for (int32_t n : maps.shared[i])
+      if (n < 0 || n >= piece.num_nodes())
+        throw InputError(map + " names node " + std::to_string(n) + " of a piece with " +
+                         std::to_string(piece.num_nodes()) + " nodes");
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> find_pieces(const std::string& base) {
@@ -27,6 +100,7 @@ std::vector<std::string> find_pieces(const std::string& base) {
   const std::string name = slash == std::string::npos ? base : base.substr(slash + 1);
   DIR* dir = opendir(folder.c_str());
   if (!dir) throw InputError(base + ": cannot list the folder " + folder);
+  const DirCloser closer{dir};
   std::set<int> counts;
   while (const dirent* e = readdir(dir)) {
     const std::string f = e->d_name;
@@ -36,15 +110,16 @@ std::vector<std::string> find_pieces(const std::string& base) {
     if (dot == std::string::npos || !all_digits(rest.substr(0, dot)) ||
         !all_digits(rest.substr(dot + 1)))
       continue;
-    counts.insert(std::stoi(rest.substr(0, dot)));
+    counts.insert(rank_count(base, f, rest.substr(0, dot)));
   }
-  closedir(dir);
   if (counts.empty())
     throw InputError(base + ": no per-rank pieces " + base + ".P.R found (written by --per-rank)");
   if (counts.size() > 1)
     throw InputError(base + ": pieces for several rank counts (" + std::to_string(*counts.begin()) +
                      " and " + std::to_string(*counts.rbegin()) + "); remove the stale ones");
   const int ranks = *counts.begin();
+  if (ranks == 0)
+    throw InputError(base + ": pieces " + base + ".0.R claim a mesh of 0 ranks; remove them");
   std::vector<std::string> paths;
   for (int r = 0; r < ranks; ++r) {
     paths.push_back(piece_path(base, ranks, r));
@@ -65,6 +140,11 @@ HexMesh merge_pieces(const std::vector<std::string>& paths) {
 
 HexMesh merge_pieces(const std::vector<HexMesh>& pieces, const std::vector<NemesisMaps>& all_maps,
                      const std::vector<std::string>& paths) {
+  if (paths.empty()) throw InputError("merge: no pieces to merge");
+  if (pieces.size() != paths.size() || all_maps.size() != paths.size())
+    throw std::invalid_argument("merge_pieces: " + std::to_string(pieces.size()) + " pieces, " +
+                                std::to_string(all_maps.size()) + " maps and " +
+                                std::to_string(paths.size()) + " names");
   struct Node {
     double x, y, z;
     uint8_t fixed;
@@ -81,6 +161,9 @@ HexMesh merge_pieces(const std::vector<HexMesh>& pieces, const std::vector<Nemes
     const NemesisMaps& maps = all_maps[p];
     const HexMesh& piece = pieces[p];
     if (p == 0) first = maps, block_name = piece.sets.block_name;
+    check_piece_arrays(piece, paths[p]);
+    check_piece_sets(piece, paths[p]);
+    check_piece_maps(piece, maps, int(p), int(paths.size()), paths[p]);
     if (maps.ranks != int(paths.size()) || maps.global_nodes != first.global_nodes ||
         maps.global_hexes != first.global_hexes)
       throw InputError(paths[p] + ": its Nemesis info (" + std::to_string(maps.ranks) + " ranks, " +

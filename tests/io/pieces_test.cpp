@@ -1,9 +1,13 @@
 // Per-rank Exodus pieces with Nemesis maps, written as the ranks of a distributed run write them
 // (here all in one process), read back and merged into the mesh they came from.
+#include <dirent.h>
 #include <gtest/gtest.h>
+#include <netcdf.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 
 #include "generate/hex_generator.hpp"
 #include "io/mesh_io.hpp"
@@ -118,6 +122,134 @@ TEST(Pieces, MissingOrMixedPiecesAreNamed) {
   write_mesh(plain, p.whole, {});
   NemesisMaps maps;
   EXPECT_THROW(read_exodus_piece(plain, maps), InputError);
+}
+
+// f must throw InputError whose message holds every one of parts.
+void expect_input_error(const std::function<void()>& f, const std::vector<std::string>& parts) {
+  try {
+    f();
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    for (const std::string& part : parts)
+      EXPECT_NE(std::string(e.what()).find(part), std::string::npos)
+          << "no '" << part << "' in: " << e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not an InputError: " << e.what();
+  }
+}
+
+const std::vector<std::string> kNames{"piece0", "piece1", "piece2"};
+
+// Pieces made in memory are merged as they are: entries that index nothing in their piece must be
+// refused with the piece's name, not followed.
+TEST(Pieces, MergeRefusesSetEntriesOutsideThePiece) {
+  const Pieces good = cut_bracket();
+  ASSERT_FALSE(good.pieces[1].sets.node_sets.empty());
+  ASSERT_FALSE(good.pieces[1].sets.side_sets.empty());
+  const int32_t nn = good.pieces[1].num_nodes(), nh = good.pieces[1].num_hexes();
+  const auto merge = [&](const Pieces& p) {
+    return [p] { merge_pieces(p.pieces, p.maps, kNames); };
+  };
+  Pieces p = good;
+  NodeSet& ns = p.pieces[1].sets.node_sets[0];
+  ns.nodes.push_back(nn + 100000);
+  expect_input_error(
+      merge(p), {"piece1", "node set '" + ns.name + "'", "is node " + std::to_string(nn + 100000)});
+  p = good;
+  p.pieces[1].sets.node_sets[0].nodes.push_back(-1);
+  expect_input_error(merge(p), {"piece1", "is node -1"});
+  p = good;
+  SideSet& ss = p.pieces[1].sets.side_sets[0];
+  ss.hexes.push_back(nh + 100000), ss.sides.push_back(1);
+  expect_input_error(
+      merge(p), {"piece1", "side set '" + ss.name + "'", "is hex " + std::to_string(nh + 100000)});
+  p = good;
+  for (SideSet& s : p.pieces[1].sets.side_sets)
+    if (!s.sides.empty()) s.sides.back() = 9;
+  expect_input_error(merge(p), {"piece1", "has side 9"});
+}
+
+TEST(Pieces, MergeRefusesCommunicationMapsOutsideThePieceOrTheRanks) {
+  const Pieces good = cut_bracket();
+  Pieces p = good;
+  p.maps[1].shared[0][0] = p.pieces[1].num_nodes() + 100000;
+  expect_input_error([&] { merge_pieces(p.pieces, p.maps, kNames); },
+                     {"piece1", "communication map with rank 0", "node"});
+  for (int rank : {-1, 3, 1, 1000000}) {
+    p = good;
+    p.maps[1].neighbours[0] = rank;
+    SCOPED_TRACE(rank);
+    expect_input_error([&] { merge_pieces(p.pieces, p.maps, kNames); },
+                       {"piece1", "rank " + std::to_string(rank)});
+  }
+}
+
+TEST(Pieces, ZeroPiecesAreRefused) {
+  expect_input_error([] { merge_pieces({}, {}, {}); }, {"no pieces to merge"});
+  const std::string base = test::fresh_dir("zero_pieces") + "/zero.exo";
+  std::ofstream(base + ".0.0") << "no mesh";
+  expect_input_error([&] { find_pieces(base); }, {base, "0 ranks"});
+  const test::CommandResult r = test::run_cli("merge " + base + " -o " + base + "-merged.exo");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+}
+
+int open_descriptors() {
+  int n = 0;
+  if (DIR* d = opendir("/proc/self/fd")) {
+    while (readdir(d)) ++n;
+    closedir(d);
+  }
+  return n;
+}
+
+// A rank count too long for an int is refused with a line, and the folder is closed on every path.
+TEST(Pieces, FindPiecesRefusesHugeRankCountsAndClosesTheFolder) {
+  const std::string base = test::fresh_dir("huge_rank_count") + "/huge.exo";
+  std::ofstream(base + ".99999999999.0") << "stale";
+  const int before = open_descriptors();
+  for (int i = 0; i < 5; ++i) expect_input_error([&] { find_pieces(base); }, {base, "99999999999"});
+  EXPECT_EQ(open_descriptors(), before);
+  expect_input_error([&] { find_pieces(test::fresh_dir("no_pieces_fd") + "/none.exo"); },
+                     {"no per-rank pieces"});
+  EXPECT_EQ(open_descriptors(), before);
+}
+
+// A piece file whose communication map names a node the piece does not have.
+TEST(Pieces, ReadPieceRefusesCommunicationMapNodesOutOfRange) {
+  const Pieces p = cut_bracket();
+  const std::string base = write_all(p, "cmap_pieces.exo");
+  const std::string path = piece_path(base, kRanks, 1);
+  int nc = -1, var = -1;
+  ASSERT_EQ(nc_open(path.c_str(), NC_WRITE, &nc), NC_NOERR);
+  ASSERT_EQ(nc_inq_varid(nc, "n_comm_nids", &var), NC_NOERR);
+  const size_t index = 0;
+  const int node = 999999;
+  ASSERT_EQ(nc_put_var1_int(nc, var, &index, &node), NC_NOERR);
+  nc_close(nc);
+  NemesisMaps maps;
+  expect_input_error([&] { read_exodus_piece(path, maps); },
+                     {path, "communication map 0", "entry 1", "node 999999"});
+  expect_input_error([&] { merge_pieces(find_pieces(base)); }, {path, "node 999999"});
+}
+
+// The middle piece's two maps (with ranks 0 and 2) given the same id: the library would read the
+// first map's nodes into the second's buffer.
+TEST(Pieces, ReadPieceRefusesRepeatedCommunicationMapIds) {
+  const Pieces p = cut_bracket();
+  ASSERT_EQ(p.maps[1].neighbours, (std::vector<int>{0, 2}));
+  const std::string base = write_all(p, "cmap_ids_pieces.exo");
+  const std::string path = piece_path(base, kRanks, 1);
+  int nc = -1, var = -1;
+  ASSERT_EQ(nc_open(path.c_str(), NC_WRITE, &nc), NC_NOERR);
+  ASSERT_EQ(nc_inq_varid(nc, "n_comm_ids", &var), NC_NOERR);
+  const size_t index = 1;
+  const int id = 0;
+  ASSERT_EQ(nc_put_var1_int(nc, var, &index, &id), NC_NOERR);
+  nc_close(nc);
+  NemesisMaps maps;
+  expect_input_error([&] { read_exodus_piece(path, maps); },
+                     {path, "communication map id 0 appears more than once"});
 }
 
 }  // namespace
