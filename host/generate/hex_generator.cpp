@@ -105,8 +105,9 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size,
   HexMesh& m = out.mesh;
   out.kept_cells = std::count(grid.keep.begin(), grid.keep.end(), uint8_t(1));
   if (out.kept_cells == 0)
-    throw InputError(g.name + ": no cell is inside the geometry at cell size " +
-                     std::to_string(s.h) + " (the volume is empty or thinner than a cell)");
+    throw InputError((g.origin.empty() ? g.name : g.origin) +
+                     ": no cell is inside the geometry at cell size " + std::to_string(s.h) +
+                     " (the volume is empty or thinner than a cell)");
 
   // Grid nodes used by kept cells of the region, numbered in grid order; global id = grid point
   // index. `local` is indexed by the point's place in the region's box of points.

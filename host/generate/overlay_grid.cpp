@@ -37,26 +37,61 @@ std::string size_option(double cell_size, int cells) {
   return buf;
 }
 
+// An upper bound on the share of grid cells that can hold a hex: the geometry is sampled at the
+// centres of at most 64^3 blocks of cells; a block whose centre is farther outside than its
+// half-diagonal holds no inside point (phi is a distance bound outside), every other block may
+// be full. Computed from the geometry itself, never from a volume the spec claims.
+double share_that_may_be_kept(const Geometry& g, const double n[3], double h,
+                              const double origin[3]) {
+  constexpr int kBlocks = 64;
+  int b[3];
+  double size[3], r2 = 0;
+  for (int a = 0; a < 3; ++a) {
+    b[a] = int(std::min<double>(kBlocks, n[a]));
+    size[a] = n[a] * h / b[a];
+    r2 += 0.25 * size[a] * size[a];
+  }
+  const double r = std::sqrt(r2);
+  int64_t near = 0;
+  double grad[3];
+  int surface;
+  for (int k = 0; k < b[2]; ++k)
+    for (int j = 0; j < b[1]; ++j)
+      for (int i = 0; i < b[0]; ++i) {
+        const double c[3] = {origin[0] + (i + 0.5) * size[0], origin[1] + (j + 0.5) * size[1],
+                             origin[2] + (k + 0.5) * size[2]};
+        near += g.eval(c, grad, &surface) < r;
+      }
+  return double(near) / (double(b[0]) * b[1] * b[2]);
+}
+
 // Refuses, before anything is allocated, a grid of n[0] x n[1] x n[2] cells that could not be
-// counted or whose mesh might not fit in memory. Every cell may become a hex (a box fills its
-// grid), so all are counted: a volume claimed in the spec is not trusted (1e-9 once let a
-// 5.7 GB run through and a larger one die of bad_alloc).
-void check_grid_fits(const double n[3], const std::string& what) {
+// counted or whose mesh might not fit in memory: every cell costs kBytesPerCell, and each that
+// may hold a hex (share_that_may_be_kept) kBytesPerHex. A volume claimed in the spec is not
+// trusted (1e-9 once let a 5.7 GB run through and a larger one die of bad_alloc).
+void check_grid_fits(const Geometry& g, const double n[3], double h, const double origin[3],
+                     const std::string& what) {
   for (int a = 0; a < 3; ++a)
     if (!(n[a] <= double(kMaxCells)))  // NaN too
       throw InputError(what + ": more than " + std::to_string(kMaxCells) + " cells along an axis");
   int64_t total = 0;
   const bool counted =
       checked_count(int64_t(n[0]), int64_t(n[1]), int64_t(n[2]), &total) && total <= kMaxCells;
-  const double bytes = n[0] * n[1] * n[2] * (kBytesPerHex + kBytesPerCell);
-  if (counted && bytes <= 0.75 * physical_memory()) return;
+  const double cells = n[0] * n[1] * n[2], budget = 0.75 * physical_memory();
+  double bytes = cells * (kBytesPerHex + kBytesPerCell);
+  if (counted && bytes <= budget) return;  // even a full box fits: no need to sample
+  if (counted) {
+    bytes = cells * (share_that_may_be_kept(g, n, h, origin) * kBytesPerHex + kBytesPerCell);
+    if (bytes <= budget) return;
+  }
   char buf[160];
   std::snprintf(buf, sizeof buf, ": a grid of %.0f x %.0f x %.0f = %.3g cells would need about ",
-                n[0], n[1], n[2], n[0] * n[1] * n[2]);
-  throw InputError(what + buf + gib(bytes) + ", " +
-                   (counted
-                        ? "more than this machine can give (" + gib(physical_memory()) + ")"
-                        : "beyond the " + std::to_string(kMaxCells) + " cells a grid may have"));
+                n[0], n[1], n[2], cells);
+  throw InputError(
+      what + buf + gib(bytes) + ", " +
+      (counted ? "more than the " + gib(budget) + " a run may use (3/4 of this machine's " +
+                     gib(physical_memory()) + ")"
+               : "beyond the " + std::to_string(kMaxCells) + " cells a grid may have"));
 }
 
 }  // namespace
@@ -78,9 +113,10 @@ GridSize size_grid(const Geometry& g, double cell_size, int cells) {
   }
   double n[3];
   for (int a = 0; a < 3; ++a) n[a] = std::ceil(extent[a] / s.h - 1e-9) + 2;  // one cell of padding
-  check_grid_fits(n, (g.origin.empty() ? "" : g.origin + ": ") + size_option(cell_size, cells));
-  s.nx = int(n[0]), s.ny = int(n[1]), s.nz = int(n[2]);
   for (int a = 0; a < 3; ++a) s.origin[a] = 0.5 * (g.lo[a] + g.hi[a]) - 0.5 * n[a] * s.h;
+  check_grid_fits(g, n, s.h, s.origin,
+                  (g.origin.empty() ? "" : g.origin + ": ") + size_option(cell_size, cells));
+  s.nx = int(n[0]), s.ny = int(n[1]), s.nz = int(n[2]);
   return s;
 }
 

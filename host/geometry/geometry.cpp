@@ -1,14 +1,13 @@
 #include "geometry/geometry.hpp"
 
-#include <sys/stat.h>
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
 
 #include "util/errors.hpp"
+#include "util/input_file.hpp"
 
 extern "C" {
 #include "common/geometry.h"
@@ -579,24 +578,7 @@ Geometry parse_geometry(const std::string& text, const std::string& origin) {
 }
 
 Geometry load_geometry(const std::string& path) {
-  struct stat st;
-  if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-    throw InputError(path + ": is a directory, not a geometry spec");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError(path + ": cannot open file");
-  // At most one block past the limit: a huge file (or an endless device) is refused, not read.
-  std::string text;
-  std::vector<char> block(1 << 16);
-  while (text.size() <= kMaxSpecBytes) {
-    f.read(block.data(), std::streamsize(block.size()));
-    text.append(block.data(), size_t(f.gcount()));
-    if (!f) break;
-  }
-  if (f.bad()) throw InputError(path + ": cannot read file");
-  if (text.size() > kMaxSpecBytes)
-    throw InputError(path + ": larger than " + std::to_string(kMaxSpecBytes >> 20) +
-                     " MiB, too large for a geometry spec");
-  return parse_geometry(text, path);
+  return parse_geometry(read_input_file(path, kMaxSpecBytes), path);
 }
 
 const char* default_geometry_json() {

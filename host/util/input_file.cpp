@@ -59,8 +59,8 @@ uint64_t check_input_file(const std::string& path) { return OpenFile(path).size(
 std::string read_input_file(const std::string& path, uint64_t max_bytes) {
   OpenFile f(path);
   if (f.size() > max_bytes)
-    throw InputError(path + ": " + std::to_string(f.size()) + " bytes, larger than the " +
-                     std::to_string(max_bytes) + " this kind of file may have");
+    throw InputError(path + ": larger than " + std::to_string(max_bytes >> 20) + " MiB (" +
+                     std::to_string(f.size()) + " bytes), too large for this kind of file");
   return f.read_all();
 }
 

@@ -13,7 +13,7 @@ namespace hexsmooth {
 // readers that open the file themselves (the Exodus library).
 uint64_t check_input_file(const std::string& path);
 
-// The whole regular file; InputError as above, or when it is larger than max_bytes.
+// The whole regular file; InputError as above, or when it is larger than max_bytes (whole MiB).
 std::string read_input_file(const std::string& path,
                             uint64_t max_bytes = std::numeric_limits<uint64_t>::max());
 
