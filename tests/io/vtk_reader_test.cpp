@@ -176,8 +176,11 @@ int line_at(const std::string& s, size_t offset) {
   return 1 + static_cast<int>(std::count(s.begin(), s.begin() + offset, '\n'));
 }
 
+// In a file of the running test's own (ctest runs tests side by side).
 std::string write_vtk(const std::string& name, const std::string& content) {
-  const std::string path = ::testing::TempDir() + name + ".vtk";
+  const std::string path = ::testing::TempDir() +
+                           ::testing::UnitTest::GetInstance()->current_test_info()->name() + "-" +
+                           name + ".vtk";
   std::ofstream(path, std::ios::binary) << content;
   return path;
 }
