@@ -16,6 +16,7 @@
 #include "io/mesh_io.hpp"
 #include "io/netcdf_header.hpp"
 #include "util/errors.hpp"
+#include "util/input_file.hpp"
 
 namespace hexsmooth {
 namespace {
@@ -186,12 +187,6 @@ namespace {
 // code); the InputErrors below say what is wrong in one line instead.
 void quiet_exodus_library() { ex_opts(0); }
 
-uint64_t file_length(const std::string& path) {
-  struct stat st;
-  if (stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode))
-    throw InputError(path + ": cannot open as an Exodus II file (missing or not a regular file)");
-  return uint64_t(st.st_size);
-}
 
 // The file as read: its path and size in messages, and the largest count it can hold.
 struct Source {
@@ -604,7 +599,7 @@ void refuse_what_netcdf_cannot_open(const std::string& path) {
 
 HexMesh read_exodus_file(const std::string& path, NemesisMaps* nem) {
   quiet_exodus_library();
-  const uint64_t bytes = file_length(path);
+  const uint64_t bytes = check_input_file(path);
   check_netcdf_header(path, bytes);  // before the library allocates what the header declares
   refuse_what_netcdf_cannot_open(path);
   int cpu_ws = sizeof(double), io_ws = 0;

@@ -13,9 +13,7 @@
 #include <functional>
 #include <string>
 
-#include "io/netcdf_header.hpp"
 #include "util/errors.hpp"
-#include "util/input_file.hpp"
 #include "util/temp_files.hpp"
 
 namespace hexsmooth {
@@ -203,25 +201,18 @@ void write_mesh(const std::string& path, const HexMesh& mesh, const std::vector<
 
 HexMesh read_mesh(const std::string& path) {
   const std::string ext = extension(path);
-  if (ext == ".vtk" || ext == ".exo" || ext == ".e") check_input_file(path);
-  if (ext == ".vtk") {
-    HexMesh mesh = read_vtk_legacy(path);
-    if (!mesh.has_fixed_array) mesh.fixed = boundary_nodes(mesh);  // no fixed array: boundary fixed
-    return mesh;
-  }
-  if (ext == ".exo" || ext == ".e") {
-    check_netcdf_header(path, check_input_file(path));
-    HexMesh mesh = read_exodus(path);
-    if (!mesh.has_fixed_array) mesh.fixed = boundary_nodes(mesh);
-    return mesh;
-  }
-  if (ext == ".vtu") {
-    HexMesh mesh = read_vtu(path);
-    if (!mesh.has_fixed_array) mesh.fixed = boundary_nodes(mesh);
-    return mesh;
-  }
-  throw InputError(path + ": unknown input format '" + ext +
-                   "' (hexsmooth reads .vtk, .vtu, .exo and .e)");
+  HexMesh mesh;
+  if (ext == ".vtk")
+    mesh = read_vtk_legacy(path);
+  else if (ext == ".vtu")
+    mesh = read_vtu(path);
+  else if (ext == ".exo" || ext == ".e")
+    mesh = read_exodus(path);  // checks the file and its netCDF header before the library
+  else
+    throw InputError(path + ": unknown input format '" + ext +
+                     "' (hexsmooth reads .vtk, .vtu, .exo and .e)");
+  if (!mesh.has_fixed_array) mesh.fixed = boundary_nodes(mesh);  // no fixed array: boundary fixed
+  return mesh;
 }
 
 }  // namespace hexsmooth
