@@ -45,3 +45,9 @@ if(MPI_CXX_FOUND)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS mpi/mpi_scenarios.sh)
 endif()
 add_subdirectory(fuzz)
+
+# Every example, real mesh, method, backend and rank count gives the checksums recorded before
+# the architecture work (tests/checksums/baseline.txt).
+add_test(NAME checksums_equal_the_baseline
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/checksums/compare.sh $<TARGET_FILE:hexsmooth>)
+set_tests_properties(checksums_equal_the_baseline PROPERTIES LABELS checksums TIMEOUT 900 RUN_SERIAL TRUE)
