@@ -7,6 +7,7 @@
 #
 #   bash bench/fuzz.sh                 # all targets, 1M runs each
 #   RUNS=200000 bash bench/fuzz.sh vtk # one target, fewer runs
+#   NO_BUILD=1 bash bench/fuzz.sh spec # build-fuzz/ as it is (two campaigns side by side)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${RUNS:-1000000}
@@ -18,9 +19,9 @@ if ! command -v clang++-14 >/dev/null || [ ! -e /usr/lib/llvm-14/lib/clang/14.0.
   $sudo apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends clang-14 libclang-rt-14-dev >/dev/null
 fi
-CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+[ "${NO_BUILD:-0}" = 1 ] || CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DHEXSMOOTH_FUZZ=ON -DHEXSMOOTH_BUILD_BENCH=OFF >/dev/null
-cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}" >/dev/null
+[ "${NO_BUILD:-0}" = 1 ] || cmake --build build-fuzz -j"$(nproc)" --target "${targets[@]/#/fuzz_}" >/dev/null
 
 declare -A seeds=(
   [vtk]="tests/data/mesquite tests/malformed/vtk"
