@@ -204,3 +204,26 @@ TEST(Cli, MetricsFilesHaveOneRowPerHex) {
 
 }  // namespace
 }  // namespace hexsmooth
+
+namespace hexsmooth {
+namespace {
+
+// Every output path is checked before the work: a histogram or metrics file that cannot be
+// written ends the run with exit 2 before the mesh is written (it used to exit 2 after).
+TEST(Cli, EveryOutputPathIsCheckedBeforeTheMeshIsWritten) {
+  const std::string dir = test::fresh_dir("cli_outputs_first");
+  const std::string pave = test::mesquite("pave2.e.vtk");
+  for (const std::string extra : {"--histogram-svg /nonexistent/h.svg",
+                                  "--metrics /nonexistent/m.csv"}) {
+    const auto r = test::run_cli("smooth -q " + pave + " -o " + dir + "/out.vtu " + extra);
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_NE(r.output.find("/nonexistent/"), std::string::npos) << r.output;
+    EXPECT_FALSE(test::path_exists(dir + "/out.vtu")) << extra;
+    const auto m = test::run_cli("mesh -q --cells 8 -o " + dir + "/m.exo " + extra);
+    EXPECT_EQ(m.exit_code, 2) << m.output;
+    EXPECT_FALSE(test::path_exists(dir + "/m.exo")) << extra;
+  }
+}
+
+}  // namespace
+}  // namespace hexsmooth
