@@ -101,6 +101,46 @@ std::vector<uint8_t> boundary_nodes(const HexMesh& mesh) {
   return on_boundary;
 }
 
+std::vector<ElementBlock> element_blocks(const HexMesh& mesh) {
+  if (!mesh.sets.blocks.empty()) return mesh.sets.blocks;
+  return {ElementBlock{1, mesh.sets.block_name}};
+}
+
+void check_blocks(const HexMesh& mesh) {
+  const std::vector<ElementBlock> blocks = element_blocks(mesh);
+  std::vector<int64_t> ids;
+  for (const ElementBlock& b : blocks) ids.push_back(b.id);
+  std::sort(ids.begin(), ids.end());
+  const auto dup = std::adjacent_find(ids.begin(), ids.end());
+  if (dup != ids.end())
+    throw std::invalid_argument("element block id " + std::to_string(*dup) +
+                                " appears more than once");
+  if (mesh.hex_block.empty()) return;
+  if (mesh.hex_block.size() != size_t(mesh.num_hexes()))
+    throw std::invalid_argument("hex blocks: " + std::to_string(mesh.hex_block.size()) +
+                                " given for " + std::to_string(mesh.num_hexes()) + " hexes");
+  for (size_t h = 0; h < mesh.hex_block.size(); ++h)
+    if (mesh.hex_block[h] < 0 || size_t(mesh.hex_block[h]) >= blocks.size())
+      throw std::invalid_argument("hex " + std::to_string(h) + " is in block " +
+                                  std::to_string(mesh.hex_block[h]) + " of " +
+                                  std::to_string(blocks.size()));
+}
+
+std::vector<uint8_t> block_interface_nodes(const HexMesh& mesh) {
+  std::vector<uint8_t> interface(mesh.num_nodes(), 0);
+  if (mesh.hex_block.empty()) return interface;
+  std::vector<int32_t> first(mesh.num_nodes(), -1);  // the first block seen at each node
+  for (int32_t h = 0; h < mesh.num_hexes(); ++h)
+    for (int a = 0; a < 8; ++a) {
+      const int32_t n = mesh.hex_nodes[8 * size_t(h) + a];
+      if (first[n] < 0)
+        first[n] = mesh.hex_block[h];
+      else if (first[n] != mesh.hex_block[h])
+        interface[n] = 1;
+    }
+  return interface;
+}
+
 namespace {
 void fill_or_check(std::vector<int64_t>& gid, size_t count, const char* what) {
   if (gid.empty()) {
@@ -129,6 +169,8 @@ HexMesh permuted(const HexMesh& mesh, const std::vector<int32_t>& node_order,
                  const std::vector<int32_t>& hex_order) {
   HexMesh out;
   out.has_fixed_array = mesh.has_fixed_array;
+  out.sets.block_name = mesh.sets.block_name;
+  out.sets.blocks = mesh.sets.blocks;
   std::vector<int32_t> new_index(node_order.size());
   for (size_t i = 0; i < node_order.size(); ++i) {
     const int32_t old = node_order[i];
@@ -143,6 +185,7 @@ HexMesh permuted(const HexMesh& mesh, const std::vector<int32_t>& node_order,
     for (int a = 0; a < 8; ++a)
       out.hex_nodes.push_back(new_index[mesh.hex_nodes[8 * size_t(old) + a]]);
     out.hex_gid.push_back(mesh.hex_gid[old]);
+    if (!mesh.hex_block.empty()) out.hex_block.push_back(mesh.hex_block[old]);
   }
   return out;
 }

@@ -20,8 +20,16 @@ struct SideSet {
   std::vector<int32_t> hexes;  // local hex indices
   std::vector<uint8_t> sides;  // Exodus side numbers, 1..6
 };
+// An Exodus element block: its id and its name ("" when the file gives none).
+struct ElementBlock {
+  int64_t id = 1;
+  std::string name;
+};
 struct MeshSets {
-  std::string block_name = "hexes";
+  std::string block_name = "hexes";  // the block's name while blocks is empty
+  // The element blocks in file order. Empty: one block, id 1, named block_name (a generated mesh,
+  // a VTK file); an Exodus file gives each of its blocks, one or several.
+  std::vector<ElementBlock> blocks;
   std::vector<NodeSet> node_sets;
   std::vector<SideSet> side_sets;
 };
@@ -33,7 +41,8 @@ struct HexMesh {
   std::vector<int64_t> hex_gid;    // global hex ids (unique)
   std::vector<uint8_t> fixed;      // 1 = the node never moves
   bool has_fixed_array = false;    // the input said which nodes are fixed
-  MeshSets sets;                   // named node/side sets (not kept by permuted())
+  MeshSets sets;                   // blocks, named node/side sets (permuted() keeps the blocks)
+  std::vector<int32_t> hex_block;  // each hex's index in sets.blocks; empty: all in the first
 
   int32_t num_nodes() const { return static_cast<int32_t>(x.size()); }
   int32_t num_hexes() const { return static_cast<int32_t>(hex_nodes.size() / 8); }
@@ -54,12 +63,26 @@ struct MeshAdjacency {
 // Nodes on boundary faces (faces that belong to exactly one hex).
 std::vector<uint8_t> boundary_nodes(const HexMesh& mesh);
 
+// The mesh's element blocks: sets.blocks, or the one block {1, sets.block_name} when it is empty.
+std::vector<ElementBlock> element_blocks(const HexMesh& mesh);
+// Hex h's index in element_blocks(mesh).
+inline int32_t block_of(const HexMesh& mesh, int32_t h) {
+  return mesh.hex_block.empty() ? 0 : mesh.hex_block[size_t(h)];
+}
+// Throws std::invalid_argument unless hex_block is empty or gives every hex a block of
+// element_blocks(mesh), and the block ids are unique.
+void check_blocks(const HexMesh& mesh);
+
+// Interface nodes of a mesh of several blocks: 1 for a node used by hexes of two or more blocks.
+// All 0 for a mesh of one block.
+std::vector<uint8_t> block_interface_nodes(const HexMesh& mesh);
+
 // Fills the global ids with 0..n-1 where they are missing and checks that they are unique; throws
 // std::runtime_error naming the duplicate otherwise.
 void ensure_global_ids(HexMesh& mesh);
 
-// Reorders nodes and hexes by the given permutations (new index -> old index), keeping global ids:
-// the same mesh stored as a decomposition might store it.
+// Reorders nodes and hexes by the given permutations (new index -> old index), keeping global ids
+// and blocks: the same mesh stored as a decomposition might store it.
 HexMesh permuted(const HexMesh& mesh, const std::vector<int32_t>& node_order,
                  const std::vector<int32_t>& hex_order);
 
