@@ -1,8 +1,9 @@
-// Exodus II (libexodusii, Debian's Exodus 6.02): one element block of HEX8, named node sets and
-// side sets, global ids as the node and element id maps (id = global id + 1), double coordinates. A
-// node set named "fixed" carries the fixed flags. The reader takes any number of blocks of 8-node
-// hexahedra (HEX8, hex8, HEXAHEDRON, ...) and checks every count, id and index the file gives
-// before using it; anything wrong is an InputError naming the file and the entry.
+// Exodus II (libexodusii, Debian's Exodus 6.02): element blocks of HEX8 with their ids and names
+// (the hexes grouped by block), named node sets and side sets, global ids as the node and element
+// id maps (id = global id + 1), double coordinates. A node set named "fixed" carries the fixed
+// flags. The reader takes any number of blocks of 8-node hexahedra (HEX8, hex8, HEXAHEDRON, ...)
+// and checks every count, id and index the file gives before using it; anything wrong is an
+// InputError naming the file and the entry.
 #include <exodusII.h>
 #include <netcdf.h>
 #include <sys/stat.h>
@@ -12,6 +13,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <numeric>
+#include <stdexcept>
 
 #include "io/mesh_io.hpp"
 #include "io/netcdf_header.hpp"
@@ -51,19 +54,54 @@ std::string entity_name(int exo, ex_entity_type type, int64_t id) {
   return name;
 }
 
+// How the hexes go into the file: grouped by block (Exodus numbers elements block after block),
+// in storage order within each block. order[i] is the hex written i-th, first[b] the position of
+// block b's first hex (first.back(): the hex count). A mesh read from a file is grouped already,
+// so its order is its storage order.
+struct FileOrder {
+  std::vector<int32_t> order, position;  // position[h]: where hex h is written
+  std::vector<int64_t> first;
+};
+
+FileOrder file_order(const HexMesh& m) {
+  check_blocks(m);
+  const size_t blocks = element_blocks(m).size();
+  FileOrder f;
+  f.order.resize(size_t(m.num_hexes()));
+  std::iota(f.order.begin(), f.order.end(), 0);
+  std::stable_sort(f.order.begin(), f.order.end(),
+                   [&](int32_t a, int32_t b) { return block_of(m, a) < block_of(m, b); });
+  f.position.resize(f.order.size());
+  for (size_t i = 0; i < f.order.size(); ++i) f.position[f.order[i]] = int32_t(i);
+  f.first.assign(blocks + 1, 0);
+  for (int32_t h = 0; h < m.num_hexes(); ++h) ++f.first[size_t(block_of(m, h)) + 1];
+  std::partial_sum(f.first.begin(), f.first.end(), f.first.begin());
+  return f;
+}
+
 }  // namespace
 
 namespace {
 
 // The Nemesis part of a piece: sizes of the whole mesh, internal and border nodes and hexes, and
 // one node communication map per neighbouring rank (map id = that rank).
-void put_nemesis(int exo, const std::string& path, const HexMesh& m, const NemesisMaps& nem) {
+void put_nemesis(int exo, const std::string& path, const HexMesh& m, const FileOrder& f,
+                 const NemesisMaps& nem) {
+  const std::vector<ElementBlock> blocks = element_blocks(m);
+  if (blocks.size() > 1 && nem.block_sizes.size() != blocks.size())
+    throw std::invalid_argument("Nemesis maps give " + std::to_string(nem.block_sizes.size()) +
+                                " global block sizes for " + std::to_string(blocks.size()) +
+                                " blocks");
   char ftype[2] = {'p', 0};
   check(ex_put_init_info(exo, nem.ranks, 1, ftype), path, "ex_put_init_info");
-  check(ex_put_init_global(exo, nem.global_nodes, nem.global_hexes, 1,
+  check(ex_put_init_global(exo, nem.global_nodes, nem.global_hexes, int64_t(blocks.size()),
                            int64_t(m.sets.node_sets.size()) + 1, int64_t(m.sets.side_sets.size())),
         path, "ex_put_init_global");
-  std::vector<int> block_ids{1}, block_counts{int(nem.global_hexes)};
+  std::vector<int> block_ids, block_counts;
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    block_ids.push_back(int(blocks[b].id));
+    block_counts.push_back(int(blocks.size() > 1 ? nem.block_sizes[b] : nem.global_hexes));
+  }
   check(ex_put_eb_info_global(exo, block_ids.data(), block_counts.data()), path,
         "ex_put_eb_info_global");
   auto put_set_sizes = [&](const std::vector<int64_t>& sizes, bool node_sets) {
@@ -81,10 +119,10 @@ void put_nemesis(int exo, const std::string& path, const HexMesh& m, const Nemes
     for (int32_t n : list) border[n] = 1;
   std::vector<int> node_int, node_bor, node_ext, elem_int, elem_bor;
   for (int32_t n = 0; n < m.num_nodes(); ++n) (border[n] ? node_bor : node_int).push_back(n + 1);
-  for (int32_t h = 0; h < m.num_hexes(); ++h) {
+  for (int32_t i = 0; i < m.num_hexes(); ++i) {  // in file order: element i + 1
     bool on_border = false;
-    for (int a = 0; a < 8; ++a) on_border |= border[m.hex_nodes[8 * size_t(h) + a]] != 0;
-    (on_border ? elem_bor : elem_int).push_back(h + 1);
+    for (int a = 0; a < 8; ++a) on_border |= border[m.hex_nodes[8 * size_t(f.order[i]) + a]] != 0;
+    (on_border ? elem_bor : elem_int).push_back(i + 1);
   }
   const int k = int(nem.neighbours.size());
   check(ex_put_loadbal_param(exo, int64_t(node_int.size()), int64_t(node_bor.size()), 0,
@@ -114,6 +152,8 @@ void write_exodus(const std::string& path, const HexMesh& m, const NemesisMaps* 
   int64_t largest = std::max<int64_t>(m.num_nodes(), m.num_hexes());
   for (const auto* ids : {&m.node_gid, &m.hex_gid})
     for (int64_t id : *ids) largest = std::max(largest, id + 1);
+  for (const ElementBlock& b : m.sets.blocks) largest = std::max(largest, b.id);
+  const FileOrder f = file_order(m);
   if (nem) largest = std::max({largest, nem->global_nodes, nem->global_hexes});
   if (largest > INT32_MAX)
     throw InputError(path + ": ids or sizes up to " + std::to_string(largest) +
@@ -128,25 +168,34 @@ void write_exodus(const std::string& path, const HexMesh& m, const NemesisMaps* 
     for (int32_t n = 0; n < m.num_nodes(); ++n)
       if (m.fixed[n]) fixed.nodes.push_back(n);
     node_sets.push_back(fixed);
-    check(ex_put_init(exo, "hexsmooth", 3, m.num_nodes(), m.num_hexes(), 1, int(node_sets.size()),
-                      int(m.sets.side_sets.size())),
+    const std::vector<ElementBlock> blocks = element_blocks(m);
+    check(ex_put_init(exo, "hexsmooth", 3, m.num_nodes(), m.num_hexes(), int(blocks.size()),
+                      int(node_sets.size()), int(m.sets.side_sets.size())),
           path, "ex_put_init");
     check(ex_put_coord(exo, m.x.data(), m.y.data(), m.z.data()), path, "ex_put_coord");
     const char* coord_names[3] = {"x", "y", "z"};
     check(ex_put_coord_names(exo, const_cast<char**>(coord_names)), path, "ex_put_coord_names");
-    check(ex_put_block(exo, EX_ELEM_BLOCK, 1, "HEX8", m.num_hexes(), 8, 0, 0, 0), path,
-          "ex_put_block");
-    std::vector<int> conn(m.hex_nodes.begin(), m.hex_nodes.end());
-    for (int& c : conn) ++c;
-    check(ex_put_conn(exo, EX_ELEM_BLOCK, 1, conn.data(), nullptr, nullptr), path, "ex_put_conn");
-    put_names(exo, EX_ELEM_BLOCK, std::vector<std::string>{m.sets.block_name}, path);
+    std::vector<std::string> names;
+    for (size_t b = 0; b < blocks.size(); ++b) {
+      const int64_t count = f.first[b + 1] - f.first[b];
+      check(ex_put_block(exo, EX_ELEM_BLOCK, blocks[b].id, "HEX8", count, 8, 0, 0, 0), path,
+            "ex_put_block");
+      std::vector<int> conn;
+      conn.reserve(8 * size_t(count));
+      for (int64_t i = f.first[b]; i < f.first[b + 1]; ++i)
+        for (int a = 0; a < 8; ++a) conn.push_back(m.hex_nodes[8 * size_t(f.order[i]) + a] + 1);
+      check(ex_put_conn(exo, EX_ELEM_BLOCK, blocks[b].id, conn.data(), nullptr, nullptr), path,
+            "ex_put_conn");
+      names.push_back(blocks[b].name);
+    }
+    put_names(exo, EX_ELEM_BLOCK, names, path);
     std::vector<int> ids(m.node_gid.size());
     for (size_t i = 0; i < ids.size(); ++i) ids[i] = int(m.node_gid[i] + 1);
     check(ex_put_id_map(exo, EX_NODE_MAP, ids.data()), path, "node id map");
     ids.resize(m.hex_gid.size());
-    for (size_t i = 0; i < ids.size(); ++i) ids[i] = int(m.hex_gid[i] + 1);
+    for (size_t i = 0; i < ids.size(); ++i) ids[i] = int(m.hex_gid[f.order[i]] + 1);
     check(ex_put_id_map(exo, EX_ELEM_MAP, ids.data()), path, "element id map");
-    std::vector<std::string> names;
+    names.clear();
     for (size_t s = 0; s < node_sets.size(); ++s) {
       std::vector<int> nodes(node_sets[s].nodes.begin(), node_sets[s].nodes.end());
       for (int& n : nodes) ++n;
@@ -159,9 +208,8 @@ void write_exodus(const std::string& path, const HexMesh& m, const NemesisMaps* 
     names.clear();
     for (size_t s = 0; s < m.sets.side_sets.size(); ++s) {
       const SideSet& ss = m.sets.side_sets[s];
-      std::vector<int> elems(ss.hexes.begin(), ss.hexes.end()),
-          sides(ss.sides.begin(), ss.sides.end());
-      for (int& e : elems) ++e;
+      std::vector<int> elems, sides(ss.sides.begin(), ss.sides.end());
+      for (int32_t h : ss.hexes) elems.push_back(f.position[h] + 1);
       check(ex_put_set_param(exo, EX_SIDE_SET, int(s + 1), int(elems.size()), 0), path, "side set");
       if (!elems.empty())
         check(ex_put_set(exo, EX_SIDE_SET, int(s + 1), elems.data(), sides.data()), path,
@@ -169,7 +217,7 @@ void write_exodus(const std::string& path, const HexMesh& m, const NemesisMaps* 
       names.push_back(ss.name);
     }
     put_names(exo, EX_SIDE_SET, names, path);
-    if (nem) put_nemesis(exo, path, m, *nem);
+    if (nem) put_nemesis(exo, path, m, f, *nem);
   } catch (...) {
     ex_close(exo);
     throw;
@@ -186,7 +234,6 @@ namespace {
 // Exodus's own messages would be extra lines on stderr (and EX_ABORT would exit with its own
 // code); the InputErrors below say what is wrong in one line instead.
 void quiet_exodus_library() { ex_opts(0); }
-
 
 // The file as read: its path and size in messages, and the largest count it can hold.
 struct Source {
@@ -402,11 +449,13 @@ Block block_size(const Source& in, int64_t id, size_t index) {
   return {id, n, index};
 }
 
-// The element blocks' hexes, in block order (Exodus numbers elements across blocks that way);
-// the sizes are all checked before any connectivity is read.
+// The element blocks' hexes, in block order (Exodus numbers elements across blocks that way),
+// with each block's id and name and, for several blocks, each hex's block; the sizes are all
+// checked before any connectivity is read.
 void read_blocks(const Source& in, int64_t nblocks, int64_t nn, int64_t ne, HexMesh& m) {
   const std::vector<int64_t> ids = entity_ids(in, EX_ELEM_BLOCK, nblocks, "element block");
-  if (nblocks > 0) m.sets.block_name = entity_name(in.exo, EX_ELEM_BLOCK, ids[0]);
+  for (int64_t id : ids) m.sets.blocks.push_back({id, entity_name(in.exo, EX_ELEM_BLOCK, id)});
+  if (nblocks > 0) m.sets.block_name = m.sets.blocks[0].name;
   std::vector<Block> blocks;
   int64_t hexes = 0;  // at most nblocks * INT32_MAX: no overflow
   for (size_t b = 0; b < ids.size(); ++b)
@@ -428,6 +477,7 @@ void read_blocks(const Source& in, int64_t nblocks, int64_t nn, int64_t ne, HexM
                 std::to_string(nn));
       m.hex_nodes.push_back(int32_t(conn[i] - 1));
     }
+    if (ids.size() > 1) m.hex_block.insert(m.hex_block.end(), b.count, int32_t(b.index));
   }
 }
 

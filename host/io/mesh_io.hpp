@@ -28,8 +28,9 @@ struct NemesisMaps {
   int64_t global_nodes = 0, global_hexes = 0;
   std::vector<int> neighbours;               // ranks whose pieces share nodes with this one
   std::vector<std::vector<int32_t>> shared;  // per neighbour: those nodes, in global-id order
-  // Sizes in the whole mesh: of each node set (then of the "fixed" set) and each side set.
-  std::vector<int64_t> node_set_sizes, side_set_sizes;
+  // Sizes in the whole mesh: of each node set (then of the "fixed" set) and each side set; of
+  // each element block (needed when the mesh has several; one block has global_hexes).
+  std::vector<int64_t> node_set_sizes, side_set_sizes, block_sizes;
 };
 // BASE.P.R with R zero-padded to the width of P (the Nemesis file naming).
 std::string piece_path(const std::string& base, int ranks, int rank);
