@@ -44,7 +44,36 @@ void check_piece_arrays(const HexMesh& piece, const std::string& name) {
     if (n < 0 || size_t(n) >= nn)
       throw InputError(name + ": a hex refers to node " + std::to_string(n) + " of a piece with " +
                        std::to_string(nn) + " nodes");
+  try {
+    check_blocks(piece);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(name + ": " + e.what());
+  }
 }
+
+// The merged mesh's blocks: every piece's, by id, in the order they first appear (a piece lists
+// every block of the mesh, so that is the mesh's order). A block must have one name in all.
+struct MergedBlocks {
+  std::vector<ElementBlock> blocks;
+  bool listed = false;  // some piece lists its blocks (a generated mesh's pieces do not)
+
+  // Piece block b's index among the merged blocks, for each b of the piece.
+  std::vector<int32_t> add(const HexMesh& piece, const std::string& name) {
+    listed |= !piece.sets.blocks.empty();
+    std::vector<int32_t> index;
+    for (const ElementBlock& b : element_blocks(piece)) {
+      size_t i = 0;
+      while (i < blocks.size() && blocks[i].id != b.id) ++i;
+      if (i == blocks.size())
+        blocks.push_back(b);
+      else if (blocks[i].name != b.name)
+        throw InputError(name + ": element block " + std::to_string(b.id) + " is named '" + b.name +
+                         "'; an earlier piece names it '" + blocks[i].name + "'");
+      index.push_back(int32_t(i));
+    }
+    return index;
+  }
+};
 
 void check_piece_sets(const HexMesh& piece, const std::string& name) {
   const size_t nn = piece.x.size(), nh = piece.hex_nodes.size() / 8;
@@ -150,7 +179,12 @@ HexMesh merge_pieces(const std::vector<HexMesh>& pieces, const std::vector<Nemes
     uint8_t fixed;
   };
   std::map<int64_t, Node> nodes;
-  std::map<int64_t, std::array<int64_t, 8>> hexes;
+  struct Hex {
+    std::array<int64_t, 8> nodes;
+    int32_t block;  // index in blocks.blocks
+  };
+  std::map<int64_t, Hex> hexes;
+  MergedBlocks blocks;
   std::vector<std::string> node_set_names, side_set_names;
   std::map<std::string, std::set<int64_t>> node_sets;                      // by node global id
   std::map<std::string, std::set<std::pair<int64_t, uint8_t>>> side_sets;  // (hex gid, side)
@@ -176,9 +210,10 @@ HexMesh merge_pieces(const std::vector<HexMesh>& pieces, const std::vector<Nemes
         throw InputError(paths[p] + ": node " + std::to_string(piece.node_gid[n] + 1) +
                          " has other coordinates than in an earlier piece");
     }
+    const std::vector<int32_t> block_index = blocks.add(piece, paths[p]);
     for (int32_t h = 0; h < piece.num_hexes(); ++h) {
-      std::array<int64_t, 8> c;
-      for (int a = 0; a < 8; ++a) c[a] = piece.node_gid[piece.hex_nodes[8 * size_t(h) + a]];
+      Hex c{{}, block_index[size_t(block_of(piece, h))]};
+      for (int a = 0; a < 8; ++a) c.nodes[a] = piece.node_gid[piece.hex_nodes[8 * size_t(h) + a]];
       if (!hexes.emplace(piece.hex_gid[h], c).second)
         throw InputError(paths[p] + ": element " + std::to_string(piece.hex_gid[h] + 1) +
                          " is in two pieces");
@@ -221,11 +256,13 @@ HexMesh merge_pieces(const std::vector<HexMesh>& pieces, const std::vector<Nemes
   std::map<int64_t, int32_t> hex_index;
   for (const auto& [gid, c] : hexes) {
     hex_index[gid] = m.num_hexes();
-    for (int64_t n : c) m.hex_nodes.push_back(index.at(n));
+    for (int64_t n : c.nodes) m.hex_nodes.push_back(index.at(n));
     m.hex_gid.push_back(gid);
+    if (blocks.blocks.size() > 1) m.hex_block.push_back(c.block);
   }
   m.has_fixed_array = true;
   m.sets.block_name = block_name;
+  if (blocks.listed) m.sets.blocks = blocks.blocks;
   for (const std::string& name : node_set_names) {
     NodeSet s{name, {}};
     for (int64_t gid : node_sets[name]) s.nodes.push_back(index.at(gid));

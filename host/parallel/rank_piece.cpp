@@ -31,9 +31,13 @@ HexMesh rank_piece(const HexMesh& mesh, const LocalPart& lp, const HexMesh& loca
     for (int a = 0; a < 8; ++a)
       piece.hex_nodes.push_back(piece_of[local.hex_nodes[8 * size_t(h) + a]]);
     piece.hex_gid.push_back(local.hex_gid[h]);
+    if (!mesh.hex_block.empty()) piece.hex_block.push_back(mesh.hex_block[lp.global_hex[h]]);
   }
   piece.has_fixed_array = true;
   piece.sets.block_name = mesh.sets.block_name;
+  piece.sets.blocks = mesh.sets.blocks;  // every block, some perhaps empty here
+  maps.block_sizes.assign(element_blocks(mesh).size(), 0);
+  for (int32_t h = 0; h < piece.num_hexes(); ++h) ++maps.block_sizes[size_t(block_of(piece, h))];
   std::vector<uint8_t> owned_global(mesh.num_nodes(), 0);
   for (int32_t n = 0; n < local.num_nodes(); ++n)
     owned_global[lp.global_node[n]] = lp.owned_node[n];
@@ -84,6 +88,9 @@ void pack_piece(BytePacker& out, const HexMesh& m, const NemesisMaps& maps) {
   out.put_vector(m.x), out.put_vector(m.y), out.put_vector(m.z);
   out.put_vector(m.hex_nodes), out.put_vector(m.node_gid), out.put_vector(m.hex_gid);
   out.put_vector(m.fixed), out.put_string(m.sets.block_name);
+  out.put<uint64_t>(m.sets.blocks.size());
+  for (const ElementBlock& b : m.sets.blocks) out.put(b.id), out.put_string(b.name);
+  out.put_vector(m.hex_block);
   out.put<uint64_t>(m.sets.node_sets.size());
   for (const NodeSet& s : m.sets.node_sets) out.put_string(s.name), out.put_vector(s.nodes);
   out.put<uint64_t>(m.sets.side_sets.size());
@@ -93,6 +100,7 @@ void pack_piece(BytePacker& out, const HexMesh& m, const NemesisMaps& maps) {
   out.put_vector(maps.neighbours);
   for (const auto& list : maps.shared) out.put_vector(list);
   out.put_vector(maps.node_set_sizes), out.put_vector(maps.side_set_sizes);
+  out.put_vector(maps.block_sizes);
 }
 
 HexMesh unpack_piece(const std::vector<char>& bytes, NemesisMaps& maps) {
@@ -103,6 +111,9 @@ HexMesh unpack_piece(const std::vector<char>& bytes, NemesisMaps& maps) {
   m.hex_gid = in.get_vector<int64_t>(), m.fixed = in.get_vector<uint8_t>();
   m.has_fixed_array = true;
   m.sets.block_name = in.get_string();
+  m.sets.blocks.resize(in.get<uint64_t>());
+  for (ElementBlock& b : m.sets.blocks) b.id = in.get<int64_t>(), b.name = in.get_string();
+  m.hex_block = in.get_vector<int32_t>();
   m.sets.node_sets.resize(in.get<uint64_t>());
   for (NodeSet& s : m.sets.node_sets) s.name = in.get_string(), s.nodes = in.get_vector<int32_t>();
   m.sets.side_sets.resize(in.get<uint64_t>());
@@ -115,6 +126,7 @@ HexMesh unpack_piece(const std::vector<char>& bytes, NemesisMaps& maps) {
   for (size_t i = 0; i < maps.neighbours.size(); ++i)
     maps.shared.push_back(in.get_vector<int32_t>());
   maps.node_set_sizes = in.get_vector<int64_t>(), maps.side_set_sizes = in.get_vector<int64_t>();
+  maps.block_sizes = in.get_vector<int64_t>();
   return m;
 }
 

@@ -9,8 +9,9 @@
 namespace hexsmooth {
 
 // `mesh` is the mesh the local part was cut from (its sets are cut down), `local` the smoothed
-// local part. Every piece lists every set name (some empty), so that merged pieces keep the order.
-// maps.node_set_sizes / side_set_sizes get this rank's share (owned nodes only), to be summed.
+// local part. Every piece lists every block and set name (some empty), so that merged pieces keep
+// the order. maps.node_set_sizes / side_set_sizes / block_sizes get this rank's share (owned
+// nodes and hexes only), to be summed.
 HexMesh rank_piece(const HexMesh& mesh, const LocalPart& lp, const HexMesh& local,
                    NemesisMaps& maps);
 
