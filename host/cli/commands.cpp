@@ -63,6 +63,16 @@ SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const S
   return rep;
 }
 
+std::string fix_block_interfaces(HexMesh& mesh, const SmoothArgs& a) {
+  if (mesh.sets.blocks.size() < 2) return "";
+  const std::vector<uint8_t> interface = block_interface_nodes(mesh);
+  const long long count = std::count(interface.begin(), interface.end(), 1);
+  if (a.move_interfaces)
+    return ", " + std::to_string(count) + " block interface nodes free to move";
+  for (size_t n = 0; n < interface.size(); ++n) mesh.fixed[n] |= interface[n];
+  return ", " + std::to_string(count) + " block interface nodes fixed";
+}
+
 void resolve_smooth_args(SmoothArgs& a) {
 #ifndef HEXSMOOTH_HAVE_MPI
   if (a.per_rank) throw InputError("--per-rank: this build has no MPI");
@@ -107,6 +117,7 @@ int run_smooth(SmoothArgs a) {
   auto t0 = std::chrono::steady_clock::now();
   HexMesh mesh = demo ? make_perturbed_grid(12, 10, 8, 0.6, 2026) : read_mesh(a.input);
   if (demo) a.input = "built-in demo block (12x10x8, interior tangled)";
+  const std::string interfaces = fix_block_interfaces(mesh, a);
   const double read_s = seconds_since(t0);
   const QualitySummary before = summarize(mesh, hex_scaled_jacobians(mesh), o.threshold);
 
@@ -120,9 +131,9 @@ int run_smooth(SmoothArgs a) {
   const double write_s = seconds_since(t0);
 
   const long long fixed = std::count(mesh.fixed.begin(), mesh.fixed.end(), 1);
-  std::printf("%s -> %s  (method %s, backend %s, %d colours, %lld fixed of %lld nodes)\n",
+  std::printf("%s -> %s  (method %s, backend %s, %d colours, %lld fixed of %lld nodes%s)\n",
               a.input.c_str(), a.output.c_str(), method_name(o.method), rep.backend.c_str(),
-              rep.colours, fixed, (long long)mesh.num_nodes());
+              rep.colours, fixed, (long long)mesh.num_nodes(), interfaces.c_str());
   std::printf("%s", format_before_after(before, after).c_str());
   print_phases({{"read", read_s}}, rep, {{"write", write_s}});
   if (a.checksum) std::printf("checksum %s\n", checksum_hex(coordinate_checksum(mesh)).c_str());

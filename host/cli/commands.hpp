@@ -36,6 +36,7 @@ struct SmoothArgs {
   bool checksum = false;
   bool quiet = false;
   bool per_rank = false;  // under mpirun: one Exodus piece per rank instead of one merged file
+  bool move_interfaces = false;  // nodes shared by two element blocks may move
   std::string histogram_svg;
   std::string metrics;  // per-hex metrics of the result, .csv or .npy
 };
@@ -57,6 +58,10 @@ struct MeshArgs {
 void resolve_smooth_args(SmoothArgs& a);
 // The same for `mesh`: the smoothing options, --surface-opt, one of --cells / --cell-size.
 void resolve_mesh_args(MeshArgs& a);
+// The block interface rule of `smooth` on a file: nodes shared by hexes of two or more element
+// blocks are fixed, whatever the file's fixed array says, unless a.move_interfaces. Returns the
+// summary's words for them ("" for a mesh of one block).
+std::string fix_block_interfaces(HexMesh& mesh, const SmoothArgs& a);
 // In a distributed run (parallel set) only the speaker (rank 0) shows progress and notices.
 SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const SmoothArgs& a,
                                   const BoundaryModel* model = nullptr,

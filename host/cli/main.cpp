@@ -104,6 +104,8 @@ void add_smooth(CLI::App& app, SmoothArgs& a) {
   cmd->add_option(
       "-o,--output", a.output,
       "Output mesh (.vtk legacy or .vtu XML; default with no input: hexsmooth-demo.vtu)");
+  cmd->add_flag("--move-interfaces", a.move_interfaces,
+                "Let nodes shared by two element blocks move (default: they stay fixed)");
   add_smooth_options(cmd, a);
 }
 

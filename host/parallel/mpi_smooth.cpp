@@ -37,7 +37,8 @@ struct DistributedRun {
   int64_t exchanges = 0, messages = 0, bytes = 0;
   QualitySummary before, after;  // of the whole mesh, on rank 0
   std::vector<std::pair<std::string, double>> phases_before, phases_after;  // slowest rank
-  HexMesh merged;  // rank 0, unless the output is per rank (or when a checksum is asked)
+  HexMesh merged;          // rank 0, unless the output is per rank (or when a checksum is asked)
+  std::string interfaces;  // the block interface nodes, in the summary's words
 };
 
 // The quality of the hexes this rank owns, combined over all ranks on rank 0.
@@ -147,7 +148,7 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
   for (uint8_t v : lp.owned_hex) owned_hexes += v;
   maps.global_nodes = hooks.sum(owned_nodes), maps.global_hexes = hooks.sum(owned_hexes);
   const HexMesh piece = rank_piece(mesh, lp, local, maps);
-  for (auto* sizes : {&maps.node_set_sizes, &maps.side_set_sizes})
+  for (auto* sizes : {&maps.node_set_sizes, &maps.side_set_sizes, &maps.block_sizes})
     for (int64_t& v : *sizes) v = hooks.sum(v);
   if (output.per_rank)  // renamed into place only once every rank has written its piece
     write_exodus_piece(piece_path(output.path, ranks, rank), piece, maps,
@@ -175,9 +176,9 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
 // source: what was smoothed (a file or a geometry's name), title: the histogram's.
 void print_run(const DistributedRun& run, const std::string& source, const std::string& title,
                const SmoothOptions& o, const OutputChoice& output) {
-  std::printf("%s -> %s  (method %s, %d ranks, %s decomposition, backend %s)\n", source.c_str(),
+  std::printf("%s -> %s  (method %s, %d ranks, %s decomposition, backend %s%s)\n", source.c_str(),
               output.path.c_str(), method_name(o.method), run.ranks, run.decomposition.c_str(),
-              run.report.backend.c_str());
+              run.report.backend.c_str(), run.interfaces.c_str());
   std::printf("%s", format_before_after(run.before, run.after).c_str());
   print_phases(run.phases_before, run.report, run.phases_after);
   if (run.exchanges > 0)
@@ -272,6 +273,7 @@ int run_smooth_mpi(SmoothArgs a) {
   const OutputChoice output = output_choice(a, a.output);
   const SmoothOptions o = a.options.resolved();
   HexMesh mesh = read_mesh(a.input);  // every rank reads it: same partition on every rank
+  const std::string interfaces = fix_block_interfaces(mesh, a);
   std::vector<uint8_t> in_a_hex(mesh.num_nodes(), 0);
   for (int32_t n : mesh.hex_nodes) in_a_hex[n] = 1;
   const auto lone = std::find(in_a_hex.begin(), in_a_hex.end(), 0);
@@ -282,6 +284,7 @@ int run_smooth_mpi(SmoothArgs a) {
                      "mesh without mpirun, or drop the node)");
   const std::vector<int32_t> part = partition_hexes_metis(mesh, ranks);
   DistributedRun run = distributed_smooth(mesh, part, o, a, nullptr, output);
+  run.interfaces = interfaces;
   write_merged(run, output);
   if (run.rank == 0) print_run(run, a.input, base_name(a.input), o, output);
   return 0;
