@@ -29,6 +29,7 @@ hexsmooth_add_test(test_backend backend/opencl_test.cpp)
 hexsmooth_add_test(test_geometry geometry/geometry_test.cpp)
 hexsmooth_add_test(test_generate generate/generate_test.cpp io/exodus_test.cpp io/pieces_test.cpp)
 hexsmooth_add_test(test_geometry_smoothing smooth/geometry_smoothing_test.cpp)
+hexsmooth_add_test(test_blocks io/blocks_test.cpp)
 
 # Distributed runs under mpirun (label mpi), one ctest case per scenario of mpi/mpi_scenarios.sh:
 # the same bits as the serial run at 1, 2, 3, 4 and 6 ranks, pieces, merge, failures.
