@@ -22,7 +22,7 @@ def main(paths):
             sys.exit(f"{path}: an element is in two pieces")
         elems |= set(elem_ids)
         if "el_blk_cnt_global" in d.variables:
-            global_elems = int(d.variables["el_blk_cnt_global"][0])
+            global_elems = int(d.variables["el_blk_cnt_global"][:].sum())  # over the blocks
         internal, border = len(ids("elem_mapi")), len(ids("elem_mapb"))
         if internal + border != len(elem_ids):
             sys.exit(f"{path}: internal + border elements != elements")

@@ -24,7 +24,7 @@ list() {
     no-halo-disagrees mesh-tube-32-np3 mesh-sphere-no-smooth-np3 mesh-rimmed-hole-16-4x1x1 \
     mesh-rimmed-hole-16-1x3x2 per-rank-bracket-np2 per-rank-bracket-np3 per-rank-bracket-np4 \
     per-rank-pave2.e-np3 merge-missing-piece hex_5_tangled-np11 node-in-no-hex failing-rank \
-    bad-input
+    bad-input smooth-three-blocks-np3
 }
 
 if [ "${1:-}" = --list ]; then
@@ -87,6 +87,21 @@ per_rank_same() {  # NP COMMAND...
 serial_exo() { "$exe" "$@" --backend reference -o "$work/serial.exo" -q --checksum > "$work/serial.txt" || fail "serial"; }
 
 case $name in
+  smooth-three-blocks-np3)  # element blocks, their sets, interfaces fixed or not: merged = serial
+    for mesh in three-blocks-sets hex8-three-blocks; do
+      for flag in "" --move-interfaces; do
+        serial_exo smooth "${data%/mesquite}/$mesh.exo" $flag
+        timeout 300 mpirun --oversubscribe -np 3 "$exe" smooth "${data%/mesquite}/$mesh.exo" $flag \
+          --backend reference -o "$work/mpi.exo" -q --checksum > "$work/mpi.txt" 2>&1 ||
+          fail "$mesh $flag: mpirun exited $?"
+        [ -n "$(sum_of "$work/serial.txt")" ] &&
+          [ "$(sum_of "$work/serial.txt")" = "$(sum_of "$work/mpi.txt")" ] ||
+          fail "$mesh $flag: checksum $(sum_of "$work/mpi.txt"), serial $(sum_of "$work/serial.txt")"
+        cmp -s "$work/serial.exo" "$work/mpi.exo" || fail "$mesh $flag: merged file differs"
+        per_rank_same 3 smooth "${data%/mesquite}/$mesh.exo" $flag --backend reference
+      done
+    done
+    no_temporaries ;;
   smooth-*-np*)
     rest=${name#smooth-}
     np=${rest##*-np}
