@@ -53,6 +53,7 @@ add_library(hexsmooth_core STATIC
   host/io/mesh_io.cpp
   host/io/exodus_io.cpp
   host/io/netcdf_header.cpp
+  host/io/isolated_read.cpp
   host/io/vtk_arrays.cpp
   host/io/vtu_reader.cpp
   host/io/mesh_pieces.cpp

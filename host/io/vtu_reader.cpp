@@ -171,6 +171,8 @@ class VtuReader {
       bytes = appended_data(d, count * size);
     else
       fail(d, "DataArray format '" + std::string(format.substr(0, 40)) + "' is unknown");
+    // base64 padding inside the data decodes to fewer bytes than its characters promise
+    if (bytes.size() < count * size) fail(d, "binary data ends early");
     std::vector<T> out(count);
     for (uint64_t i = 0; i < count; ++i) out[i] = convert<T>(d, type, bytes.data() + i * size, i);
     return out;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "io/isolated_read.hpp"
 #include "io/mesh_io.hpp"
 #include "test_support.hpp"
 #include "util/errors.hpp"
@@ -114,6 +115,32 @@ TEST(NetcdfHeader, HeaderCutShortIsRefused) {
   Bytes cut;
   cut.b.assign(full.b.begin(), full.b.begin() + 14);
   expect_refused(write("cut", cut), "the header ends early");
+}
+
+// netCDF-4 (HDF5) Exodus files are read in a child process: a file that crashes libhdf5 (found by
+// fuzz_exodus) gives one InputError naming it, and a valid one reads as usual.
+TEST(Hdf5Isolation, ACorruptFileThatCrashesLibhdf5IsAnInputError) {
+  const std::string path = test::fresh_dir("hdf5_corrupt") + "/corrupt.exo";
+  test::write_file(path, test::slurp(std::string(HEXSMOOTH_SOURCE_DIR) +
+                                     "/tests/fuzz/corpus/exodus/hdf5-free-invalid-pointer"));
+  ASSERT_TRUE(is_hdf5_file(path));
+  // Under ASan the child dies of the invalid free ("the HDF5 library failed on this netCDF-4
+  // file"); in a plain build glibc may let it pass and netCDF reports an HDF error. Either way:
+  // one InputError naming the file, and this process lives on.
+  expect_refused(path, "HDF");
+}
+
+TEST(Hdf5Isolation, AValidNetcdf4FileReadsThroughTheChild) {
+  const std::string path = std::string(HEXSMOOTH_DATA_DIR) + "/hex8-three-blocks.exo";
+  ASSERT_TRUE(is_hdf5_file(path));
+  const HexMesh direct = read_exodus(path), isolated = read_mesh(path);
+  EXPECT_EQ(isolated.num_hexes(), 12);
+  EXPECT_TRUE(test::same_bits(isolated.x, direct.x));
+  EXPECT_TRUE(test::same_bits(isolated.z, direct.z));
+  EXPECT_EQ(isolated.hex_nodes, direct.hex_nodes);
+  EXPECT_EQ(isolated.node_gid, direct.node_gid);
+  EXPECT_FALSE(isolated.has_fixed_array);  // the file has no fixed set: the boundary is fixed
+  EXPECT_EQ(isolated.fixed, boundary_nodes(isolated));
 }
 
 }  // namespace
