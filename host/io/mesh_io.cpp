@@ -1,5 +1,7 @@
 // Legacy VTK (ASCII) and VTK XML (.vtu, ASCII) writers. Coordinates are written with the shortest
-// decimal form that reads back to the same double, so a written mesh round-trips bit for bit.
+// decimal form that reads back to the same double, so a written mesh round-trips bit for bit. A
+// mesh of several element blocks gets a cell array `block_id` (each hex's Exodus block id); a mesh
+// of one block is written without it.
 #include "io/mesh_io.hpp"
 
 #include <sys/stat.h>
@@ -19,6 +21,15 @@
 
 namespace hexsmooth {
 namespace {
+
+// Each hex's Exodus block id, or nothing for a mesh of one block.
+std::vector<int64_t> hex_block_ids(const HexMesh& m) {
+  if (m.sets.blocks.size() < 2) return {};
+  check_blocks(m);
+  std::vector<int64_t> ids(size_t(m.num_hexes()));
+  for (int32_t h = 0; h < m.num_hexes(); ++h) ids[h] = m.sets.blocks[block_of(m, h)].id;
+  return ids;
+}
 
 // Buffered writer to a FILE*, with shortest round-trip number formatting.
 class Out {
@@ -86,6 +97,11 @@ void write_legacy(Out& o, const HexMesh& m, const std::vector<double>& js) {
   }
   o << "SCALARS GLOBAL_ID long 1\nLOOKUP_TABLE default\n";
   for (int64_t g : m.hex_gid) o.num(g) << '\n';
+  const std::vector<int64_t> blocks = hex_block_ids(m);
+  if (!blocks.empty()) {
+    o << "SCALARS block_id long 1\nLOOKUP_TABLE default\n";
+    for (int64_t b : blocks) o.num(b) << '\n';
+  }
 }
 
 template <typename T, typename F>
@@ -117,6 +133,9 @@ void write_vtu(Out& o, const HexMesh& m, const std::vector<double>& js) {
   if (!js.empty())
     xml_array<double>(o, "Float64", "scaled_jacobian", 1, nh, [&](size_t i) { return js[i]; });
   xml_array<int64_t>(o, "Int64", "GLOBAL_ID", 1, nh, [&](size_t i) { return m.hex_gid[i]; });
+  const std::vector<int64_t> blocks = hex_block_ids(m);
+  if (!blocks.empty())
+    xml_array<int64_t>(o, "Int64", "block_id", 1, nh, [&](size_t i) { return blocks[i]; });
   o << "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
 }
 
