@@ -1,6 +1,8 @@
 #include "io/vtk_arrays.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "util/errors.hpp"
 
@@ -35,6 +37,9 @@ void check_sizes(const VtkArrays& a, const std::string& path) {
     throw InputError(path + ": the point GLOBAL_ID array has " +
                      std::to_string(a.point_gid.size()) + " values for " + std::to_string(points) +
                      " points");
+  if (!a.block_id.empty() && a.block_id.size() != cells)
+    throw InputError(path + ": the block_id array has " + std::to_string(a.block_id.size()) +
+                     " values for " + std::to_string(cells) + " cells");
   if (!a.cell_gid.empty() && a.cell_gid.size() != cells)
     throw InputError(path + ": the cell GLOBAL_ID array has " + std::to_string(a.cell_gid.size()) +
                      " values for " + std::to_string(cells) + " cells");
@@ -79,12 +84,38 @@ HexMesh hex_mesh_from_vtk(const VtkArrays& a, const std::string& path) {
   }
   mesh.node_gid = a.point_gid;
   mesh.hex_gid = a.cell_gid;
+  if (!a.block_id.empty()) {
+    const std::string problem = assign_blocks(mesh, a.block_id);
+    if (!problem.empty()) throw InputError(path + ": " + problem);
+  }
   try {
     ensure_global_ids(mesh);
   } catch (const std::runtime_error& e) {
     throw InputError(path + ": " + e.what());
   }
   return mesh;
+}
+
+std::string assign_blocks(HexMesh& mesh, const std::vector<int64_t>& block_id) {
+  for (size_t c = 0; c < block_id.size(); ++c)
+    if (block_id[c] < 1 || block_id[c] > INT32_MAX)
+      return "cell " + std::to_string(c) + " has block_id " + std::to_string(block_id[c]) +
+             " (an Exodus block id is 1 to 2^31 - 1)";
+  std::vector<int64_t> ids = block_id;
+  std::sort(ids.begin(), ids.end());
+  ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
+  if (ids.size() == 1) {  // one block: keep its id, as an Exodus file of one block does
+    mesh.sets.blocks = {ElementBlock{ids[0], ""}};
+    mesh.hex_block.clear();
+    return "";
+  }
+  mesh.sets.blocks.clear();
+  for (int64_t id : ids) mesh.sets.blocks.push_back(ElementBlock{id, ""});
+  mesh.hex_block.resize(block_id.size());
+  for (size_t c = 0; c < block_id.size(); ++c)
+    mesh.hex_block[c] =
+        int32_t(std::lower_bound(ids.begin(), ids.end(), block_id[c]) - ids.begin());
+  return "";
 }
 
 }  // namespace hexsmooth

@@ -318,7 +318,7 @@ struct Sections {
   std::vector<int64_t> cell_offsets;  // CSR over cell_conn
   std::vector<double> cell_conn;
   std::vector<double> cell_types;
-  Kept fixed, point_gid, cell_gid;
+  Kept fixed, point_gid, cell_gid, block_id;
   // The line of each section's keyword, 0 while it has not been seen.
   int64_t points_line = 0, cells_line = 0, types_line = 0, point_data_line = 0, cell_data_line = 0;
 
@@ -469,10 +469,12 @@ int64_t start_attributes(Cursor& in, Sections& s, bool point_data) {
   return tuples;
 }
 
-// Where a named attribute array goes, if we keep it: point `fixed`, point or cell GLOBAL_ID.
+// Where a named attribute array goes, if we keep it: point `fixed`, point or cell GLOBAL_ID,
+// cell block_id.
 Kept* kept_array(Sections& s, bool point_data, std::string_view name) {
   if (point_data && name == "fixed") return &s.fixed;
   if (name == "GLOBAL_ID") return point_data ? &s.point_gid : &s.cell_gid;
+  if (!point_data && name == "block_id") return &s.block_id;
   return nullptr;
 }
 
@@ -485,7 +487,7 @@ void read_array(Cursor& in, Sections& s, bool point_data, const std::string& nam
     in.fail_at(line, "a second " + std::string(point_data ? "point" : "cell") + " array " +
                          quoted(name) + " (the first is on line " + std::to_string(kept->line) +
                          ")");
-  const bool ids = kept && name == "GLOBAL_ID";
+  const bool ids = kept && (name == "GLOBAL_ID" || name == "block_id");
   std::vector<double> v = in.values(count, type, what, [&](double x, uint64_t i) -> std::string {
     if (!kept) return {};
     const std::string place = what + " value " + std::to_string(i + 1);
@@ -625,6 +627,11 @@ HexMesh assemble(Cursor& in, Sections& s) {
     ensure_global_ids(mesh);
   } catch (const std::runtime_error& e) {
     in.fail_at_end(e.what());
+  }
+  if (s.block_id.line != 0) {
+    const std::string problem = assign_blocks(
+        mesh, std::vector<int64_t>(s.block_id.values.begin(), s.block_id.values.end()));
+    if (!problem.empty()) in.fail_at(s.block_id.line, problem);
   }
   return mesh;
 }

@@ -64,6 +64,7 @@ class VtuReader {
     read_optional(piece.child("PointData"), "fixed", points, a.fixed);
     read_optional(piece.child("PointData"), "GLOBAL_ID", points, a.point_gid);
     read_optional(piece.child("CellData"), "GLOBAL_ID", cells, a.cell_gid);
+    read_optional(piece.child("CellData"), "block_id", cells, a.block_id);
     return hex_mesh_from_vtk(a, path_);
   }
 

@@ -36,6 +36,21 @@ TEST_P(RoundTrip, EveryWrittenFormatReadsBackBitForBit) {
 INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip, ::testing::Values(".vtu", ".vtk", ".exo"),
                          [](const auto& info) { return std::string(info.param + 1); });
 
+// A mesh of several blocks written as .vtu or .vtk (a block_id cell array) reads back with its
+// blocks, so Exodus -> VTK -> Exodus keeps them (their names excepted: VTK files carry none).
+TEST_P(RoundTrip, BlocksSurviveThroughTheBlockIdArray) {
+  const HexMesh mesh = read_mesh(std::string(HEXSMOOTH_DATA_DIR) + "/three-blocks-sets.exo");
+  ASSERT_EQ(mesh.sets.blocks.size(), 3u);
+  const std::string path = test::fresh_dir(std::string("blocks") + GetParam()) + "/b" + GetParam();
+  write_mesh(path, mesh, {});
+  const HexMesh back = read_mesh(path);
+  ASSERT_EQ(back.sets.blocks.size(), 3u);
+  for (size_t b = 0; b < 3; ++b) EXPECT_EQ(back.sets.blocks[b].id, mesh.sets.blocks[b].id);
+  ASSERT_EQ(back.num_hexes(), mesh.num_hexes());
+  for (int32_t h = 0; h < mesh.num_hexes(); ++h)
+    EXPECT_EQ(back.sets.blocks[block_of(back, h)].id, mesh.sets.blocks[block_of(mesh, h)].id);
+}
+
 class MeshioVtu : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(MeshioVtu, ReadsTheMeshItWasWrittenFrom) {
@@ -142,6 +157,11 @@ TEST(VtuReader, BrokenFilesAreRefusedWithTheLine) {
   std::string zlib = cube("0 1 2 3 4 5 6 7");
   zlib.replace(zlib.find("byte_order"), 0, "compressor=\"vtkLZ4DataCompressor\" ");
   expect_refused(write_vtu("lz4", zlib), "compressor 'vtkLZ4DataCompressor' is not supported");
+  std::string block = cube("0 1 2 3 4 5 6 7");
+  block.replace(block.find("</Cells>"), 8,
+                "</Cells><CellData><DataArray type=\"Int32\" Name=\"block_id\" "
+                "format=\"ascii\">0</DataArray></CellData>");
+  expect_refused(write_vtu("block_zero", block), "cell 0 has block_id 0");
 }
 
 TEST(VtuReader, BinaryDataMustHoldWhatItsHeaderSays) {
