@@ -10,6 +10,17 @@
 #include <cstdio>
 #include <cstring>
 
+#if defined(__SANITIZE_ADDRESS__)
+#define HEXSMOOTH_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HEXSMOOTH_ASAN 1
+#endif
+#endif
+#ifdef HEXSMOOTH_ASAN
+#include <sanitizer/common_interface_defs.h>
+#endif
+
 #include "io/mesh_io.hpp"
 #include "util/errors.hpp"
 #include "util/input_file.hpp"
@@ -21,14 +32,8 @@ namespace {
 // Exit codes of the child: read, with or without a fixed set of the file's own; refused.
 constexpr int kReadNoFixed = 10, kReadWithFixed = 11, kRefused = 2;
 
-#if defined(__SANITIZE_ADDRESS__)
+#ifdef HEXSMOOTH_ASAN
 constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
 #else
 constexpr bool kSanitized = false;
 #endif
@@ -41,8 +46,18 @@ void limit_child_memory(uint64_t file_bytes) {
   setrlimit(RLIMIT_AS, &r);
 }
 
+// The child's crash is the parent's answer, not a crash of the program: default signal actions
+// and no sanitizer death callback (a fuzzer's would record the input as its own crash).
+void crash_quietly() {
+  for (int sig : {SIGSEGV, SIGBUS, SIGABRT, SIGILL, SIGFPE}) std::signal(sig, SIG_DFL);
+#ifdef HEXSMOOTH_ASAN
+  __sanitizer_set_death_callback(nullptr);
+#endif
+}
+
 [[noreturn]] void run_child(const std::string& path, const std::string& classic, int message_fd,
                             uint64_t file_bytes) {
+  crash_quietly();
   const int null = ::open("/dev/null", O_WRONLY);
   if (null >= 0) dup2(null, STDERR_FILENO);  // libhdf5's diagnostics are not the one line
   limit_child_memory(file_bytes);

@@ -17,6 +17,8 @@
 namespace hexsmooth {
 namespace {
 
+constexpr uint64_t kMaxName = 256;  // NC_MAX_NAME
+
 // The header is read through this bounded cursor; no read goes past what the file holds.
 class HeaderReader {
  public:
@@ -43,7 +45,15 @@ class HeaderReader {
       fail(std::string(what) + " of " + std::to_string(n) + " bytes runs past the end of the file");
     pos_ += padded;
   }
-  void name(const char* what) { skip_padded(count(), what); }
+  // Names longer than NC_MAX_NAME overflow the library's name buffers (nc_inq_attname copies
+  // the whole name into the caller's NC_MAX_NAME + 1 bytes: found by fuzz_exodus).
+  void name(const char* what) {
+    const uint64_t n = count();
+    if (n > kMaxName)
+      fail(std::string(what) + " of " + std::to_string(n) + " bytes, longer than netCDF's " +
+           std::to_string(kMaxName));
+    skip_padded(n, what);
+  }
   int version() const { return v_; }
   uint64_t file_size() const { return file_size_; }
 

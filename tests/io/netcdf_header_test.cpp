@@ -71,8 +71,20 @@ TEST(NetcdfHeader, RealExodusFilesPass) {
 
 TEST(NetcdfHeader, NameLongerThanTheFileIsRefused) {
   Bytes h;
-  h.u32(0).u32(10).u32(1).u32(3000000000u);  // a 3 GB dimension name
-  expect_refused(write("long_name", h, 64), "runs past the end of the file");
+  h.u32(0).u32(10).u32(1).u32(200);  // a 200-byte dimension name in a 64-byte file
+  expect_refused(write("long_name", h, 40), "runs past the end of the file");
+}
+
+// nc_inq_attname copies a whole name into NC_MAX_NAME + 1 bytes (found by fuzz_exodus: a stack
+// overflow in the caller's buffer): names are limited to 256 bytes, as netCDF's are.
+TEST(NetcdfHeader, NameLongerThanNetcdfAllowsIsRefused) {
+  Bytes h;
+  h.u32(0).u32(10).u32(1).name(std::string(300, 'n')).u32(4);
+  expect_refused(write("huge_name", h, 64),
+                 "a dimension name of 300 bytes, longer than netCDF's 256");
+  Bytes g;
+  g.u32(0).u32(10).u32(1).u32(3000000000u);
+  expect_refused(write("giant_name", g, 64), "3000000000 bytes, longer than netCDF's 256");
 }
 
 TEST(NetcdfHeader, MoreDimensionsThanTheFileHoldsAreRefused) {
