@@ -10,9 +10,10 @@
  *   entry group_base + group id.
  *   x, y, z must not alias nx, ny, nz; hs_commit (laplace.cl) then ends the pass.
  * hs_begin_optimization: one work-item per node: alpha = mean edge length at the node, target =
- *   the constant S_t, the node's alpha, or 0 (no size factor). */
+ *   the constant S_t, the node's alpha, or 0 (no size factor).
+ * The per-node work is that of common/node_steps.h, the same the reference backend runs. */
 #pragma OPENCL FP_CONTRACT OFF
-#include "common/boundary_ops.h"
+#include "common/node_steps.h"
 #include "common/reduce.h"
 
 __kernel void hs_gradient(__global const double *x, __global const double *y,
@@ -32,12 +33,9 @@ __kernel void hs_gradient(__global const double *x, __global const double *y,
   int ok = 0;
   double f = 0.0, d[3] = {0.0, 0.0, 0.0};
   int neg = 0;
-  if (marked[node] && kind[node] == HS_KIND_VOLUME)
-    ok = hs_node_gradient(HS_NODE_MESH_ARGS, node, target[node], alpha[node], eps_rel, mode, &f,
-                          &neg, d);
-  else if (marked[node])
-    ok = hs_boundary_gradient(HS_NODE_MESH_ARGS, prog, geom_count, kind[node], sa[node], sb[node],
-                              node, target[node], alpha[node], eps_rel, mode, &f, &neg, d);
+  if (marked[node])
+    ok = hs_gradient_step(HS_NODE_MESH_ARGS, HS_NODE_KIND_ARGS, node, target[node], alpha[node],
+                          eps_rel, mode, &f, &neg, d);
   f0[i] = f;
   neg0[i] = neg;
   dir[3 * i + 0] = d[0];
@@ -46,20 +44,16 @@ __kernel void hs_gradient(__global const double *x, __global const double *y,
   has_dir[i] = (unsigned char)ok;
 }
 
-__kernel void hs_line_search(__global const double *x, __global const double *y,
-                             __global const double *z, __global const int *hex_nodes,
-                             __global const int *nh_offsets, __global const int *nh_hexes,
-                             __global const unsigned char *nh_corner,
-                             __global const int *set_nodes, int set_begin, int set_count,
-                             __global const double *alpha, __global const double *target,
-                             int steps, int mode, __global const double *f0,
-                             __global const int *neg0, __global const double *dir,
-                             __global const unsigned char *has_dir, __global double *nx,
-                             __global double *ny, __global double *nz, __global int *group_moved,
-                             __local int *scratch_int, int group_base,
-                             __global const double *prog, int geom_count,
-                             __global const unsigned char *kind, __global const int *sa,
-                             __global const int *sb) {
+__kernel void hs_line_search(
+    __global const double *x, __global const double *y, __global const double *z,
+    __global const int *hex_nodes, __global const int *nh_offsets, __global const int *nh_hexes,
+    __global const unsigned char *nh_corner, __global const int *set_nodes, int set_begin,
+    int set_count, __global const double *alpha, __global const double *target, int steps, int mode,
+    __global const double *f0, __global const int *neg0, __global const double *dir,
+    __global const unsigned char *has_dir, __global double *nx, __global double *ny,
+    __global double *nz, __global int *group_moved, __local int *scratch_int, int group_base,
+    __global const double *prog, int geom_count, __global const unsigned char *kind,
+    __global const int *sa, __global const int *sb) {
   const int i = (int)get_global_id(0);
   int moved = 0;
   if (i < set_count) {
@@ -67,12 +61,8 @@ __kernel void hs_line_search(__global const double *x, __global const double *y,
     double p[3] = {x[node], y[node], z[node]};
     if (has_dir[i]) {
       const double d[3] = {dir[3 * i + 0], dir[3 * i + 1], dir[3 * i + 2]};
-      moved = kind[node] == HS_KIND_VOLUME
-                  ? hs_node_line_search(HS_NODE_MESH_ARGS, node, target[node], alpha[node], steps,
-                                        mode, f0[i], neg0[i], d, p)
-                  : hs_boundary_line_search(HS_NODE_MESH_ARGS, prog, geom_count, kind[node],
-                                            sa[node], sb[node], node, target[node], alpha[node],
-                                            steps, mode, f0[i], neg0[i], d, p);
+      moved = hs_line_search_step(HS_NODE_MESH_ARGS, HS_NODE_KIND_ARGS, node, target[node],
+                                  alpha[node], steps, mode, f0[i], neg0[i], d, p);
     }
     nx[node] = p[0];
     ny[node] = p[1];
@@ -88,7 +78,8 @@ __kernel void hs_begin_optimization(__global const double *x, __global const dou
                                     __global double *target) {
   const int n = (int)get_global_id(0);
   if (n >= num_nodes) return;
-  const double a = hs_node_mean_edge(x, y, z, nn_offsets, nn_nodes, n);
+  double a, s_t;
+  hs_optimization_scales(x, y, z, nn_offsets, nn_nodes, n, size_factor, target_size, &a, &s_t);
   alpha[n] = a;
-  target[n] = !size_factor ? 0.0 : target_size > 0.0 ? target_size : a;
+  target[n] = s_t;
 }

@@ -2,16 +2,16 @@
  *
  * hs_hex_quality: one work-item per hex. Writes hex_js[h] (eq. 2) and per work-group the minimum
  *   Js and the count of hexes with Js <= 0.
- * hs_mark_touching: one work-item per node: touches[n] = 1 where a hex around n has Js <= threshold.
- * hs_mark_targets: one work-item per node: marked[n] = 1 for free nodes of any hex that holds a
- *   touching node (the paper's one extra layer); per work-group count of marked nodes. */
+ * hs_mark_touching: one work-item per node: touches[n] = 1 where a hex around n has Js <=
+ * threshold. hs_mark_targets: one work-item per node: marked[n] = 1 for free nodes of any hex that
+ * holds a touching node (the paper's one extra layer); per work-group count of marked nodes. */
 #pragma OPENCL FP_CONTRACT OFF
-#include "common/boundary_ops.h"
+#include "common/node_steps.h"
 #include "common/reduce.h"
 
 __kernel void hs_hex_quality(__global const double *x, __global const double *y,
-                             __global const double *z, __global const int *hex_nodes,
-                             int num_hexes, __global double *hex_js, __global double *group_min,
+                             __global const double *z, __global const int *hex_nodes, int num_hexes,
+                             __global double *hex_js, __global double *group_min,
                              __global int *group_inverted, __local double *scratch_double,
                              __local int *scratch_int) {
   const int h = (int)get_global_id(0);
@@ -42,8 +42,7 @@ __kernel void hs_mark_targets(__global const int *hex_nodes, __global const int 
   const int n = (int)get_global_id(0);
   int mark = 0;
   if (n < num_nodes) {
-    mark = !fixed[n] && hs_may_optimize(kind[n], surface_opt) &&
-           hs_node_near_bad_hex(hex_nodes, nh_offsets, nh_hexes, touches, n);
+    mark = hs_node_is_target(fixed, kind, surface_opt, hex_nodes, nh_offsets, nh_hexes, touches, n);
     marked[n] = (unsigned char)mark;
   }
   hs_group_sum(scratch_int, mark, group_count, 0);

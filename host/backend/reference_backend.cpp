@@ -6,7 +6,7 @@
 #include "backend/backend.hpp"
 
 extern "C" {
-#include "common/boundary_ops.h"
+#include "common/node_steps.h"
 }
 
 namespace hexsmooth {
@@ -17,6 +17,9 @@ namespace {
 #define ARGS                                                                       \
   x_.data(), y_.data(), z_.data(), mesh_.hex_nodes.data(), adj_.nh_offsets.data(), \
       adj_.nh_hexes.data(), adj_.nh_corner.data()
+#define KIND_ARGS                                                                    \
+  p_.model.program.data(), p_.model.count, p_.model.kind.data(), p_.model.sa.data(), \
+      p_.model.sb.data()
 
 class ReferenceBackend final : public SmoothBackend {
  public:
@@ -56,23 +59,20 @@ class ReferenceBackend final : public SmoothBackend {
   void laplace_sub_pass(const std::vector<int32_t>& set, int set_id, bool smart, PassResult& r) {
     moves_.clear();
     for (int32_t n : set) {
-      double p[3];
-      const BoundaryModel& m = p_.model;
-      hs_any_laplace_target(x_.data(), y_.data(), z_.data(), adj_.nn_offsets.data(),
-                            adj_.nn_nodes.data(), p_.gn_offsets.data(), p_.gn_nodes.data(),
-                            m.program.data(), m.count, m.kind.data(), m.sa.data(), m.sb.data(),
-                            edge2_.data(), n, p);
-      if (smart && !hs_laplace_accept(ARGS, n, p, 0.0, s_.objective_mode)) continue;
-      record(n, p, hs_relative_move2(x_[n], y_[n], z_[n], p, edge2_[n]), r);
+      double p[3], rel2;
+      if (hs_laplace_step(ARGS, adj_.nn_offsets.data(), adj_.nn_nodes.data(), p_.gn_offsets.data(),
+                          p_.gn_nodes.data(), edge2_.data(), KIND_ARGS, smart, s_.objective_mode, n,
+                          p, &rel2))
+        record(n, p, rel2, r);
     }
     commit(set_id);
   }
 
   void begin_optimization() override {
     for (int32_t n = 0; n < mesh_.num_nodes(); ++n) {
-      alpha_[n] = hs_node_mean_edge(x_.data(), y_.data(), z_.data(), adj_.nn_offsets.data(),
-                                    adj_.nn_nodes.data(), n);
-      target_[n] = !s_.size_factor ? 0.0 : s_.target_size > 0 ? s_.target_size : alpha_[n];
+      hs_optimization_scales(x_.data(), y_.data(), z_.data(), adj_.nn_offsets.data(),
+                             adj_.nn_nodes.data(), n, s_.size_factor, s_.target_size, &alpha_[n],
+                             &target_[n]);
     }
   }
 
@@ -84,9 +84,9 @@ class ReferenceBackend final : public SmoothBackend {
           adj_.nh_offsets.data(), adj_.nh_hexes.data(), js.data(), threshold, n));
     int64_t count = 0;
     for (int32_t n = 0; n < mesh_.num_nodes(); ++n) {
-      marked_[n] = !mesh_.fixed[n] && hs_may_optimize(p_.model.kind[n], boundary_nodes) &&
-                   hs_node_near_bad_hex(mesh_.hex_nodes.data(), adj_.nh_offsets.data(),
-                                        adj_.nh_hexes.data(), touches_bad.data(), n);
+      marked_[n] = hs_node_is_target(mesh_.fixed.data(), p_.model.kind.data(), boundary_nodes,
+                                     mesh_.hex_nodes.data(), adj_.nh_offsets.data(),
+                                     adj_.nh_hexes.data(), touches_bad.data(), n);
       count += marked_[n] && (p_.owned_node.empty() || p_.owned_node[n]);
     }
     return count;
@@ -97,10 +97,8 @@ class ReferenceBackend final : public SmoothBackend {
     for (int32_t n : set) {
       if (!marked_[n]) continue;
       double p[3] = {0, 0, 0};
-      const BoundaryModel& m = p_.model;
-      if (hs_any_optimize(ARGS, m.program.data(), m.count, m.kind[n], m.sa[n], m.sb[n], n,
-                          target_[n], alpha_[n], s_.eps_rel, s_.line_search_steps,
-                          s_.objective_mode, p))
+      if (hs_optimize_step(ARGS, KIND_ARGS, n, target_[n], alpha_[n], s_.eps_rel,
+                           s_.line_search_steps, s_.objective_mode, p))
         record(n, p, 0.0, r);
     }
     commit(set_id);
@@ -157,6 +155,7 @@ class ReferenceBackend final : public SmoothBackend {
 };
 
 #undef ARGS
+#undef KIND_ARGS
 
 }  // namespace
 

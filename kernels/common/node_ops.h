@@ -70,6 +70,12 @@ HS_INLINE double hs_node_mean_edge(HS_GLOBAL const double *x, HS_GLOBAL const do
   return end > begin ? sum / (double)(end - begin) : 0.0;
 }
 
+/* S_t of eq. 5 for a node whose mean edge length is mean_edge: the constant target_size where one
+ * is given (> 0), else mean_edge; 0 without the size factor (size_factor = 0: S_f is not used). */
+HS_INLINE double hs_target_size(int size_factor, double target_size, double mean_edge) {
+  return !size_factor ? 0.0 : target_size > 0.0 ? target_size : mean_edge;
+}
+
 /* Laplacian target: the mean of the edge neighbours' old positions, summed in canonical order. */
 HS_INLINE void hs_laplace_target(HS_GLOBAL const double *x, HS_GLOBAL const double *y,
                                  HS_GLOBAL const double *z, HS_GLOBAL const int *nn_offsets,
