@@ -18,37 +18,125 @@
 #define HS_KIND_CURVE 2
 #define HS_KIND_VERTEX 3
 
+/* Projection onto the geometry: one routine serves generation (placing the pillow layer's outer
+ * nodes, host/generate/projection.cpp) and smoothing (hs_relax). hs_project_phi: Newton along
+ * grad phi onto phi = 0, the volume's boundary. hs_project_faces: least-norm Gauss-Newton
+ * p -= J^T (J J^T)^-1 f onto m = 1..3 face functions at once (one face, a curve, a vertex).
+ * Each caller brings its own rule, so each keeps the steps and the bits it always had:
+ *   steps    at most this many steps
+ *   tol      done when every |f| <= tol: a length, relative to the caller's scale (the smoother's
+ *            node length, generation's cell size)
+ *   det_rel  J J^T counts as singular when det <= det_rel * (the product of its diagonal); the face
+ *            functions are distances, so their gradients are unit vectors and that ratio is the
+ *            product of the squared sines of the angles between the faces, free of any scale
+ *   summed   the step as one sum, p -= (J_0 y_0 + J_1 y_1 ...) (1), or one row at a time,
+ *            p -= J_0 y_0, then p -= J_1 y_1 ... (0): the two round differently.
+ * Both return 1 when the point reached tol, 0 when the steps ran out or the step had no solution.
+ */
+typedef struct {
+  int steps;
+  double tol;
+  double det_rel;
+  int summed;
+} hs_projection_rule;
+
+HS_INLINE int hs_project_phi(HS_GLOBAL const double *prog, int count, hs_projection_rule rule,
+                             double p[3]) {
+  for (int it = 0; it < rule.steps; ++it) {
+    double g[3];
+    int s;
+    const double phi = hs_geom_eval(prog, count, p, g, &s);
+    if (!(phi > rule.tol || phi < -rule.tol)) return 1;
+    const double g2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+    if (!(g2 > 0.0)) return 0;
+    p[0] -= phi * g[0] / g2;
+    p[1] -= phi * g[1] / g2;
+    p[2] -= phi * g[2] / g2;
+  }
+  return 0;
+}
+
+/* Solves (J J^T) y = f for the first m (1..3) rows of J by Cramer's rule; 0 where J J^T is
+ * singular by the rule's det_rel. */
+HS_INLINE int hs_gram_solve(double J[3][3], const double f[3], int m, double det_rel, double y[3]) {
+  double A[3][3];
+  for (int r = 0; r < m; ++r)
+    for (int c = 0; c < m; ++c) A[r][c] = J[r][0] * J[c][0] + J[r][1] * J[c][1] + J[r][2] * J[c][2];
+  if (m == 1) {
+    if (!(A[0][0] > det_rel * A[0][0])) return 0;
+    y[0] = f[0] / A[0][0];
+    return 1;
+  }
+  if (m == 2) {
+    const double det = A[0][0] * A[1][1] - A[0][1] * A[1][0];
+    if (!(det > det_rel * (A[0][0] * A[1][1]))) return 0;
+    y[0] = (f[0] * A[1][1] - A[0][1] * f[1]) / det;
+    y[1] = (A[0][0] * f[1] - f[0] * A[1][0]) / det;
+    return 1;
+  }
+  const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
+                     A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
+                     A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
+  if (!(det > det_rel * (A[0][0] * A[1][1] * A[2][2]))) return 0;
+  for (int col = 0; col < 3; ++col) {
+    double B[3][3];
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) B[r][c] = c == col ? f[r] : A[r][c];
+    y[col] = (B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) -
+              B[0][1] * (B[1][0] * B[2][2] - B[1][2] * B[2][0]) +
+              B[0][2] * (B[1][0] * B[2][1] - B[1][1] * B[2][0])) /
+             det;
+  }
+  return 1;
+}
+
+HS_INLINE int hs_project_faces(HS_GLOBAL const double *prog, int count, const int *ids, int m,
+                               hs_projection_rule rule, double p[3]) {
+  for (int it = 0; it < rule.steps; ++it) {
+    double f[3], J[3][3], y[3];
+    int far = 0;
+    for (int r = 0; r < m; ++r) {
+      f[r] = hs_geom_face(prog, count, ids[r], p, J[r]);
+      far |= f[r] > rule.tol || f[r] < -rule.tol;
+    }
+    if (!far) return 1;
+    if (!hs_gram_solve(J, f, m, rule.det_rel, y)) return 0;
+    for (int c = 0; c < 3; ++c) {
+      if (rule.summed) {
+        double step = J[0][c] * y[0];
+        for (int r = 1; r < m; ++r) step += J[r][c] * y[r];
+        p[c] -= step;
+      } else {
+        for (int r = 0; r < m; ++r) p[c] -= J[r][c] * y[r];
+      }
+    }
+  }
+  return 0;
+}
+
+/* The smoother's rule: 40 steps, a tolerance of 1e-13 of the node's length scale, stopping only
+ * where J J^T is not positive, the step as one sum. */
 #define HS_RELAX_STEPS 40
 
+HS_INLINE hs_projection_rule hs_relax_rule(double scale) {
+  hs_projection_rule rule;
+  rule.steps = HS_RELAX_STEPS;
+  rule.tol = 1e-13 * scale;
+  rule.det_rel = 0.0;
+  rule.summed = 1;
+  return rule;
+}
+
+/* Puts p back on a surface node's surface (Newton on phi) or a curve node's curve (its two face
+ * functions); other kinds stay where they are. */
 HS_INLINE void hs_relax(HS_GLOBAL const double *prog, int count, int kind, int sa, int sb,
                         double scale, double p[3]) {
-  const double tol = 1e-13 * scale;
+  const hs_projection_rule rule = hs_relax_rule(scale);
   if (kind == HS_KIND_SURFACE) {
-    for (int it = 0; it < HS_RELAX_STEPS; ++it) {
-      double g[3];
-      int s;
-      const double phi = hs_geom_eval(prog, count, p, g, &s);
-      if (!(phi > tol || phi < -tol)) return;
-      const double g2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
-      if (!(g2 > 0.0)) return;
-      p[0] -= phi * g[0] / g2;
-      p[1] -= phi * g[1] / g2;
-      p[2] -= phi * g[2] / g2;
-    }
+    hs_project_phi(prog, count, rule, p);
   } else if (kind == HS_KIND_CURVE) {
-    for (int it = 0; it < HS_RELAX_STEPS; ++it) {
-      double ga[3], gb[3];
-      const double fa = hs_geom_face(prog, count, sa, p, ga);
-      const double fb = hs_geom_face(prog, count, sb, p, gb);
-      if (!(fa > tol || fa < -tol || fb > tol || fb < -tol)) return;
-      const double a00 = ga[0] * ga[0] + ga[1] * ga[1] + ga[2] * ga[2];
-      const double a01 = ga[0] * gb[0] + ga[1] * gb[1] + ga[2] * gb[2];
-      const double a11 = gb[0] * gb[0] + gb[1] * gb[1] + gb[2] * gb[2];
-      const double det = a00 * a11 - a01 * a01;
-      if (!(det > 0.0)) return;
-      const double y0 = (fa * a11 - a01 * fb) / det, y1 = (a00 * fb - fa * a01) / det;
-      for (int c = 0; c < 3; ++c) p[c] -= ga[c] * y0 + gb[c] * y1;
-    }
+    const int ids[2] = {sa, sb};
+    hs_project_faces(prog, count, ids, 2, rule, p);
   }
 }
 
