@@ -28,62 +28,26 @@ void sort_small(int* v, int n) {  // n <= 3
 
 double norm2(const double v[3]) { return v[0] * v[0] + v[1] * v[1] + v[2] * v[2]; }
 
+// Generation's projection rule (kernels/common/boundary_ops.h): up to 60 steps to within 1e-12 of
+// a cell (tol), J J^T singular below 1e-14 of its diagonal's product, the step row by row.
+hs_projection_rule generation_rule(double tol) {
+  hs_projection_rule rule;
+  rule.steps = 60;
+  rule.tol = tol;
+  rule.det_rel = 1e-14;
+  rule.summed = 0;
+  return rule;
+}
+
 // Newton steps onto phi = 0 along the gradient.
 void project_to_surface(const Geometry& g, double p[3], double tol) {
-  for (int it = 0; it < 60; ++it) {
-    double grad[3];
-    int s;
-    const double phi = g.eval(p, grad, &s);
-    if (std::fabs(phi) <= tol) return;
-    const double g2 = norm2(grad);
-    if (!(g2 > 0)) return;
-    for (int a = 0; a < 3; ++a) p[a] -= phi * grad[a] / g2;
-  }
+  hs_project_phi(g.program.data(), g.count, generation_rule(tol), p);
 }
 
 // Gauss-Newton onto the intersection of face functions (2: a curve, 3: a vertex): the
 // least-norm step J^T (J J^T)^-1 f. Returns false when it does not converge.
 bool project_to_faces(const Geometry& g, const int* ids, int m, double p[3], double tol) {
-  for (int it = 0; it < 60; ++it) {
-    double f[3], J[3][3];
-    double worst = 0;
-    for (int r = 0; r < m; ++r) {
-      f[r] = g.face(ids[r], p, J[r]);
-      worst = std::max(worst, std::fabs(f[r]));
-    }
-    if (worst <= tol) return true;
-    double A[3][3] = {{0}};  // J J^T
-    for (int r = 0; r < m; ++r)
-      for (int c = 0; c < m; ++c)
-        A[r][c] = J[r][0] * J[c][0] + J[r][1] * J[c][1] + J[r][2] * J[c][2];
-    double y[3];  // solve A y = f by Cramer (m <= 3)
-    if (m == 1) {
-      if (!(A[0][0] > 0)) return false;
-      y[0] = f[0] / A[0][0];
-    } else if (m == 2) {
-      const double det = A[0][0] * A[1][1] - A[0][1] * A[1][0];
-      if (std::fabs(det) < 1e-14) return false;
-      y[0] = (f[0] * A[1][1] - A[0][1] * f[1]) / det;
-      y[1] = (A[0][0] * f[1] - f[0] * A[1][0]) / det;
-    } else {
-      const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
-                         A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
-                         A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
-      if (std::fabs(det) < 1e-14) return false;
-      for (int col = 0; col < 3; ++col) {
-        double B[3][3];
-        for (int r = 0; r < 3; ++r)
-          for (int c = 0; c < 3; ++c) B[r][c] = c == col ? f[r] : A[r][c];
-        y[col] = (B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) -
-                  B[0][1] * (B[1][0] * B[2][2] - B[1][2] * B[2][0]) +
-                  B[0][2] * (B[1][0] * B[2][1] - B[1][1] * B[2][0])) /
-                 det;
-      }
-    }
-    for (int a = 0; a < 3; ++a)
-      for (int r = 0; r < m; ++r) p[a] -= J[r][a] * y[r];
-  }
-  return false;
+  return hs_project_faces(g.program.data(), g.count, ids, m, generation_rule(tol), p) != 0;
 }
 
 }  // namespace
