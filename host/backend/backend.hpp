@@ -5,7 +5,9 @@
 #include <string>
 #include <vector>
 
+#include "backend/sub_passes.hpp"
 #include "mesh/hex_mesh.hpp"
+#include "smooth/smooth_plan.hpp"
 
 namespace hexsmooth {
 
@@ -26,15 +28,6 @@ inline bool worse_than(const QualityStats& a, const QualityStats& b) {
   return a.inverted != b.inverted ? a.inverted > b.inverted : a.min_js < b.min_js;
 }
 
-// Settings of the per-node operations (kernels/common/node_ops.h), fixed for a whole smoothing run.
-struct NodeOpSettings {
-  int objective_mode = 1;   // HS_OBJECTIVE_NODE_CORNERS or HS_OBJECTIVE_AFFECTED_CORNERS
-  bool size_factor = true;  // S_f in the optimization objective
-  double target_size = 0;   // constant S_t, or 0 for each node's mean edge length
-  double eps_rel = 1e-6;
-  int line_search_steps = 6;
-};
-
 // The geometry the boundary nodes of a generated mesh live on (kernels/common/boundary_ops.h).
 // Without one every free node is a volume node.
 struct BoundaryModel {
@@ -48,12 +41,12 @@ struct BoundaryModel {
 // reductions; counts and minima stay exact whatever the order ranks combine them in.
 struct ParallelHooks {
   virtual ~ParallelHooks() = default;
-  // The smoother's sub-pass node sets (coloured sets, then plain ones; set ids are indices into
-  // this list). A sub-pass moves only its set's nodes, so its exchange sends only those.
+  // The smoother's sub-pass node sets, SubPassPlan::sets(): set ids are indices into this list.
+  // A sub-pass moves only its set's nodes, so its exchange sends only those.
   virtual void define_sets(const std::vector<std::vector<int32_t>>& sets) = 0;
   // The local nodes this rank sends (owned nodes other ranks hold) and receives (its ghosts)
-  // after a sub-pass of `set` (-1: every node), each once, so that a device backend moves only
-  // those.
+  // after a sub-pass of `set` (SubPassPlan::kAllNodes: every node), each once, so that a device
+  // backend moves only those.
   virtual const std::vector<int32_t>& send_nodes(int set) const = 0;
   virtual const std::vector<int32_t>& recv_nodes(int set) const = 0;
   // send: x, y, z of each send node in turn; recv gets the same for each receive node.
@@ -61,7 +54,7 @@ struct ParallelHooks {
                                std::vector<double>& recv) = 0;
   // The same on whole arrays: ghosts take their owners' values.
   void exchange(std::vector<double>& x, std::vector<double>& y, std::vector<double>& z,
-                int set = -1) {
+                int set = SubPassPlan::kAllNodes) {
     std::vector<double> send, recv;
     send.reserve(3 * send_nodes(set).size());
     for (int32_t n : send_nodes(set)) send.insert(send.end(), {x[n], y[n], z[n]});
@@ -75,23 +68,34 @@ struct ParallelHooks {
   virtual double min(double v) = 0;
 };
 
-// Everything a backend needs, fixed for a smoothing run.
-struct SmoothProblem {
-  const HexMesh& mesh;
-  const MeshAdjacency& adj;
-  std::vector<std::vector<int32_t>> plain_sets;     // the Jacobi sub-passes of a plain pass
-  std::vector<std::vector<int32_t>> coloured_sets;  // sub-passes of smart and optimization passes
-  NodeOpSettings settings;
-  BoundaryModel model;                         // kind all volume and no program when there is none
-  std::vector<int32_t> gn_offsets, gn_nodes;   // neighbours on the same entity, boundary nodes
-  ParallelHooks* parallel = nullptr;           // distributed run: exchange after each sub-pass
-  std::vector<uint8_t> owned_node, owned_hex;  // distributed run: what this rank counts
+// The neighbours of each surface or curve node on its entity, CSR in canonical order: a surface
+// node's neighbours on the boundary, a curve node's on its curve or a vertex (none unless exactly
+// two: the node then keeps its place in Laplacian passes). Volume nodes have none.
+struct EntityNeighbours {
+  std::vector<int32_t> offsets, nodes;
 };
 
-// Builds the problem's neighbour lists on entities (gn CSR) and fills an empty model with volume
-// kinds: a surface node's neighbours on the boundary, a curve node's on its curve or a vertex
-// (none unless exactly two: the node then keeps its place in Laplacian passes).
-void prepare_problem(SmoothProblem& problem);
+// A model for every node: the given one, or (model null or without kinds) all volume nodes; an
+// empty program gets one instruction's room that no volume node reads.
+BoundaryModel complete_model(const BoundaryModel* model, int32_t num_nodes);
+EntityNeighbours entity_neighbours(const BoundaryModel& model, const MeshAdjacency& adj);
+
+// Everything a backend needs, fixed for a smoothing run, set by name:
+//   BackendInput in(mesh, adj);
+//   in.plan = plan, in.sub_passes = ..., in.model = complete_model(...), ...
+struct BackendInput {
+  BackendInput(const HexMesh& mesh_, const MeshAdjacency& adj_) : mesh(mesh_), adj(adj_) {}
+  const HexMesh& mesh;       // start positions, connectivity, fixed flags; outlives the backend
+  const MeshAdjacency& adj;  // likewise
+  SmoothPlan plan;           // the backends read its per-node settings
+  SubPassPlan sub_passes;
+  BoundaryModel model;      // complete (complete_model): a kind for every node
+  EntityNeighbours entity;  // of model (entity_neighbours)
+  // A distributed run (host/parallel): the exchange after each sub-pass, and what this rank
+  // counts (empty: everything).
+  ParallelHooks* parallel = nullptr;
+  std::vector<uint8_t> owned_node, owned_hex;
+};
 
 // Runs the passes of the schedule on one device. The node sets (colours) are given once; every
 // pass reads old positions and commits all its moves at its end.
@@ -141,14 +145,16 @@ bool parse_backend(const std::string& name, BackendKind& out);
 // the scale of the Laplacian convergence measure, computed once from the input by every backend.
 std::vector<double> mean_edge2(const HexMesh& mesh, const MeshAdjacency& adj);
 
-// Builds the chosen backend; for kAuto without an fp64 device, the reference one, and *notice says
-// so.
-std::unique_ptr<SmoothBackend> make_backend(const BackendChoice& choice,
-                                            const SmoothProblem& problem, std::string* notice);
+// Builds the chosen backend, which keeps what it needs of the input; for kAuto without an fp64
+// device, the reference one, and *notice says so.
+std::unique_ptr<SmoothBackend> make_backend(const BackendChoice& choice, BackendInput input,
+                                            std::string* notice);
 
 std::unique_ptr<SmoothBackend> make_opencl_backend(int device, int work_group_size,
-                                                   const SmoothProblem& problem);
+                                                   const BackendInput& input);
 
-std::unique_ptr<SmoothBackend> make_reference_backend(const SmoothProblem& problem);
+std::unique_ptr<SmoothBackend> make_reference_backend(BackendInput input);
 
 }  // namespace hexsmooth
+
+#include "backend/smooth_problem.hpp"  // the earlier positional form, for bench/kernel_bench.cpp

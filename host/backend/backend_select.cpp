@@ -29,38 +29,43 @@ bool parse_backend(const std::string& name, BackendKind& out) {
   return true;
 }
 
-void prepare_problem(SmoothProblem& p) {
-  const int32_t nn = p.mesh.num_nodes();
-  BoundaryModel& m = p.model;
+BoundaryModel complete_model(const BoundaryModel* model, int32_t num_nodes) {
+  BoundaryModel m = model ? *model : BoundaryModel{};
   if (m.kind.empty()) {
-    m.kind.assign(nn, HS_KIND_VOLUME);
-    m.sa.assign(nn, -1), m.sb.assign(nn, -1);
+    m.kind.assign(num_nodes, HS_KIND_VOLUME);
+    m.sa.assign(num_nodes, -1), m.sb.assign(num_nodes, -1);
   }
   if (m.program.empty()) m.program.assign(HS_GEOM_STRIDE, 0.0);  // never read: no boundary kinds
-  p.gn_offsets.assign(nn + 1, 0);
-  p.gn_nodes.clear();
+  return m;
+}
+
+EntityNeighbours entity_neighbours(const BoundaryModel& m, const MeshAdjacency& adj) {
+  const int32_t nn = int32_t(m.kind.size());
+  EntityNeighbours gn;
+  gn.offsets.assign(nn + 1, 0);
   for (int32_t n = 0; n < nn; ++n) {
     if (m.kind[n] == HS_KIND_SURFACE || m.kind[n] == HS_KIND_CURVE) {
-      for (int32_t i = p.adj.nn_offsets[n]; i < p.adj.nn_offsets[n + 1]; ++i) {
-        const int32_t o = p.adj.nn_nodes[i];  // canonical order kept
+      for (int32_t i = adj.nn_offsets[n]; i < adj.nn_offsets[n + 1]; ++i) {
+        const int32_t o = adj.nn_nodes[i];  // canonical order kept
         const bool on =
             m.kind[n] == HS_KIND_SURFACE
                 ? m.kind[o] != HS_KIND_VOLUME
                 : m.kind[o] == HS_KIND_VERTEX ||
                       (m.kind[o] == HS_KIND_CURVE && m.sa[o] == m.sa[n] && m.sb[o] == m.sb[n]);
-        if (on) p.gn_nodes.push_back(o);
+        if (on) gn.nodes.push_back(o);
       }
       // A curve node smooths along its curve only between exactly two curve neighbours; at a
       // break in the curve the mean of one neighbour would pull it onto that neighbour.
-      if (m.kind[n] == HS_KIND_CURVE && p.gn_nodes.size() - p.gn_offsets[n] != 2)
-        p.gn_nodes.resize(p.gn_offsets[n]);
+      if (m.kind[n] == HS_KIND_CURVE && gn.nodes.size() - gn.offsets[n] != 2)
+        gn.nodes.resize(gn.offsets[n]);
     }
-    p.gn_offsets[n + 1] = static_cast<int32_t>(p.gn_nodes.size());
+    gn.offsets[n + 1] = static_cast<int32_t>(gn.nodes.size());
   }
+  return gn;
 }
 
-std::unique_ptr<SmoothBackend> make_backend(const BackendChoice& choice,
-                                            const SmoothProblem& problem, std::string* notice) {
+std::unique_ptr<SmoothBackend> make_backend(const BackendChoice& choice, BackendInput input,
+                                            std::string* notice) {
   BackendKind kind = choice.kind;
   if (kind == BackendKind::kAuto) {
     const bool device_asked = choice.device >= 0 || std::getenv("HEXSMOOTH_DEVICE");
@@ -68,8 +73,8 @@ std::unique_ptr<SmoothBackend> make_backend(const BackendChoice& choice,
     if (kind == BackendKind::kReference && notice)
       *notice = "no OpenCL device with double precision found; using the reference backend";
   }
-  if (kind == BackendKind::kReference) return make_reference_backend(problem);
-  return make_opencl_backend(choice.device, choice.work_group_size, problem);
+  if (kind == BackendKind::kReference) return make_reference_backend(std::move(input));
+  return make_opencl_backend(choice.device, choice.work_group_size, input);
 }
 
 }  // namespace hexsmooth

@@ -1,5 +1,5 @@
-// The reference backend: plain C++ loops over the shared per-node operations of
-// kernels/common/node_ops.h, the same code the OpenCL kernels run.
+// The reference backend: plain C++ loops over the per-node steps of kernels/common/node_steps.h,
+// the same code the OpenCL kernels run, one sub-pass of the SubPassPlan after another.
 #include <algorithm>
 #include <cmath>
 
@@ -12,68 +12,53 @@ extern "C" {
 namespace hexsmooth {
 namespace {
 
-// The shared node operations take the mesh arrays one by one (OpenCL 1.2 has no struct of
-// pointers).
+// The shared node steps take the mesh arrays one by one (OpenCL 1.2 has no struct of pointers).
 #define ARGS                                                                       \
   x_.data(), y_.data(), z_.data(), mesh_.hex_nodes.data(), adj_.nh_offsets.data(), \
       adj_.nh_hexes.data(), adj_.nh_corner.data()
-#define KIND_ARGS                                                                    \
-  p_.model.program.data(), p_.model.count, p_.model.kind.data(), p_.model.sa.data(), \
-      p_.model.sb.data()
+#define KIND_ARGS                                                                        \
+  in_.model.program.data(), in_.model.count, in_.model.kind.data(), in_.model.sa.data(), \
+      in_.model.sb.data()
 
 class ReferenceBackend final : public SmoothBackend {
  public:
-  explicit ReferenceBackend(const SmoothProblem& p)
-      : p_(p),
-        mesh_(p.mesh),
-        adj_(p.adj),
-        s_(p.settings),
-        x_(p.mesh.x),
-        y_(p.mesh.y),
-        z_(p.mesh.z) {
-    const HexMesh& mesh = p.mesh;
-    const MeshAdjacency& adj = p.adj;
-    alpha_.assign(mesh.num_nodes(), 0.0);
-    target_.assign(mesh.num_nodes(), 0.0);
-    marked_.assign(mesh.num_nodes(), 0);
-    edge2_ = mean_edge2(mesh, adj);
-  }
+  explicit ReferenceBackend(BackendInput in)
+      : in_(std::move(in)),
+        mesh_(in_.mesh),
+        adj_(in_.adj),
+        plan_(in_.plan),
+        x_(mesh_.x),
+        y_(mesh_.y),
+        z_(mesh_.z),
+        alpha_(mesh_.num_nodes(), 0.0),
+        target_(mesh_.num_nodes(), 0.0),
+        edge2_(mean_edge2(mesh_, adj_)),
+        marked_(mesh_.num_nodes(), 0) {}
 
   const char* name() const override { return "reference"; }
 
   PassResult laplace_pass(bool smart) override {
     PassResult r;
-    const auto& sets = smart ? p_.coloured_sets : p_.plain_sets;
-    const int first = smart ? 0 : int(p_.coloured_sets.size());  // set ids (ParallelHooks)
-    for (size_t i = 0; i < sets.size(); ++i) laplace_sub_pass(sets[i], first + int(i), smart, r);
-    return r;
-  }
-
-  PassResult optimize_pass() override {
-    PassResult r;
-    for (size_t i = 0; i < p_.coloured_sets.size(); ++i)
-      optimize_sub_pass(p_.coloured_sets[i], int(i), r);
-    return r;
-  }
-
-  void laplace_sub_pass(const std::vector<int32_t>& set, int set_id, bool smart, PassResult& r) {
-    moves_.clear();
-    for (int32_t n : set) {
-      double p[3], rel2;
-      if (hs_laplace_step(ARGS, adj_.nn_offsets.data(), adj_.nn_nodes.data(), p_.gn_offsets.data(),
-                          p_.gn_nodes.data(), edge2_.data(), KIND_ARGS, smart, s_.objective_mode, n,
-                          p, &rel2))
-        record(n, p, rel2, r);
+    using Pass = SubPassPlan::Pass;
+    for (int id : in_.sub_passes.ids(smart ? Pass::kColoured : Pass::kPlain)) {
+      moves_.clear();
+      for (int32_t n : in_.sub_passes.nodes(id)) {
+        double p[3], rel2;
+        if (hs_laplace_step(ARGS, adj_.nn_offsets.data(), adj_.nn_nodes.data(),
+                            in_.entity.offsets.data(), in_.entity.nodes.data(), edge2_.data(),
+                            KIND_ARGS, smart, plan_.objective_mode, n, p, &rel2))
+          record(n, p, rel2, r);
+      }
+      commit(id);
     }
-    commit(set_id);
+    return r;
   }
 
   void begin_optimization() override {
-    for (int32_t n = 0; n < mesh_.num_nodes(); ++n) {
+    for (int32_t n = 0; n < mesh_.num_nodes(); ++n)
       hs_optimization_scales(x_.data(), y_.data(), z_.data(), adj_.nn_offsets.data(),
-                             adj_.nn_nodes.data(), n, s_.size_factor, s_.target_size, &alpha_[n],
-                             &target_[n]);
-    }
+                             adj_.nn_nodes.data(), n, plan_.size_factor, plan_.target_size,
+                             &alpha_[n], &target_[n]);
   }
 
   int64_t mark_targets(double threshold, bool boundary_nodes) override {
@@ -84,24 +69,28 @@ class ReferenceBackend final : public SmoothBackend {
           adj_.nh_offsets.data(), adj_.nh_hexes.data(), js.data(), threshold, n));
     int64_t count = 0;
     for (int32_t n = 0; n < mesh_.num_nodes(); ++n) {
-      marked_[n] = hs_node_is_target(mesh_.fixed.data(), p_.model.kind.data(), boundary_nodes,
+      marked_[n] = hs_node_is_target(mesh_.fixed.data(), in_.model.kind.data(), boundary_nodes,
                                      mesh_.hex_nodes.data(), adj_.nh_offsets.data(),
                                      adj_.nh_hexes.data(), touches_bad.data(), n);
-      count += marked_[n] && (p_.owned_node.empty() || p_.owned_node[n]);
+      count += marked_[n] && (in_.owned_node.empty() || in_.owned_node[n]);
     }
     return count;
   }
 
-  void optimize_sub_pass(const std::vector<int32_t>& set, int set_id, PassResult& r) {
-    moves_.clear();
-    for (int32_t n : set) {
-      if (!marked_[n]) continue;
-      double p[3] = {0, 0, 0};
-      if (hs_optimize_step(ARGS, KIND_ARGS, n, target_[n], alpha_[n], s_.eps_rel,
-                           s_.line_search_steps, s_.objective_mode, p))
-        record(n, p, 0.0, r);
+  PassResult optimize_pass() override {
+    PassResult r;
+    for (int id : in_.sub_passes.ids(SubPassPlan::Pass::kColoured)) {
+      moves_.clear();
+      for (int32_t n : in_.sub_passes.nodes(id)) {
+        if (!marked_[n]) continue;
+        double p[3] = {0, 0, 0};
+        if (hs_optimize_step(ARGS, KIND_ARGS, n, target_[n], alpha_[n], plan_.eps_rel,
+                             plan_.line_search_steps, plan_.objective_mode, p))
+          record(n, p, 0.0, r);
+      }
+      commit(id);
     }
-    commit(set_id);
+    return r;
   }
 
   std::vector<double> hex_quality() override {
@@ -115,7 +104,7 @@ class ReferenceBackend final : public SmoothBackend {
     QualityStats q;
     const std::vector<double> js = hex_quality();
     for (size_t h = 0; h < js.size(); ++h) {
-      if (!p_.owned_hex.empty() && !p_.owned_hex[h]) continue;  // another rank counts it
+      if (!in_.owned_hex.empty() && !in_.owned_hex[h]) continue;  // another rank counts it
       q.min_js = std::min(q.min_js, js[h]);
       q.inverted += js[h] <= 0.0;
     }
@@ -137,16 +126,17 @@ class ReferenceBackend final : public SmoothBackend {
     ++r.moved;
     moves_.push_back({n, {p[0], p[1], p[2]}});
   }
-  void commit(int set_id) {
+  // Ends the sub-pass of set `id` (Jacobi: every move at once); ghosts of its nodes then take
+  // their owners' new positions.
+  void commit(int id) {
     for (const Move& m : moves_) x_[m.node] = m.p[0], y_[m.node] = m.p[1], z_[m.node] = m.p[2];
-    // Ghosts of the set's nodes take their owners' new positions.
-    if (p_.parallel) p_.parallel->exchange(x_, y_, z_, set_id);
+    if (in_.parallel) in_.parallel->exchange(x_, y_, z_, id);
   }
 
-  const SmoothProblem& p_;
+  const BackendInput in_;
   const HexMesh& mesh_;
   const MeshAdjacency& adj_;
-  NodeOpSettings s_;
+  const SmoothPlan& plan_;
   std::vector<double> x_, y_, z_;
   std::vector<double> saved_x_, saved_y_, saved_z_;
   std::vector<double> alpha_, target_, edge2_;
@@ -159,8 +149,8 @@ class ReferenceBackend final : public SmoothBackend {
 
 }  // namespace
 
-std::unique_ptr<SmoothBackend> make_reference_backend(const SmoothProblem& problem) {
-  return std::make_unique<ReferenceBackend>(problem);
+std::unique_ptr<SmoothBackend> make_reference_backend(BackendInput input) {
+  return std::make_unique<ReferenceBackend>(std::move(input));
 }
 
 }  // namespace hexsmooth

@@ -1,19 +1,16 @@
 // host/smooth: the smoothing schedule (paper Fig. 2) and the backends that run its passes. The
 // schedule decides which passes run on which node sets; a backend runs one pass over old positions
 // and commits the moves afterwards, so the result never depends on node, thread or rank order.
+//
+// SmoothOptions is what the user asked for (-1: the method's default); SmoothPlan::from resolves
+// it once into the plan that the schedule and the backends read (smooth/smooth_plan.hpp).
 #pragma once
 
 #include <string>
 
-namespace hexsmooth {
+#include "smooth/smooth_plan.hpp"
 
-enum class Method {
-  kPaper,    // the paper as written: plain Jacobi Laplacian, then Jacobi optimization of the
-             // node's own corners with the size factor, threshold 0.2
-  kGuarded,  // default: colour sub-passes (no two nodes of a hex move together), "smart" Laplacian
-             // that keeps only moves that do not lower the local minimum, optimization of every
-             // corner a node moves, higher threshold
-};
+namespace hexsmooth {
 
 struct SmoothOptions {
   Method method = Method::kGuarded;
@@ -28,11 +25,11 @@ struct SmoothOptions {
   bool surface_opt = true;  // optimize surface/curve nodes in their tangent space (with a geometry)
   double laplace_tol = 1e-4;  // smart Laplacian stops when no node moves further (relative)
 
-  // Fills every -1 with the method's value.
+  // The plan these options give (SmoothPlan::from).
+  SmoothPlan plan() const { return SmoothPlan::from(*this); }
+  // The same options with every -1 filled with the plan's value: kept for the callers that still
+  // carry resolved SmoothOptions (host/cli, host/parallel); new code takes plan().
   SmoothOptions resolved() const;
 };
-
-const char* method_name(Method m);
-bool parse_method(const std::string& name, Method& out);
 
 }  // namespace hexsmooth

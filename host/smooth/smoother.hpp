@@ -28,8 +28,6 @@ struct SmoothReport {
 // Called with one line of progress per pass ("laplace 12/200 ...").
 using ProgressFn = std::function<void(const std::string&)>;
 
-// Runs the schedule of paper Fig. 2 (volume nodes; fixed nodes never move) on the mesh in place.
-// The backend defaults to the reference one; the CLI passes the user's choice.
 // A rank's share of a distributed run (host/parallel): the hooks, what it owns, and the global
 // colouring restricted to its nodes (local indices).
 struct ParallelSetup {
@@ -38,8 +36,16 @@ struct ParallelSetup {
   std::vector<std::vector<int32_t>> colours;
 };
 
+// Runs the schedule of paper Fig. 2 (fixed nodes never move) on the mesh in place. The backend
+// defaults to the reference one; the CLI passes the user's choice.
 // With a model (a generated mesh's geometry), curve and surface nodes slide on their entities.
 // With a parallel setup, the mesh is a rank's local part; only owned nodes move.
+SmoothReport smooth_mesh(HexMesh& mesh, const SmoothPlan& plan, const ProgressFn& progress = {},
+                         const BackendChoice& backend = {BackendKind::kReference},
+                         const BoundaryModel* model = nullptr,
+                         const ParallelSetup* parallel = nullptr);
+
+// The same with the plan of these options (SmoothPlan::from).
 SmoothReport smooth_mesh(HexMesh& mesh, const SmoothOptions& options,
                          const ProgressFn& progress = {},
                          const BackendChoice& backend = {BackendKind::kReference},

@@ -22,21 +22,20 @@ constexpr unsigned char kGuardByte = 0xA5;
 
 class OpenClBackend final : public SmoothBackend {
  public:
-  OpenClBackend(std::shared_ptr<ClRuntime> rt, const SmoothProblem& p, int work_group_size)
+  OpenClBackend(std::shared_ptr<ClRuntime> rt, const BackendInput& p, int work_group_size)
       : parallel_(p.parallel),
         owned_node_(p.owned_node),
         owned_hex_(p.owned_hex),
         rt_(std::move(rt)),
         q_(rt_->queue),
-        s_(p.settings),
+        s_(p.plan),
         nn_(p.mesh.num_nodes()),
         nh_(p.mesh.num_hexes()) {
     const HexMesh& mesh = p.mesh;
     const MeshAdjacency& adj = p.adj;
     const int64_t free_nodes = std::count(mesh.fixed.begin(), mesh.fixed.end(), 0);
-    std::vector<std::vector<int32_t>> all = p.coloured_sets;  // then the plain passes' sets
-    all.insert(all.end(), p.plain_sets.begin(), p.plain_sets.end());
-    colours_ = p.coloured_sets.size();
+    const std::vector<std::vector<int32_t>>& all = p.sub_passes.sets();
+    colours_ = p.sub_passes.ids(SubPassPlan::Pass::kColoured).size();
     for (const auto& set : all) {
       covers_all_free_.push_back(static_cast<int64_t>(set.size()) == free_nodes);
       set_begin_.push_back(static_cast<int>(set_nodes_host_.size()));
@@ -55,7 +54,7 @@ class OpenClBackend final : public SmoothBackend {
     set_nodes_ = input(set_nodes_host_);
     fixed_ = input(mesh.fixed);
     edge2_ = input(mean_edge2(mesh, adj));
-    gn_offsets_ = input(p.gn_offsets), gn_nodes_ = input(p.gn_nodes);
+    gn_offsets_ = input(p.entity.offsets), gn_nodes_ = input(p.entity.nodes);
     prog_ = input(p.model.program), kind_ = input(p.model.kind);
     sa_ = input(p.model.sa), sb_ = input(p.model.sb);
     geom_count_ = p.model.count;
@@ -70,7 +69,7 @@ class OpenClBackend final : public SmoothBackend {
       std::vector<int32_t> send, recv;
       size_t most_send = 0, most_recv = 0;
       for (int id = 0; id <= int(all.size()); ++id) {
-        const int set = id < int(all.size()) ? id : -1;
+        const int set = id < int(all.size()) ? id : SubPassPlan::kAllNodes;
         const auto& out = parallel_->send_nodes(set);
         const auto& in = parallel_->recv_nodes(set);
         send_begin_.push_back(int(send.size())), send_count_.push_back(int(out.size()));
@@ -324,7 +323,7 @@ class OpenClBackend final : public SmoothBackend {
   std::vector<uint8_t> owned_node_, owned_hex_;
   std::shared_ptr<ClRuntime> rt_;
   cl::CommandQueue q_;
-  NodeOpSettings s_;
+  SmoothPlan s_;
   int nn_, nh_;
   size_t wg_ = 64, max_set_ = 0;
   std::vector<int32_t> set_nodes_host_;
@@ -348,7 +347,7 @@ class OpenClBackend final : public SmoothBackend {
 }  // namespace
 
 std::unique_ptr<SmoothBackend> make_opencl_backend(int device, int work_group_size,
-                                                   const SmoothProblem& problem) {
+                                                   const BackendInput& problem) {
   return std::make_unique<OpenClBackend>(open_device(device), problem, work_group_size);
 }
 
