@@ -60,6 +60,14 @@ add_library(hexsmooth_core STATIC
   host/geometry/geometry.cpp
   host/generate/overlay_grid.cpp
   host/generate/hex_generator.cpp
+  host/generate/manifold_repair.cpp
+  host/generate/grid_hexes.cpp
+  host/generate/pillow_layer.cpp
+  host/generate/classification.cpp
+  host/generate/boundary_decisions.cpp
+  host/generate/projection.cpp
+  host/generate/numbering.cpp
+  host/generate/boundary_sets.cpp
   host/parallel/local_part.cpp
   host/parallel/rank_piece.cpp
   host/smooth/smooth_options.cpp

@@ -81,10 +81,19 @@ struct OverlayGrid {
   int manifold_fixes = 0;       // cells added to make the boundary a manifold
 };
 
-// Volume fractions (4x4x4 sub-samples in cells near the surface, the centre's sign elsewhere),
-// kept where >= 1/2; then the boundary is made a closed manifold (docs/mesh-generation.md) and
-// only the largest face-connected part is kept. With comm, each rank computes the fractions of
-// 1/P of the cells and they are combined; the repair then runs on every rank (one byte per cell).
+// Kept cells (step 2): volume fractions (4x4x4 sub-samples in cells near the surface, the
+// centre's sign elsewhere), kept where >= 1/2. With comm, each rank computes the fractions of 1/P
+// of the cells and they are combined, so every rank holds the whole grid (one byte per cell).
+OverlayGrid kept_cells(const Geometry& g, const GridSize& size, GenerationComm* comm = nullptr);
+
+// Manifold repair (step 3): around every grid point the kept and the empty cells must each be
+// face-connected and no two kept (or empty) cells may meet only along an edge; where that fails,
+// the empty cell of the configuration with the largest fraction is added (manifold_fixes counts
+// them), in sweeps until nothing changes (at most 100); then only the largest face-connected part
+// stays, and the sweeps run again.
+void repair_manifold(OverlayGrid& grid);
+
+// kept_cells, then repair_manifold (docs/mesh-generation.md).
 OverlayGrid build_overlay_grid(const Geometry& g, const GridSize& size,
                                GenerationComm* comm = nullptr);
 

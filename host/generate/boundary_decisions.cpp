@@ -1,0 +1,210 @@
+// The decisions that need the whole boundary (docs/parallel.md, "Generation"), each as records
+// from the nodes and faces this rank speaks for, gathered from every rank, and one decision that
+// every rank takes the same from all of them (ties broken by global id).
+#include <algorithm>
+
+#include "generate/stages.hpp"
+
+namespace hexsmooth {
+namespace {
+
+double dist2(const double a[3], const double b[3]) {
+  const double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+  return d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+}
+
+// The three best surfaces of a node, sorted.
+std::array<int, 3> vertex_key(const SurfaceCounts& around) {
+  const auto by_count = ranked_surfaces(around);
+  std::array<int, 3> ids = {by_count[0].second, by_count[1].second, by_count[2].second};
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+// A curve node's two main surfaces, sorted; {-1, -1} for a surface node.
+std::array<int, 2> curve_key(const Classification& c, int32_t n) {
+  if (c.level[n] < 2) return {-1, -1};
+  const auto r = ranked_surfaces(c.around[n]);
+  return {std::min(r[0].second, r[1].second), std::max(r[0].second, r[1].second)};
+}
+
+}  // namespace
+
+void VertexCandidate::put(BytePacker& out) const {
+  out.put(surfaces), out.put(dist2), out.put(gid);
+}
+
+VertexCandidate VertexCandidate::get(ByteUnpacker& in) {
+  VertexCandidate v;
+  v.surfaces = in.get<std::array<int, 3>>();
+  v.dist2 = in.get<double>(), v.gid = in.get<int64_t>();
+  return v;
+}
+
+std::vector<VertexCandidate> vertex_candidates(const BoundaryView& b, const Classification& c) {
+  std::vector<VertexCandidate> mine;
+  const HexMesh& m = b.mesh;
+  for (int32_t n = b.pillow.grid_nodes; n < m.num_nodes(); ++n) {
+    const double p0[3] = {m.x[n], m.y[n], m.z[n]};
+    double p[3];
+    int ids[3];
+    if (c.level[n] != 3 || !b.pillow.speaks_for(n) ||
+        !project_node(b.g, b.h, c.around[n], p0, 3, p, ids))
+      continue;
+    mine.push_back({{ids[0], ids[1], ids[2]}, dist2(p, p0), m.node_gid[n]});
+  }
+  return mine;
+}
+
+NearestToVertex nearest_to_each_vertex(const std::vector<VertexCandidate>& all) {
+  NearestToVertex nearest;
+  for (const VertexCandidate& v : all) {
+    const std::pair<double, int64_t> cand{v.dist2, v.gid};
+    const auto it = nearest.find(v.surfaces);
+    if (it == nearest.end() || cand < it->second) nearest[v.surfaces] = cand;
+  }
+  return nearest;
+}
+
+void keep_one_node_per_vertex(const GenerationScope& scope, const BoundaryView& b,
+                              Classification& c) {
+  const NearestToVertex nearest =
+      nearest_to_each_vertex(gather_records(scope, vertex_candidates(b, c)));
+  for (int32_t n = b.pillow.grid_nodes; n < b.mesh.num_nodes(); ++n) {
+    if (c.level[n] != 3) continue;
+    const auto it = nearest.find(vertex_key(c.around[n]));
+    if (it == nearest.end() || it->second.second != b.mesh.node_gid[n]) c.level[n] = 2;
+  }
+}
+
+void CurveCandidate::put(BytePacker& out) const {
+  out.put(surfaces), out.put(dist2), out.put(gid), out.put(point);
+}
+
+CurveCandidate CurveCandidate::get(ByteUnpacker& in) {
+  CurveCandidate v;
+  v.surfaces = in.get<std::array<int, 2>>();
+  v.dist2 = in.get<double>(), v.gid = in.get<int64_t>();
+  v.point = in.get<std::array<double, 3>>();
+  return v;
+}
+
+std::vector<CurveCandidate> curve_candidates(const BoundaryView& b, const Classification& c) {
+  std::vector<CurveCandidate> mine;
+  const HexMesh& m = b.mesh;
+  for (int32_t n = b.pillow.grid_nodes; n < m.num_nodes(); ++n) {
+    const double p0[3] = {m.x[n], m.y[n], m.z[n]};
+    double p[3];
+    int ids[3];
+    if (c.level[n] != 2 || !b.pillow.speaks_for(n) ||
+        !project_node(b.g, b.h, c.around[n], p0, 2, p, ids))
+      continue;
+    mine.push_back({{ids[0], ids[1]}, dist2(p, p0), m.node_gid[n], {p[0], p[1], p[2]}});
+  }
+  return mine;
+}
+
+std::set<int64_t> crowded_curve_nodes(const std::vector<CurveCandidate>& all, double h) {
+  std::map<std::array<int, 2>, std::vector<const CurveCandidate*>> on_curve;
+  for (const CurveCandidate& c : all) on_curve[c.surfaces].push_back(&c);
+  std::set<int64_t> crowded;
+  for (auto& [key, nodes] : on_curve) {
+    std::sort(nodes.begin(), nodes.end(), [](const CurveCandidate* a, const CurveCandidate* b) {
+      return a->dist2 != b->dist2 ? a->dist2 < b->dist2 : a->gid < b->gid;
+    });
+    std::vector<const CurveCandidate*> kept;
+    for (const CurveCandidate* c : nodes) {
+      bool clash = false;
+      for (const CurveCandidate* k : kept)
+        clash |= dist2(c->point.data(), k->point.data()) < 0.0625 * h * h;
+      if (clash)
+        crowded.insert(c->gid);
+      else
+        kept.push_back(c);
+    }
+  }
+  return crowded;
+}
+
+int keep_one_node_per_curve_point(const GenerationScope& scope, const BoundaryView& b,
+                                  Classification& c) {
+  const std::set<int64_t> crowded =
+      crowded_curve_nodes(gather_records(scope, curve_candidates(b, c)), b.h);
+  int changed = 0;
+  for (int32_t n = b.pillow.grid_nodes; n < b.mesh.num_nodes(); ++n)
+    if (c.level[n] == 2 && crowded.count(b.mesh.node_gid[n])) c.level[n] = 1, ++changed;
+  return changed;
+}
+
+void CurveQuad::put(BytePacker& out) const {
+  out.put(face_gid);
+  for (const QuadCorner& q : corners) out.put(q.gid), out.put(q.level), out.put(q.curve);
+}
+
+CurveQuad CurveQuad::get(ByteUnpacker& in) {
+  CurveQuad quad;
+  quad.face_gid = in.get<int64_t>();
+  for (QuadCorner& q : quad.corners) {
+    q.gid = in.get<int64_t>();
+    q.level = in.get<int>();
+    q.curve = in.get<std::array<int, 2>>();
+  }
+  return quad;
+}
+
+std::vector<CurveQuad> quads_with_curve_nodes(const BoundaryView& b, const Classification& c) {
+  std::vector<CurveQuad> mine;
+  for (size_t f = 0; f < b.faces.size(); ++f) {
+    if (!b.faces.owned[f]) continue;
+    bool curve = false;
+    for (int32_t n : b.faces.nodes[f]) curve |= c.level[b.pillow.outer[n]] == 2;
+    if (!curve) continue;
+    CurveQuad quad;
+    quad.face_gid = b.faces.gid[f];
+    for (int a = 0; a < 4; ++a) {
+      const int32_t o = b.pillow.outer[b.faces.nodes[f][a]];
+      quad.corners[a] = {b.mesh.node_gid[o], c.level[o], curve_key(c, o)};
+    }
+    mine.push_back(quad);
+  }
+  return mine;
+}
+
+std::map<int64_t, int> unwrap_quads(const std::vector<CurveQuad>& all) {
+  std::map<int64_t, std::array<int64_t, 4>> quads;  // face gid -> its outer nodes' gids
+  std::map<int64_t, int> lv;                        // gid -> level
+  std::map<int64_t, std::array<int, 2>> key_of;     // gid -> its two main surfaces
+  for (const CurveQuad& quad : all)
+    for (int a = 0; a < 4; ++a) {
+      const QuadCorner& q = quad.corners[a];
+      quads[quad.face_gid][a] = q.gid;
+      lv[q.gid] = q.level;
+      key_of[q.gid] = q.curve;
+    }
+  for (bool changed = true; changed;) {
+    changed = false;
+    for (const auto& [f, q] : quads)
+      for (int a = 0; a < 4; ++a) {
+        const int64_t mid = q[a], prev = q[(a + 3) % 4], next = q[(a + 1) % 4];
+        if (lv[mid] != 2 || lv[prev] < 2 || lv[next] < 2) continue;
+        const bool prev_on = lv[prev] == 3 || key_of[prev] == key_of[mid];
+        const bool next_on = lv[next] == 3 || key_of[next] == key_of[mid];
+        if (prev_on && next_on) lv[mid] = 1, changed = true;
+      }
+  }
+  return lv;
+}
+
+int unwrap_quads_around_curves(const GenerationScope& scope, const BoundaryView& b,
+                               Classification& c) {
+  const std::map<int64_t, int> lv =
+      unwrap_quads(gather_records(scope, quads_with_curve_nodes(b, c)));
+  int changed = 0;
+  for (int32_t n = b.pillow.grid_nodes; n < b.mesh.num_nodes(); ++n) {
+    const auto it = lv.find(b.mesh.node_gid[n]);
+    if (it != lv.end() && it->second != c.level[n]) c.level[n] = it->second, ++changed;
+  }
+  return changed;
+}
+
+}  // namespace hexsmooth

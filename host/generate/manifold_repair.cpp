@@ -1,0 +1,130 @@
+// Manifold repair (docs/mesh-generation.md, step 3): cells are added until the boundary of the
+// kept cells is a closed manifold, and only the largest face-connected part stays.
+#include <algorithm>
+
+#include "generate/overlay_grid.hpp"
+
+namespace hexsmooth {
+namespace {
+
+bool kept(const OverlayGrid& g, int i, int j, int k) {
+  const GridSize& s = g.size;
+  if (i < 0 || j < 0 || k < 0 || i >= s.nx || j >= s.ny || k >= s.nz) return false;
+  return g.keep[s.cell(i, j, k)];
+}
+
+// Adds the empty cell with the largest fraction among the listed ones.
+void fill_best(OverlayGrid& g, const int (*cells)[3], int count) {
+  int best = -1, fbest = -1;
+  for (int c = 0; c < count; ++c) {
+    const auto& q = cells[c];
+    if (q[0] < 0 || q[1] < 0 || q[2] < 0 || q[0] >= g.size.nx || q[1] >= g.size.ny ||
+        q[2] >= g.size.nz)
+      continue;
+    const int64_t id = g.size.cell(q[0], q[1], q[2]);
+    if (!g.keep[id] && g.inside[id] > fbest) fbest = g.inside[id], best = c;
+  }
+  if (best >= 0) {
+    g.keep[g.size.cell(cells[best][0], cells[best][1], cells[best][2])] = 1;
+    ++g.manifold_fixes;
+  }
+}
+
+// Number of face-connected groups among the cells of a 2x2x2 block with keep == want.
+int groups_in_block(const uint8_t block[8], uint8_t want) {
+  int label[8], groups = 0;
+  for (int c = 0; c < 8; ++c) label[c] = -1;
+  for (int c = 0; c < 8; ++c) {
+    if (block[c] != want || label[c] >= 0) continue;
+    int stack[8], top = 0;
+    stack[top++] = c;
+    label[c] = groups;
+    while (top) {
+      const int u = stack[--top];
+      for (int bit = 1; bit < 8; bit <<= 1) {  // face neighbours differ in one index bit
+        const int v = u ^ bit;
+        if (block[v] == want && label[v] < 0) label[v] = groups, stack[top++] = v;
+      }
+    }
+    ++groups;
+  }
+  return groups;
+}
+
+// One sweep over grid edges and points; returns whether anything was added.
+bool fix_non_manifold_once(OverlayGrid& g) {
+  const GridSize& s = g.size;
+  const int before = g.manifold_fixes;
+  // Points: the kept and the empty cells around each must each be face-connected.
+  for (int k = 0; k <= s.nz; ++k)
+    for (int j = 0; j <= s.ny; ++j)
+      for (int i = 0; i <= s.nx; ++i) {
+        uint8_t block[8];
+        int cells[8][3];
+        for (int c = 0; c < 8; ++c) {
+          cells[c][0] = i - 1 + (c & 1), cells[c][1] = j - 1 + ((c >> 1) & 1),
+          cells[c][2] = k - 1 + ((c >> 2) & 1);
+          block[c] = kept(g, cells[c][0], cells[c][1], cells[c][2]);
+        }
+        if (groups_in_block(block, 1) > 1 || groups_in_block(block, 0) > 1) fill_best(g, cells, 8);
+      }
+  // Edges: two cells meeting only along an edge (a diagonal pair in the 4 around it).
+  for (int axis = 0; axis < 3; ++axis)
+    for (int k = 0; k <= s.nz; ++k)
+      for (int j = 0; j <= s.ny; ++j)
+        for (int i = 0; i <= s.nx; ++i) {
+          int cells[4][3];
+          uint8_t v[4];
+          for (int c = 0; c < 4; ++c) {
+            int q[3] = {i, j, k};
+            const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+            q[a1] -= 1 - (c & 1), q[a2] -= 1 - (c >> 1);
+            std::copy(q, q + 3, cells[c]);
+            v[c] = kept(g, q[0], q[1], q[2]);
+          }
+          if (v[0] == v[3] && v[1] == v[2] && v[0] != v[1]) fill_best(g, cells, 4);
+        }
+  return g.manifold_fixes != before;
+}
+
+void keep_largest_component(OverlayGrid& g) {
+  const GridSize& s = g.size;
+  std::vector<int32_t> label(s.cells(), -1);
+  std::vector<int64_t> sizes, stack;
+  for (int64_t start = 0; start < s.cells(); ++start) {
+    if (!g.keep[start] || label[start] >= 0) continue;
+    const int32_t id = static_cast<int32_t>(sizes.size());
+    int64_t count = 0;
+    stack.push_back(start);
+    label[start] = id;
+    while (!stack.empty()) {
+      const int64_t c = stack.back();
+      stack.pop_back();
+      ++count;
+      const int i = int(c % s.nx), j = int(c / s.nx % s.ny), k = int(c / (int64_t(s.nx) * s.ny));
+      const int nb[6][3] = {{i - 1, j, k}, {i + 1, j, k}, {i, j - 1, k},
+                            {i, j + 1, k}, {i, j, k - 1}, {i, j, k + 1}};
+      for (const auto& q : nb) {
+        if (!kept(g, q[0], q[1], q[2])) continue;
+        const int64_t n = s.cell(q[0], q[1], q[2]);
+        if (label[n] < 0) label[n] = id, stack.push_back(n);
+      }
+    }
+    sizes.push_back(count);
+  }
+  if (sizes.size() <= 1) return;
+  const int32_t best = int32_t(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+  for (int64_t c = 0; c < s.cells(); ++c) g.keep[c] = g.keep[c] && label[c] == best;
+}
+
+}  // namespace
+
+void repair_manifold(OverlayGrid& grid) {
+  for (int round = 0; round < 100 && fix_non_manifold_once(grid); ++round) {
+  }
+  keep_largest_component(grid);
+  for (int round = 0; round < 100 && fix_non_manifold_once(grid); ++round) {
+  }
+}
+
+}  // namespace hexsmooth

@@ -1,0 +1,70 @@
+// Pillow layer (docs/mesh-generation.md, step 4): one layer of hexes along the whole boundary, so
+// that no hex has more than one face on it.
+#include <cmath>
+
+#include "generate/stages.hpp"
+
+namespace hexsmooth {
+namespace {
+
+// Outer copies of the boundary grid nodes, in grid order.
+void copy_boundary_nodes(const GridSize& s, const CellBox& owned,
+                         const std::vector<std::array<int, 3>>& ijk, const BoundaryFaces& faces,
+                         HexMesh& m, PillowLayer& out) {
+  out.grid_nodes = m.num_nodes();
+  out.outer.assign(out.grid_nodes, -1);
+  for (const auto& f : faces.nodes)
+    for (int32_t n : f) out.outer[n] = 0;
+  for (int32_t n = 0; n < out.grid_nodes; ++n) {
+    if (out.outer[n] != 0) continue;
+    out.outer[n] = m.num_nodes();
+    m.x.push_back(m.x[n]), m.y.push_back(m.y[n]), m.z.push_back(m.z[n]);
+    m.node_gid.push_back(s.points() + m.node_gid[n]);
+    out.speaks.push_back(owned.owns_point(s, ijk[n][0], ijk[n][1], ijk[n][2]));
+  }
+}
+
+}  // namespace
+
+PillowLayer add_pillow_layer(const GridSize& s, const CellBox& owned,
+                             const std::vector<std::array<int, 3>>& ijk, const BoundaryFaces& faces,
+                             HexMesh& m) {
+  PillowLayer out;
+  copy_boundary_nodes(s, owned, ijk, faces, m, out);
+  for (size_t b = 0; b < faces.size(); ++b) {
+    const auto& f = faces.nodes[b];
+    // VTK's bottom face (0,1,2,3) has its right-hand normal towards the top (4,5,6,7): here the
+    // outward boundary face, with the outer copies above it.
+    const int32_t h[8] = {
+        f[0], f[1], f[2], f[3], out.outer[f[0]], out.outer[f[1]], out.outer[f[2]], out.outer[f[3]]};
+    out.boundary_hex.push_back(m.num_hexes());
+    m.hex_nodes.insert(m.hex_nodes.end(), h, h + 8);
+    m.hex_gid.push_back(s.cells() + faces.gid[b]);
+  }
+  m.fixed.assign(m.num_nodes(), 0);
+  for (int32_t n = out.grid_nodes; n < m.num_nodes(); ++n) m.fixed[n] = 1;
+  m.has_fixed_array = true;
+  return out;
+}
+
+void set_pillow_thickness(double h, const BoundaryFaces& faces, const PillowLayer& pillow,
+                          HexMesh& m) {
+  std::vector<std::array<double, 3>> normal(pillow.grid_nodes, {0.0, 0.0, 0.0});
+  for (size_t b = 0; b < faces.size(); ++b) {
+    const int f = int(faces.gid[b] % 6);
+    for (int32_t n : faces.nodes[b])
+      for (int a = 0; a < 3; ++a) normal[n][a] += kFaceDir[f][a];
+  }
+  for (int32_t n = 0; n < pillow.grid_nodes; ++n) {
+    if (pillow.outer[n] < 0) continue;
+    const double* v = normal[n].data();
+    const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    if (!(len > 0)) continue;  // faces whose normals cancel: leave the node where it is
+    const int32_t o = pillow.outer[n];
+    m.x[n] = m.x[o] - 0.5 * h * v[0] / len;
+    m.y[n] = m.y[o] - 0.5 * h * v[1] / len;
+    m.z[n] = m.z[o] - 0.5 * h * v[2] / len;
+  }
+}
+
+}  // namespace hexsmooth

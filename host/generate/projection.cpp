@@ -1,0 +1,99 @@
+// Projection (docs/mesh-generation.md, step 5): the outer nodes onto their surfaces, curves and
+// vertices with the projection routine the smoother relaxes with (kernels/common/boundary_ops.h),
+// under generation's own rule.
+#include <algorithm>
+#include <cmath>
+
+#include "generate/stages.hpp"
+
+extern "C" {
+#include "common/boundary_ops.h"
+}
+
+namespace hexsmooth {
+namespace {
+
+// Up to 60 steps to within 1e-12 of a cell, J J^T singular below 1e-14 of its diagonal's product,
+// the step row by row (the bits generation always had; hs_relax_rule is the smoother's).
+hs_projection_rule generation_rule(double h) {
+  hs_projection_rule rule;
+  rule.steps = 60;
+  rule.tol = 1e-12 * h;
+  rule.det_rel = 1e-14;
+  rule.summed = 0;
+  return rule;
+}
+
+void sort_small(int* v, int n) {  // n <= 3
+  for (int i = 1; i < n; ++i)
+    for (int j = i; j > 0 && v[j - 1] > v[j]; --j) std::swap(v[j - 1], v[j]);
+}
+
+double dist2(const double a[3], const double b[3]) {
+  const double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+  return d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+}
+
+// Where a projection from p0 landed: the squared jump and how far off the volume's boundary. It
+// failed with a jump of more than two cells or more than 1e-9 of a cell off.
+struct Landing {
+  double jump2, off;
+};
+Landing landing(const Geometry& g, const double p0[3], const double p[3]) {
+  double grad[3];
+  int active;
+  return {dist2(p, p0), std::fabs(g.eval(p, grad, &active))};
+}
+
+}  // namespace
+
+void project_onto_boundary(const Geometry& g, double h, double p[3]) {
+  hs_project_phi(g.program.data(), g.count, generation_rule(h), p);
+}
+
+bool project_onto_faces(const Geometry& g, double h, const int* ids, int m, double p[3]) {
+  return hs_project_faces(g.program.data(), g.count, ids, m, generation_rule(h), p) != 0;
+}
+
+bool project_node(const Geometry& g, double h, const SurfaceCounts& around, const double p0[3],
+                  int level, double p[3], int ids[3]) {
+  const auto by_count = ranked_surfaces(around);
+  for (int r = 0; r < level; ++r) ids[r] = by_count[r].second;
+  sort_small(ids, level);
+  std::copy(p0, p0 + 3, p);
+  const bool ok = project_onto_faces(g, h, ids, level, p);
+  const Landing l = landing(g, p0, p);
+  if (level > 1) return ok && l.jump2 <= 4 * h * h && l.off <= 1e-9 * h;
+  // Onto the smooth face of the node's main surface, which cannot snap onto a neighbouring curve
+  // the way a Newton walk on the CSG function (with its kinks) can; that walk only where the
+  // face's point is not on the boundary.
+  if (!ok || l.jump2 > 4 * h * h || l.off > 1e-9 * h) {
+    std::copy(p0, p0 + 3, p);
+    project_onto_boundary(g, h, p);
+  }
+  double grad[3];
+  g.eval(p, grad, &ids[0]);
+  return true;
+}
+
+ProjectedNodes project_outer_nodes(const BoundaryView& b, const Classification& c) {
+  const HexMesh& m = b.mesh;
+  ProjectedNodes out;
+  out.placed.resize(m.num_nodes());
+  out.kind.assign(m.num_nodes(), NodeKind::kVolume);
+  out.entity_key.assign(m.num_nodes(), {-1, -1, -1});
+  for (int32_t n = b.pillow.grid_nodes; n < m.num_nodes(); ++n) {
+    const double p0[3] = {m.x[n], m.y[n], m.z[n]};
+    double p[3];
+    int ids[3];
+    int lv = c.level[n];
+    while (lv > 1 && !project_node(b.g, b.h, c.around[n], p0, lv, p, ids)) --lv, ++out.fallbacks;
+    if (lv <= 1) project_node(b.g, b.h, c.around[n], p0, 1, p, ids);
+    out.kind[n] = lv <= 1 ? NodeKind::kSurface : lv == 2 ? NodeKind::kCurve : NodeKind::kVertex;
+    out.entity_key[n] = {ids[0], lv >= 2 ? ids[1] : -1, lv >= 3 ? ids[2] : -1};
+    out.placed[n] = {p[0], p[1], p[2]};
+  }
+  return out;
+}
+
+}  // namespace hexsmooth
