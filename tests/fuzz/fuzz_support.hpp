@@ -27,7 +27,7 @@ inline const std::string& input_path(const char* ext) {
 inline const std::string& write_input(const uint8_t* data, size_t size, const char* ext) {
   const std::string& path = input_path(ext);
   FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f || std::fwrite(data, 1, size, f) != size) std::abort();
+  if (!f || (size > 0 && std::fwrite(data, 1, size, f) != size)) std::abort();  // data may be null
   std::fclose(f);
   return path;
 }

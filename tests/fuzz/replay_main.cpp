@@ -42,7 +42,9 @@ int main(int argc, char** argv) {
     std::ifstream in(f, std::ios::binary);
     const std::vector<char> bytes((std::istreambuf_iterator<char>(in)), {});
     std::fprintf(stderr, "replay: %s\n", f.c_str());
-    LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+    static const uint8_t kNothing = 0;  // an empty file is passed as libFuzzer does: not null
+    LLVMFuzzerTestOneInput(
+        bytes.empty() ? &kNothing : reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
   }
   std::printf("replayed %zu inputs, no finding\n", files.size());
   return 0;
