@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "backend/sub_passes.hpp"
+#include "mesh/boundary_model.hpp"
 #include "mesh/hex_mesh.hpp"
 #include "smooth/smooth_plan.hpp"
 
@@ -27,15 +28,6 @@ struct QualityStats {
 inline bool worse_than(const QualityStats& a, const QualityStats& b) {
   return a.inverted != b.inverted ? a.inverted > b.inverted : a.min_js < b.min_js;
 }
-
-// The geometry the boundary nodes of a generated mesh live on (kernels/common/boundary_ops.h).
-// Without one every free node is a volume node.
-struct BoundaryModel {
-  std::vector<double> program;  // the CSG program of kernels/common/geometry.h
-  int count = 0;                // its instructions
-  std::vector<uint8_t> kind;    // HS_KIND_* per node
-  std::vector<int32_t> sa, sb;  // the surface(s) of surface / curve nodes, -1 otherwise
-};
 
 // What a distributed run adds (host/parallel): ghost exchange after every sub-pass and global
 // reductions; counts and minima stay exact whatever the order ranks combine them in.

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "backend/backend.hpp"
 #include "generate/overlay_grid.hpp"
+#include "mesh/boundary_model.hpp"
 #include "mesh/hex_mesh.hpp"
 
 namespace hexsmooth {

@@ -1,0 +1,20 @@
+// The geometry the boundary nodes of a mesh live on: what generation (host/generate) gives the
+// smoother (host/backend, kernels/common/boundary_ops.h). Here, beside the mesh, so that neither
+// depends on the other.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace hexsmooth {
+
+// Per node: its kind and surfaces (kernels/common/boundary_ops.h), with the CSG program they refer
+// to. Without one every free node is a volume node.
+struct BoundaryModel {
+  std::vector<double> program;  // the CSG program of kernels/common/geometry.h
+  int count = 0;                // its instructions
+  std::vector<uint8_t> kind;    // HS_KIND_* per node
+  std::vector<int32_t> sa, sb;  // the surface(s) of surface / curve nodes, -1 otherwise
+};
+
+}  // namespace hexsmooth
