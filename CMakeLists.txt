@@ -79,6 +79,8 @@ add_library(hexsmooth_core STATIC
   host/backend/backend_select.cpp
   host/backend/opencl/devices.cpp
   host/backend/opencl/opencl_backend.cpp
+  host/backend/opencl/cl_errors.cpp
+  host/backend/opencl/kernels.cpp
   ${HEXSMOOTH_KERNEL_CPP})
 target_include_directories(hexsmooth_core PUBLIC host kernels)
 target_include_directories(hexsmooth_core PRIVATE ${EXODUS_INCLUDE_DIR})

@@ -22,10 +22,12 @@ hexsmooth_add_test(test_quality quality/metric_test.cpp quality/summary_test.cpp
 hexsmooth_add_test(test_mesh mesh/adjacency_test.cpp)
 hexsmooth_add_test(test_io io/vtk_reader_test.cpp io/writer_test.cpp io/netcdf_header_test.cpp
                    io/vtu_reader_test.cpp)
-hexsmooth_add_test(test_smooth smooth/smooth_test.cpp smooth/colouring_test.cpp smooth/smooth_plan_test.cpp)
+hexsmooth_add_test(test_smooth smooth/smooth_test.cpp smooth/colouring_test.cpp
+                   smooth/smooth_plan_test.cpp)
 hexsmooth_add_test(test_cli cli/cli_test.cpp cli/devices_test.cpp cli/mesh_cli_test.cpp)
 hexsmooth_add_test(test_malformed cli/malformed_inputs_test.cpp cli/signal_test.cpp)
-hexsmooth_add_test(test_backend backend/opencl_test.cpp backend/sub_passes_test.cpp)
+hexsmooth_add_test(test_backend backend/opencl_test.cpp backend/sub_passes_test.cpp
+                   backend/cl_errors_test.cpp)
 hexsmooth_add_test(test_geometry geometry/geometry_test.cpp)
 hexsmooth_add_test(test_generate generate/generate_test.cpp io/exodus_test.cpp io/pieces_test.cpp)
 hexsmooth_add_test(test_geometry_smoothing smooth/geometry_smoothing_test.cpp)

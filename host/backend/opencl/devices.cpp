@@ -24,9 +24,10 @@ cl::Program build_program(const cl::Context& context, const cl::Device& device) 
   cl::Program program(context, std::string(kKernelSource));
   try {
     program.build({device}, "");  // no fast-math or mad flags: IEEE results, same bits as the host
-  } catch (const cl::Error&) {
+  } catch (const cl::Error& e) {
     throw std::runtime_error("OpenCL kernel build failed on " + device.getInfo<CL_DEVICE_NAME>() +
-                             ":\n" + program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device));
+                             " (" + cl_status_name(e.err()) + "):\n" +
+                             program.getBuildInfo<CL_PROGRAM_BUILD_LOG>(device));
   }
   return program;
 }
@@ -52,19 +53,20 @@ std::vector<DeviceInfo> list_devices() {
     } catch (const cl::Error&) {
       continue;
     }
-    for (const cl::Device& d : devices) {
-      DeviceInfo info;
-      info.index = static_cast<int>(out.size());
-      info.platform = p.getInfo<CL_PLATFORM_NAME>();
-      info.name = d.getInfo<CL_DEVICE_NAME>();
-      info.type = device_type(d.getInfo<CL_DEVICE_TYPE>());
-      info.fp64 = d.getInfo<CL_DEVICE_EXTENSIONS>().find("cl_khr_fp64") != std::string::npos;
-      info.compute_units = d.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();
-      info.global_mem = d.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
-      info.max_work_group = d.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
-      info.device = d;
-      out.push_back(info);
-    }
+    for (const cl::Device& d : devices)
+      with_cl_status([&] {
+        DeviceInfo info;
+        info.index = static_cast<int>(out.size());
+        info.platform = p.getInfo<CL_PLATFORM_NAME>();
+        info.name = d.getInfo<CL_DEVICE_NAME>();
+        info.type = device_type(d.getInfo<CL_DEVICE_TYPE>());
+        info.fp64 = d.getInfo<CL_DEVICE_EXTENSIONS>().find("cl_khr_fp64") != std::string::npos;
+        info.compute_units = d.getInfo<CL_DEVICE_MAX_COMPUTE_UNITS>();
+        info.global_mem = d.getInfo<CL_DEVICE_GLOBAL_MEM_SIZE>();
+        info.max_work_group = d.getInfo<CL_DEVICE_MAX_WORK_GROUP_SIZE>();
+        info.device = d;
+        out.push_back(info);
+      });
   }
   return out;
 }
@@ -109,9 +111,12 @@ std::shared_ptr<ClRuntime> open_device(int index) {
   if (!rt) {
     auto fresh = std::make_shared<ClRuntime>();
     fresh->info = info;
-    fresh->context = cl::Context(info.device);
-    fresh->queue = cl::CommandQueue(fresh->context, info.device);
-    fresh->program = build_program(fresh->context, info.device);
+    with_cl_status([&] {
+      fresh->context = cl::Context(info.device);
+      fresh->queue = cl::CommandQueue(fresh->context, info.device);
+      fresh->program = build_program(fresh->context, info.device);
+    });
+    fresh->kernels = KernelSet::create(fresh->program, info.device);
     rt = fresh;
   }
   return rt;

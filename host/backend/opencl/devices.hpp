@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "backend/opencl/cl.hpp"
+#include "backend/opencl/kernels.hpp"
 
 namespace hexsmooth {
 
@@ -22,16 +23,19 @@ struct DeviceInfo {
 // has no OpenCL platform (the ICD loader finds no vendor).
 std::vector<DeviceInfo> list_devices();
 
-// A device with its context, queue and compiled program, built once per process and device.
+// A device with its context, queue, compiled program and the program's kernels, built once per
+// process and device. The backends set a kernel's arguments before each launch of it.
 struct ClRuntime {
   DeviceInfo info;
   cl::Context context;
   cl::CommandQueue queue;
   cl::Program program;
+  KernelSet kernels;
 };
 
 // The runtime for a device index (-1: HEXSMOOTH_DEVICE, else the first fp64 device). Throws
-// InputError for an index out of range or a device without cl_khr_fp64.
+// InputError for an index out of range or a device without cl_khr_fp64, OpenClError (the call
+// and its status) where OpenCL fails.
 std::shared_ptr<ClRuntime> open_device(int index);
 
 // True when some device has fp64 (what the default backend choice asks).

@@ -1,18 +1,15 @@
 // The OpenCL backend: the schedule's passes as kernel launches (kernels/*.cl) over device buffers
 // allocated once. Positions are double-buffered: a pass reads x/y/z and writes nx/ny/nz, and a
 // commit launch ends it. Only per-work-group counts, minima and maxima come back between passes.
+// Each kernel has one descriptor below (run_*) that sets its whole argument list, in the order of
+// its signature, and launches it; the kernels themselves are the runtime's, created once.
 #include <algorithm>
 #include <cstring>
-#include <map>
 #include <memory>
 
 #include "backend/backend.hpp"
 #include "backend/opencl/devices.hpp"
 #include "util/errors.hpp"
-
-extern "C" {
-#include "common/node_ops.h"
-}
 
 namespace hexsmooth {
 namespace {
@@ -22,134 +19,50 @@ constexpr unsigned char kGuardByte = 0xA5;
 
 class OpenClBackend final : public SmoothBackend {
  public:
-  OpenClBackend(std::shared_ptr<ClRuntime> rt, const BackendInput& p, int work_group_size)
-      : parallel_(p.parallel),
-        owned_node_(p.owned_node),
-        owned_hex_(p.owned_hex),
-        rt_(std::move(rt)),
+  OpenClBackend(std::shared_ptr<ClRuntime> rt, const BackendInput& in, int work_group_size)
+      : rt_(std::move(rt)),
+        k_(rt_->kernels),
         q_(rt_->queue),
-        s_(p.plan),
-        nn_(p.mesh.num_nodes()),
-        nh_(p.mesh.num_hexes()) {
-    const HexMesh& mesh = p.mesh;
-    const MeshAdjacency& adj = p.adj;
-    const int64_t free_nodes = std::count(mesh.fixed.begin(), mesh.fixed.end(), 0);
-    const std::vector<std::vector<int32_t>>& all = p.sub_passes.sets();
-    colours_ = p.sub_passes.ids(SubPassPlan::Pass::kColoured).size();
-    for (const auto& set : all) {
-      covers_all_free_.push_back(static_cast<int64_t>(set.size()) == free_nodes);
-      set_begin_.push_back(static_cast<int>(set_nodes_host_.size()));
-      set_nodes_host_.insert(set_nodes_host_.end(), set.begin(), set.end());
-      set_count_.push_back(static_cast<int>(set.size()));
-      max_set_ = std::max(max_set_, set.size());
-    }
-    x_ = input(mesh.x), y_ = input(mesh.y), z_ = input(mesh.z);
-    nx_ = input(mesh.x), ny_ = input(mesh.y), nz_ = input(mesh.z);
-    for (const cl::Buffer& b : {x_, y_, z_, nx_, ny_, nz_})
-      guarded_.emplace_back(b, 8 * size_t(nn_));
-    hex_nodes_ = input(mesh.hex_nodes);
-    nh_offsets_ = input(adj.nh_offsets), nh_hexes_ = input(adj.nh_hexes);
-    nh_corner_ = input(adj.nh_corner);
-    nn_offsets_ = input(adj.nn_offsets), nn_nodes_ = input(adj.nn_nodes);
-    set_nodes_ = input(set_nodes_host_);
-    fixed_ = input(mesh.fixed);
-    edge2_ = input(mean_edge2(mesh, adj));
-    gn_offsets_ = input(p.entity.offsets), gn_nodes_ = input(p.entity.nodes);
-    prog_ = input(p.model.program), kind_ = input(p.model.kind);
-    sa_ = input(p.model.sa), sb_ = input(p.model.sb);
-    geom_count_ = p.model.count;
-    marked_ = output(nn_), touches_ = output(nn_);
-    alpha_ = output(8 * size_t(nn_)), target_ = output(8 * size_t(nn_));
-    hex_js_ = output(8 * size_t(nh_));
-    const size_t slots = std::max<size_t>(max_set_, 1);
-    f0_ = output(8 * slots), neg0_ = output(4 * slots), dir_ = output(24 * slots);
-    has_dir_ = output(slots);
-
-    if (parallel_) {  // per set id (coloured, then plain; -1 last): its nodes to send / receive
-      std::vector<int32_t> send, recv;
-      size_t most_send = 0, most_recv = 0;
-      for (int id = 0; id <= int(all.size()); ++id) {
-        const int set = id < int(all.size()) ? id : SubPassPlan::kAllNodes;
-        const auto& out = parallel_->send_nodes(set);
-        const auto& in = parallel_->recv_nodes(set);
-        send_begin_.push_back(int(send.size())), send_count_.push_back(int(out.size()));
-        recv_begin_.push_back(int(recv.size())), recv_count_.push_back(int(in.size()));
-        send.insert(send.end(), out.begin(), out.end());
-        recv.insert(recv.end(), in.begin(), in.end());
-        most_send = std::max(most_send, out.size()), most_recv = std::max(most_recv, in.size());
-      }
-      send_list_ = input(send), recv_list_ = input(recv);
-      send_buf_ = output(24 * most_send);
-      recv_buf_ = input(std::vector<double>(3 * most_recv));
-    }
-    for (const char* name :
-         {"hs_laplace_plain", "hs_laplace_smart", "hs_commit", "hs_gradient", "hs_line_search",
-          "hs_begin_optimization", "hs_hex_quality", "hs_mark_touching", "hs_mark_targets",
-          "hs_pack_nodes", "hs_unpack_nodes"})
-      kernels_[name] = cl::Kernel(rt_->program, name);
-    size_t kernel_max = rt_->info.max_work_group;  // what every kernel accepts on this device
-    for (auto& [name, k] : kernels_)
-      kernel_max =
-          std::min(kernel_max, k.getWorkGroupInfo<CL_KERNEL_WORK_GROUP_SIZE>(rt_->info.device));
-    wg_ = work_group_size > 0 ? size_t(work_group_size) : std::min<size_t>(64, kernel_max);
-    if (wg_ > kernel_max)
-      throw InputError("--work-group-size " + std::to_string(wg_) + ": the device allows at most " +
-                       std::to_string(kernel_max));
-    // Room for the groups of every sub-pass of a pass (each set rounds up once) or of one sweep.
-    const size_t groups =
-        (std::max<size_t>({size_t(nn_), size_t(nh_), 1}) + wg_ - 1) / wg_ + set_count_.size() + 1;
-    group_int_ = output(4 * groups), group_double_ = output(8 * groups);
+        plan_(in.plan),
+        parallel_(in.parallel),
+        owned_node_(in.owned_node),
+        owned_hex_(in.owned_hex),
+        nn_(in.mesh.num_nodes()),
+        nh_(in.mesh.num_hexes()) {
+    upload_mesh(in);
+    upload_sets(in);
+    if (parallel_) upload_exchange_lists(in.sub_passes.count());
+    choose_work_group(work_group_size);
+    allocate_results();
   }
 
   const char* name() const override { return "opencl"; }
 
   PassResult laplace_pass(bool smart) override {
-    cl::Kernel& k = kernels_[smart ? "hs_laplace_smart" : "hs_laplace_plain"];
-    size_t base = 0;
-    const size_t first = smart ? 0 : colours_, end = smart ? colours_ : set_count_.size();
-    for (size_t set = first; set < end; ++set) {
-      const int count = set_count_[set];
-      if (count == 0) {
-        exchange(int(set));  // every rank runs every sub-pass's exchange
-        continue;
+    using Pass = SubPassPlan::Pass;
+    int base = 0;  // the sub-passes write their own ranges of per-group results
+    for (int set : ids_.ids(smart ? Pass::kColoured : Pass::kPlain)) {
+      if (set_count_[set] > 0) {
+        base += int(run_laplace(set, smart, base));
+        commit(set);
+      } else {
+        exchange(set);  // every rank runs every sub-pass's exchange
       }
-      set_args(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, edge2_, set_nodes_,
-               set_begin_[set], count, group_int_, group_double_, cl::Local(4 * wg_),
-               cl::Local(8 * wg_), int(base));
-      cl_uint i = 17;
-      if (smart) {
-        for (const cl::Buffer* b : {&hex_nodes_, &nh_offsets_, &nh_hexes_, &nh_corner_})
-          k.setArg(i++, *b);
-        k.setArg(i++, s_.objective_mode);
-      }
-      set_geometry_args(k, i, true);
-      base += launch(k, count);
-      commit(set);
     }
-    PassResult r;  // one read for the whole pass: the sub-passes wrote their own group ranges
+    PassResult r;  // one read for the whole pass
     for (int v : read<int>(group_int_, base)) r.moved += v;
     for (double v : read<double>(group_double_, base))
       r.max_rel_move2 = std::max(r.max_rel_move2, v);
     return r;
   }
 
-  void begin_optimization() override {
-    cl::Kernel& k = kernels_["hs_begin_optimization"];
-    set_args(k, x_, y_, z_, nn_offsets_, nn_nodes_, nn_, int(s_.size_factor), s_.target_size,
-             alpha_, target_);
-    launch(k, nn_);
-  }
+  void begin_optimization() override { run_begin_optimization(); }
 
   int64_t mark_targets(double threshold, bool boundary_nodes) override {
-    run_quality();
-    cl::Kernel& touch = kernels_["hs_mark_touching"];
-    set_args(touch, nh_offsets_, nh_hexes_, hex_js_, threshold, nn_, touches_);
-    launch(touch, nn_);
-    cl::Kernel& mark = kernels_["hs_mark_targets"];
-    set_args(mark, hex_nodes_, nh_offsets_, nh_hexes_, touches_, fixed_, nn_, marked_, group_int_,
-             cl::Local(4 * wg_), kind_, int(boundary_nodes));
+    run_hex_quality();
+    run_mark_touching(threshold);
+    const size_t groups = run_mark_targets(boundary_nodes);
     int64_t total = 0;
-    const size_t groups = launch(mark, nn_);
     if (!owned_node_.empty()) {  // distributed: count the owned nodes only
       const std::vector<uint8_t> marked = read<uint8_t>(marked_, nn_);
       for (int32_t n = 0; n < nn_; ++n) total += marked[n] && owned_node_[n];
@@ -160,27 +73,15 @@ class OpenClBackend final : public SmoothBackend {
   }
 
   PassResult optimize_pass() override {
-    cl::Kernel& g = kernels_["hs_gradient"];
-    cl::Kernel& ls = kernels_["hs_line_search"];
-    size_t base = 0;
-    for (size_t set = 0; set < colours_; ++set) {
-      const int count = set_count_[set];
-      if (count == 0) {
-        exchange(int(set));
-        continue;
+    int base = 0;
+    for (int set : ids_.ids(SubPassPlan::Pass::kColoured)) {
+      if (set_count_[set] > 0) {
+        run_gradient(set);
+        base += int(run_line_search(set, base));
+        commit(set);
+      } else {
+        exchange(set);
       }
-      set_args(g, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
-               set_begin_[set], count, marked_, alpha_, target_, s_.eps_rel, s_.objective_mode, f0_,
-               neg0_, dir_, has_dir_);
-      set_geometry_args(g, 19, false);
-      launch(g, count);
-      set_args(ls, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
-               set_begin_[set], count, alpha_, target_, s_.line_search_steps, s_.objective_mode,
-               f0_, neg0_, dir_, has_dir_, nx_, ny_, nz_, group_int_, cl::Local(4 * wg_),
-               int(base));
-      set_geometry_args(ls, 24, false);
-      base += launch(ls, count);
-      commit(set);
     }
     PassResult r;
     for (int v : read<int>(group_int_, base)) r.moved += v;
@@ -188,20 +89,19 @@ class OpenClBackend final : public SmoothBackend {
   }
 
   std::vector<double> hex_quality() override {
-    run_quality();
+    run_hex_quality();
     return read<double>(hex_js_, nh_);
   }
 
   QualityStats quality_stats() override {
+    QualityStats q;
     if (!owned_hex_.empty()) {  // distributed: only the hexes this rank owns count
-      QualityStats q;
       const std::vector<double> js = hex_quality();
       for (size_t h = 0; h < js.size(); ++h)
         if (owned_hex_[h]) q.min_js = std::min(q.min_js, js[h]), q.inverted += js[h] <= 0.0;
       return q;
     }
-    const size_t groups = run_quality();
-    QualityStats q;
+    const size_t groups = run_hex_quality();
     for (double v : read<double>(group_double_, groups)) q.min_js = std::min(q.min_js, v);
     for (int v : read<int>(group_int_, groups)) q.inverted += v;
     return q;
@@ -226,7 +126,7 @@ class OpenClBackend final : public SmoothBackend {
   bool guards_intact() override {
     for (const auto& [buffer, size] : guarded_) {
       std::vector<unsigned char> tail(kGuardBytes);
-      q_.enqueueReadBuffer(buffer, CL_TRUE, size, kGuardBytes, tail.data());
+      read_buffer(q_, buffer, size, kGuardBytes, tail.data());
       for (unsigned char b : tail)
         if (b != kGuardByte) return false;
     }
@@ -234,101 +134,222 @@ class OpenClBackend final : public SmoothBackend {
   }
 
  private:
-  // A read-only device copy of a host array, with a guard region behind it.
+  // ---- Construction, in steps ----
+
+  // Positions (twice: the Jacobi double buffer), connectivity, CSR adjacency, fixed flags, the
+  // convergence scale, and the geometry model with its entity neighbours.
+  void upload_mesh(const BackendInput& in) {
+    const HexMesh& mesh = in.mesh;
+    const MeshAdjacency& adj = in.adj;
+    x_ = input(mesh.x), y_ = input(mesh.y), z_ = input(mesh.z);
+    nx_ = input(mesh.x), ny_ = input(mesh.y), nz_ = input(mesh.z);
+    for (const cl::Buffer& b : {x_, y_, z_, nx_, ny_, nz_})
+      guarded_.emplace_back(b, 8 * size_t(nn_));
+    hex_nodes_ = input(mesh.hex_nodes);
+    nh_offsets_ = input(adj.nh_offsets), nh_hexes_ = input(adj.nh_hexes);
+    nh_corner_ = input(adj.nh_corner);
+    nn_offsets_ = input(adj.nn_offsets), nn_nodes_ = input(adj.nn_nodes);
+    fixed_ = input(mesh.fixed);
+    edge2_ = input(mean_edge2(mesh, adj));
+    gn_offsets_ = input(in.entity.offsets), gn_nodes_ = input(in.entity.nodes);
+    prog_ = input(in.model.program), kind_ = input(in.model.kind);
+    sa_ = input(in.model.sa), sb_ = input(in.model.sb);
+    geom_count_ = in.model.count;
+  }
+
+  // Every set of the sub-pass plan in one buffer, at set_begin_[id], set_count_[id] nodes.
+  void upload_sets(const BackendInput& in) {
+    ids_ = in.sub_passes;
+    const int64_t free_nodes = std::count(in.mesh.fixed.begin(), in.mesh.fixed.end(), 0);
+    std::vector<int32_t> nodes;
+    for (const auto& set : ids_.sets()) {
+      covers_all_free_.push_back(static_cast<int64_t>(set.size()) == free_nodes);
+      set_begin_.push_back(static_cast<int>(nodes.size()));
+      set_count_.push_back(static_cast<int>(set.size()));
+      nodes.insert(nodes.end(), set.begin(), set.end());
+    }
+    set_nodes_ = input(nodes);
+  }
+
+  // Distributed run: per set id, then SubPassPlan::kAllNodes last, the nodes to send / receive.
+  void upload_exchange_lists(int sets) {
+    std::vector<int32_t> send, recv;
+    size_t most_send = 0, most_recv = 0;
+    for (int slot = 0; slot <= sets; ++slot) {
+      const int set = slot < sets ? slot : SubPassPlan::kAllNodes;
+      const auto& out = parallel_->send_nodes(set);
+      const auto& in = parallel_->recv_nodes(set);
+      send_begin_.push_back(int(send.size())), send_count_.push_back(int(out.size()));
+      recv_begin_.push_back(int(recv.size())), recv_count_.push_back(int(in.size()));
+      send.insert(send.end(), out.begin(), out.end());
+      recv.insert(recv.end(), in.begin(), in.end());
+      most_send = std::max(most_send, out.size()), most_recv = std::max(most_recv, in.size());
+    }
+    send_list_ = input(send), recv_list_ = input(recv);
+    send_buf_ = output(24 * most_send);
+    recv_buf_ = input(std::vector<double>(3 * most_recv));
+  }
+
+  void choose_work_group(int requested) {
+    const size_t most = std::min(rt_->info.max_work_group, k_.max_work_group());
+    wg_ = requested > 0 ? size_t(requested) : std::min<size_t>(64, most);
+    if (wg_ > most)
+      throw InputError("--work-group-size " + std::to_string(wg_) + ": the device allows at most " +
+                       std::to_string(most));
+  }
+
+  // What the kernels write besides positions: per-node optimization data, per-hex Js, per-slot
+  // gradient data, and room for the per-group results of every sub-pass of a pass (each set
+  // rounds up once) or of one sweep.
+  void allocate_results() {
+    marked_ = output(nn_), touches_ = output(nn_);
+    alpha_ = output(8 * size_t(nn_)), target_ = output(8 * size_t(nn_));
+    hex_js_ = output(8 * size_t(nh_));
+    const size_t slots = std::max<size_t>(ids_.largest(), 1);
+    f0_ = output(8 * slots), neg0_ = output(4 * slots), dir_ = output(24 * slots);
+    has_dir_ = output(slots);
+    const size_t groups =
+        (std::max<size_t>({size_t(nn_), size_t(nh_), 1}) + wg_ - 1) / wg_ + set_count_.size() + 1;
+    group_int_ = output(4 * groups), group_double_ = output(8 * groups);
+  }
+
+  // ---- One descriptor per kernel: its whole argument list in signature order, then the launch.
+  // Each returns the work-groups it launched where the caller reads per-group results. ----
+
+  size_t run_laplace(int set, bool smart, int group_base) {  // laplace.cl
+    const ClKernel& k = smart ? k_.laplace_smart : k_.laplace_plain;
+    const LocalBytes ints{4 * wg_}, doubles{8 * wg_};
+    if (smart)
+      bind(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, edge2_, set_nodes_,
+           set_begin_[set], set_count_[set], group_int_, group_double_, ints, doubles, group_base,
+           hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, plan_.objective_mode, gn_offsets_,
+           gn_nodes_, prog_, geom_count_, kind_, sa_, sb_);
+    else
+      bind(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, edge2_, set_nodes_,
+           set_begin_[set], set_count_[set], group_int_, group_double_, ints, doubles, group_base,
+           gn_offsets_, gn_nodes_, prog_, geom_count_, kind_, sa_, sb_);
+    return launch(q_, k, set_count_[set], wg_);
+  }
+
+  void run_commit(int set) {  // laplace.cl
+    bind(k_.commit, x_, y_, z_, nx_, ny_, nz_, set_nodes_, set_begin_[set], set_count_[set]);
+    launch(q_, k_.commit, set_count_[set], wg_);
+  }
+
+  void run_pack(size_t slot) {  // laplace.cl
+    bind(k_.pack_nodes, x_, y_, z_, send_list_, send_begin_[slot], send_count_[slot], send_buf_);
+    launch(q_, k_.pack_nodes, send_count_[slot], wg_);
+  }
+
+  void run_unpack(size_t slot) {  // laplace.cl
+    bind(k_.unpack_nodes, recv_buf_, recv_list_, recv_begin_[slot], recv_count_[slot], x_, y_, z_,
+         nx_, ny_, nz_);
+    launch(q_, k_.unpack_nodes, recv_count_[slot], wg_);
+  }
+
+  void run_gradient(int set) {  // optimize.cl
+    bind(k_.gradient, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
+         set_begin_[set], set_count_[set], marked_, alpha_, target_, plan_.eps_rel,
+         plan_.objective_mode, f0_, neg0_, dir_, has_dir_, prog_, geom_count_, kind_, sa_, sb_);
+    launch(q_, k_.gradient, set_count_[set], wg_);
+  }
+
+  size_t run_line_search(int set, int group_base) {  // optimize.cl
+    bind(k_.line_search, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
+         set_begin_[set], set_count_[set], alpha_, target_, plan_.line_search_steps,
+         plan_.objective_mode, f0_, neg0_, dir_, has_dir_, nx_, ny_, nz_, group_int_,
+         LocalBytes{4 * wg_}, group_base, prog_, geom_count_, kind_, sa_, sb_);
+    return launch(q_, k_.line_search, set_count_[set], wg_);
+  }
+
+  void run_begin_optimization() {  // optimize.cl
+    bind(k_.begin_optimization, x_, y_, z_, nn_offsets_, nn_nodes_, nn_, int(plan_.size_factor),
+         plan_.target_size, alpha_, target_);
+    launch(q_, k_.begin_optimization, nn_, wg_);
+  }
+
+  size_t run_hex_quality() {  // quality.cl
+    bind(k_.hex_quality, x_, y_, z_, hex_nodes_, nh_, hex_js_, group_double_, group_int_,
+         LocalBytes{8 * wg_}, LocalBytes{4 * wg_});
+    return launch(q_, k_.hex_quality, nh_, wg_);
+  }
+
+  void run_mark_touching(double threshold) {  // quality.cl
+    bind(k_.mark_touching, nh_offsets_, nh_hexes_, hex_js_, threshold, nn_, touches_);
+    launch(q_, k_.mark_touching, nn_, wg_);
+  }
+
+  size_t run_mark_targets(bool boundary_nodes) {  // quality.cl
+    bind(k_.mark_targets, hex_nodes_, nh_offsets_, nh_hexes_, touches_, fixed_, nn_, marked_,
+         group_int_, LocalBytes{4 * wg_}, kind_, int(boundary_nodes));
+    return launch(q_, k_.mark_targets, nn_, wg_);
+  }
+
+  // ---- Passes ----
+
+  // Ends a sub-pass. x/y/z always hold the positions; nx/ny/nz hold the fixed nodes too (they
+  // never move), so a pass that wrote every free node can swap the buffers instead of copying
+  // back.
+  void commit(int set) {
+    if (covers_all_free_[set])
+      std::swap(x_, nx_), std::swap(y_, ny_), std::swap(z_, nz_);
+    else
+      run_commit(set);
+    exchange(set);
+  }
+  // Distributed run: after a sub-pass of `set` (SubPassPlan::kAllNodes: any), ghosts of its nodes
+  // take their owners' new positions, in both buffers so that they agree outside a pass. Only
+  // the nodes sent and received cross to the host.
+  void exchange(int set) {
+    if (!parallel_) return;
+    const size_t slot = set == SubPassPlan::kAllNodes ? send_count_.size() - 1 : size_t(set);
+    if (send_count_[slot] > 0) run_pack(slot);
+    const std::vector<double> send = read<double>(send_buf_, 3 * size_t(send_count_[slot]));
+    std::vector<double> recv;
+    parallel_->exchange_packed(set, send, recv);
+    if (recv_count_[slot] == 0) return;
+    write_buffer(q_, recv_buf_, recv.size() * sizeof(double), recv.data());
+    run_unpack(slot);
+  }
+
+  // ---- Buffers ----
+
+  // A device copy of a host array, with a guard region behind it.
   template <typename T>
   cl::Buffer input(const std::vector<T>& host) {
     const size_t bytes = std::max<size_t>(host.size() * sizeof(T), sizeof(T));
     std::vector<unsigned char> staging(bytes + kGuardBytes, kGuardByte);
     if (!host.empty()) std::memcpy(staging.data(), host.data(), host.size() * sizeof(T));
-    return cl::Buffer(rt_->context, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, staging.size(),
-                      staging.data());
+    return make_buffer(rt_->context, staging.size(), staging.data());
   }
   // A device buffer the kernels write, guard region included and registered for the check.
   cl::Buffer output(size_t bytes) {
     bytes = std::max<size_t>(bytes, 8);
     std::vector<unsigned char> staging(bytes + kGuardBytes, kGuardByte);
-    cl::Buffer b(rt_->context, CL_MEM_READ_WRITE | CL_MEM_COPY_HOST_PTR, staging.size(),
-                 staging.data());
+    cl::Buffer b = make_buffer(rt_->context, staging.size(), staging.data());
     guarded_.emplace_back(b, bytes);
     return b;
   }
   template <typename T>
   std::vector<T> read(const cl::Buffer& b, size_t count) {
     std::vector<T> out(count);
-    if (count) q_.enqueueReadBuffer(b, CL_TRUE, 0, count * sizeof(T), out.data());
+    if (count) read_buffer(q_, b, 0, count * sizeof(T), out.data());
     return out;
   }
   void copy(const cl::Buffer& from, const cl::Buffer& to) {
-    if (nn_ > 0) q_.enqueueCopyBuffer(from, to, 0, 0, 8 * size_t(nn_));
-  }
-  template <typename... Args>
-  static void set_args(cl::Kernel& k, const Args&... args) {
-    cl_uint i = 0;
-    (k.setArg(i++, args), ...);
-  }
-  // Launches k over `count` work-items rounded up to whole work-groups; returns the group count.
-  size_t launch(cl::Kernel& k, size_t count) {
-    const size_t groups = (count + wg_ - 1) / wg_;
-    if (groups == 0) return 0;  // a rank's part can be empty (a grid block outside the part)
-    q_.enqueueNDRangeKernel(k, cl::NullRange, cl::NDRange(groups * wg_), cl::NDRange(wg_));
-    return groups;
-  }
-  // The geometry arguments at the end of a kernel's list, from index i: (gn CSR,) program, its
-  // instruction count, kind, sa, sb.
-  void set_geometry_args(cl::Kernel& k, cl_uint i, bool with_neighbours) {
-    if (with_neighbours) k.setArg(i++, gn_offsets_), k.setArg(i++, gn_nodes_);
-    k.setArg(i++, prog_), k.setArg(i++, geom_count_), k.setArg(i++, kind_), k.setArg(i++, sa_);
-    k.setArg(i, sb_);
+    if (nn_ > 0) copy_buffer(q_, from, to, 8 * size_t(nn_));
   }
 
-  // Ends a pass. x/y/z always hold the positions; nx/ny/nz hold the fixed nodes too (they never
-  // move), so a pass that wrote every free node can swap the buffers instead of copying back.
-  void commit(int set) {
-    if (covers_all_free_[set]) {
-      std::swap(x_, nx_), std::swap(y_, ny_), std::swap(z_, nz_);
-    } else {
-      cl::Kernel& k = kernels_["hs_commit"];
-      set_args(k, x_, y_, z_, nx_, ny_, nz_, set_nodes_, set_begin_[set], set_count_[set]);
-      launch(k, set_count_[set]);
-    }
-    exchange(set);
-  }
-  // Distributed run: after a sub-pass of `set` (-1: any), ghosts of its nodes take their owners'
-  // new positions, in both buffers so that they agree outside a pass. Only the nodes sent and
-  // received cross to the host.
-  void exchange(int set) {
-    if (!parallel_) return;
-    const size_t id = set < 0 ? send_count_.size() - 1 : size_t(set);
-    const int sends = send_count_[id], recvs = recv_count_[id];
-    cl::Kernel& pack = kernels_["hs_pack_nodes"];
-    set_args(pack, x_, y_, z_, send_list_, send_begin_[id], sends, send_buf_);
-    if (sends > 0) launch(pack, size_t(sends));
-    const std::vector<double> send = read<double>(send_buf_, 3 * size_t(sends));
-    std::vector<double> recv;
-    parallel_->exchange_packed(set, send, recv);
-    if (recvs == 0) return;
-    q_.enqueueWriteBuffer(recv_buf_, CL_TRUE, 0, recv.size() * sizeof(double), recv.data());
-    cl::Kernel& unpack = kernels_["hs_unpack_nodes"];
-    set_args(unpack, recv_buf_, recv_list_, recv_begin_[id], recvs, x_, y_, z_, nx_, ny_, nz_);
-    launch(unpack, size_t(recvs));
-  }
-  size_t run_quality() {
-    cl::Kernel& k = kernels_["hs_hex_quality"];
-    set_args(k, x_, y_, z_, hex_nodes_, nh_, hex_js_, group_double_, group_int_, cl::Local(8 * wg_),
-             cl::Local(4 * wg_));
-    return launch(k, nh_);
-  }
-
+  std::shared_ptr<ClRuntime> rt_;
+  const KernelSet& k_;
+  cl::CommandQueue q_;
+  SmoothPlan plan_;
   ParallelHooks* parallel_;
   std::vector<uint8_t> owned_node_, owned_hex_;
-  std::shared_ptr<ClRuntime> rt_;
-  cl::CommandQueue q_;
-  SmoothPlan s_;
   int nn_, nh_;
-  size_t wg_ = 64, max_set_ = 0;
-  std::vector<int32_t> set_nodes_host_;
-  size_t colours_ = 0;  // sets [0, colours_) colour the free nodes; the last has all
-  std::vector<int> set_begin_, set_count_;
+  size_t wg_ = 64;
+  SubPassPlan ids_;                         // the sets, kept for their ids and sizes
+  std::vector<int> set_begin_, set_count_;  // per set id, into set_nodes_
   std::vector<bool> covers_all_free_;  // the set holds every free node (the paper's Jacobi pass)
   cl::Buffer x_, y_, z_, nx_, ny_, nz_, sx_, sy_, sz_;
   cl::Buffer gn_offsets_, gn_nodes_, prog_, kind_, sa_, sb_;
@@ -338,17 +359,16 @@ class OpenClBackend final : public SmoothBackend {
   cl::Buffer marked_, touches_, alpha_, target_, hex_js_, f0_, neg0_, dir_, has_dir_;
   cl::Buffer group_int_, group_double_;
   cl::Buffer send_list_, recv_list_, send_buf_, recv_buf_;              // ghost exchange
-  std::vector<int> send_begin_, send_count_, recv_begin_, recv_count_;  // per set id, -1 last
+  std::vector<int> send_begin_, send_count_, recv_begin_, recv_count_;  // per set id, all last
   bool saved_ = false;
   std::vector<std::pair<cl::Buffer, size_t>> guarded_;  // buffer, bytes before its guard
-  std::map<std::string, cl::Kernel> kernels_;
 };
 
 }  // namespace
 
 std::unique_ptr<SmoothBackend> make_opencl_backend(int device, int work_group_size,
-                                                   const BackendInput& problem) {
-  return std::make_unique<OpenClBackend>(open_device(device), problem, work_group_size);
+                                                   const BackendInput& input) {
+  return std::make_unique<OpenClBackend>(open_device(device), input, work_group_size);
 }
 
 }  // namespace hexsmooth
