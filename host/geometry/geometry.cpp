@@ -186,7 +186,7 @@ Similarity z_to(const double axis[3]) {
   const double a[3] = {axis[0] / n, axis[1] / n, axis[2] / n};
   const double cross[3] = {-a[1], a[0], 0.0};  // z x a
   const double sin_t = std::sqrt(cross[0] * cross[0] + cross[1] * cross[1]);
-  if (sin_t < 1e-15) {
+  if (sin_t < 1e-15) {  // a is a unit vector: this is an angle, no length to scale by
     if (a[2] > 0) return Similarity{};
     const double x_axis[3] = {1, 0, 0};
     return rotation(x_axis, M_PI);

@@ -1,6 +1,6 @@
 // host/geometry: implicit geometry from a JSON spec: constructive solid geometry over analytic
 // primitives, flattened into the postfix program that kernels/common/geometry.h evaluates on the
-// host and (later) on the device. Owns the surface names and the bounding box.
+// host and in the OpenCL kernels. Owns the surface names and the bounding box.
 #pragma once
 
 #include <array>

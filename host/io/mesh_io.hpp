@@ -45,8 +45,8 @@ bool write_exodus_piece(const std::string& path, const HexMesh& piece, const Nem
 // Reads a piece; maps gets the rank, rank count, global sizes and communication maps.
 HexMesh read_exodus_piece(const std::string& path, NemesisMaps& maps);
 
-// Throws InputError unless the extension names a format we write (.vtk, .vtu) and the folder
-// accepts a new file. Called before any long work so that a bad path fails fast.
+// Throws InputError unless the extension names a format we write (.vtk, .vtu, .exo, .e) and the
+// folder accepts a new file. Called before any long work so that a bad path fails fast.
 void check_output_path(const std::string& path);
 
 // Writes mesh with the per-hex scaled Jacobian as cell data (empty: not written).

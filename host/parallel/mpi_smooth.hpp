@@ -12,7 +12,8 @@ bool launched_by_mpirun();
 // the merged mesh in global-id order. Either backend; with OpenCL the exchange goes through the
 // host.
 int run_smooth_mpi(SmoothArgs args);
-// `hexsmooth mesh` under mpirun: every rank generates the whole mesh, then it is smoothed as above.
+// `hexsmooth mesh` under mpirun: with the grid decomposition each rank generates its block of the
+// overlay grid and a halo (with METIS, the whole mesh), then it is smoothed as above.
 int run_mesh_mpi(MeshArgs args);
 
 }  // namespace hexsmooth
