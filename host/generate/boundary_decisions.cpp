@@ -1,4 +1,4 @@
-// The decisions that need the whole boundary (docs/parallel.md, "Generation"), each as records
+// The decisions that need the whole boundary (docs/mesh-generation.md, step 7), each as records
 // from the nodes and faces this rank speaks for, gathered from every rank, and one decision that
 // every rank takes the same from all of them (ties broken by global id).
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Exodus sets of a generated mesh (docs/mesh-generation.md, "Output"): per surface a side set and
+// Exodus sets of a generated mesh (docs/mesh-generation.md, step 10): per surface a side set and
 // a node set, per curve a node set.
 #include <algorithm>
 

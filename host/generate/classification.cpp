@@ -1,4 +1,4 @@
-// Classification (docs/mesh-generation.md, step 5): the surface of each boundary face, and how
+// Classification (docs/mesh-generation.md, step 6): the surface of each boundary face, and how
 // many surfaces meet at each outer node (1 surface, 2 curve, 3 or more vertex).
 #include <algorithm>
 

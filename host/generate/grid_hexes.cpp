@@ -1,4 +1,4 @@
-// Grid hexes (docs/mesh-generation.md, step 4's start): the kept cells of the region as hexes on
+// Grid hexes (docs/mesh-generation.md, step 4): the kept cells of the region as hexes on
 // the grid points they use, and their boundary faces.
 #include "generate/stages.hpp"
 

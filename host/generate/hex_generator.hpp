@@ -40,8 +40,10 @@ struct GenerationPart {
   GenerationComm* comm = nullptr;
 };
 
-// Overlay grid -> kept cells -> hexes -> one pillow layer along the whole boundary -> outer
-// nodes projected onto their surface, curve or vertex. Throws InputError for an empty volume.
+// Overlay grid -> kept cells -> manifold repair -> hexes -> one pillow layer along the whole
+// boundary -> classification and the boundary-wide decisions -> outer nodes projected onto their
+// surface, curve or vertex -> numbering -> sets: the stages of generate/stages.hpp, in that order
+// (docs/mesh-generation.md). Throws InputError for an empty volume.
 // With a part, only the part's region is built; every node and hex of it at least one cell
 // inside the region's edge is the same, bit for bit and by global id, as in the whole mesh.
 GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size,

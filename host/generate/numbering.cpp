@@ -1,4 +1,4 @@
-// Numbering (docs/mesh-generation.md, step 6): curves and vertices get ids in the order of their
+// Numbering (docs/mesh-generation.md, step 9): curves and vertices get ids in the order of their
 // surface ids, from the curve and vertex nodes of every rank; the nodes get their entities and
 // their projected positions.
 #include "generate/stages.hpp"

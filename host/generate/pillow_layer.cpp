@@ -1,4 +1,4 @@
-// Pillow layer (docs/mesh-generation.md, step 4): one layer of hexes along the whole boundary, so
+// Pillow layer (docs/mesh-generation.md, step 5): one layer of hexes along the whole boundary, so
 // that no hex has more than one face on it.
 #include <cmath>
 

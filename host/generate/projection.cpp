@@ -1,4 +1,4 @@
-// Projection (docs/mesh-generation.md, step 5): the outer nodes onto their surfaces, curves and
+// Projection (docs/mesh-generation.md, step 8): the outer nodes onto their surfaces, curves and
 // vertices with the projection routine the smoother relaxes with (kernels/common/boundary_ops.h),
 // under generation's own rule.
 #include <algorithm>
