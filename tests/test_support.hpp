@@ -17,6 +17,23 @@
 
 namespace hexsmooth::test {
 
+// Passes when calling f throws an E whose message contains `part` (fmt's EXPECT_THROW_MSG, by
+// substring): EXPECT_THROW alone would pass for the right exception with the wrong message.
+template <class E, class F>
+::testing::AssertionResult throws_with(F&& f, const std::string& part) {
+  try {
+    f();
+  } catch (const E& e) {
+    if (std::string(e.what()).find(part) != std::string::npos) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "message '" << e.what() << "' lacks '" << part << "'";
+  } catch (const std::exception& e) {
+    return ::testing::AssertionFailure() << "threw another exception: " << e.what();
+  }
+  return ::testing::AssertionFailure() << "did not throw (expected '" << part << "')";
+}
+#define EXPECT_THROW_MSG(statement, E, part) \
+  EXPECT_TRUE(::hexsmooth::test::throws_with<E>([&] { statement; }, part))
+
 inline std::string mesquite(const std::string& name) {
   return std::string(HEXSMOOTH_DATA_DIR) + "/mesquite/" + name;
 }

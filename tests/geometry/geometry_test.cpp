@@ -14,6 +14,7 @@
 #include <stdexcept>
 
 #include "generate/overlay_grid.hpp"
+#include "test_support.hpp"
 #include "util/errors.hpp"
 
 extern "C" {
@@ -183,13 +184,8 @@ TEST(FaceFunctions, VanishOnTheirSurface) {
 }
 
 void expect_error(const std::string& text, const std::string& message) {
-  try {
-    parse_geometry(text, "bad.json");
-    FAIL() << "accepted: " << text;
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-    EXPECT_EQ(std::string(e.what()).rfind("bad.json:", 0), 0u) << e.what();
-  }
+  EXPECT_THROW_MSG(parse_geometry(text, "bad.json"), InputError, "bad.json:") << text;
+  EXPECT_THROW_MSG(parse_geometry(text, "bad.json"), InputError, message) << text;
 }
 
 TEST(BadSpecs, ClearMessages) {

@@ -80,13 +80,7 @@ TEST(Exodus, MeshioOpensIt) {
 TEST(Exodus, BadFilesExitTwo) {
   const std::string path = ::testing::TempDir() + "not_exodus.exo";
   std::ofstream(path) << "this is not netCDF\n";
-  try {
-    read_mesh(path);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("not_exodus.exo: cannot open as an Exodus II file"),
-              std::string::npos);
-  }
+  EXPECT_THROW_MSG(read_mesh(path), InputError, "not_exodus.exo: cannot open as an Exodus II file");
 }
 
 // ---- Broken files made from a valid one ----

@@ -44,13 +44,8 @@ std::string write(const std::string& name, const Bytes& bytes, size_t pad = 0) {
 }
 
 void expect_refused(const std::string& path, const std::string& must_say) {
-  try {
-    read_mesh(path);
-    FAIL() << path << " was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(must_say), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-  }
+  EXPECT_THROW_MSG(read_mesh(path), InputError, path + ":");
+  EXPECT_THROW_MSG(read_mesh(path), InputError, must_say);
 }
 
 // numrecs, one dimension "num_nodes" of length n, no attributes, no variables.

@@ -94,26 +94,15 @@ TEST(Pieces, MergeRefusesPiecesThatDisagree) {
   const int32_t shared = p.maps[1].shared[0][0];
   p.pieces[1].x[shared] += 1e-12;
   const std::string base = write_all(p, "moved_pieces.exo");
-  try {
-    merge_pieces(find_pieces(base));
-    FAIL() << "merged pieces that disagree";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("other coordinates than in an earlier piece"),
-              std::string::npos)
-        << e.what();
-  }
+  EXPECT_THROW_MSG(merge_pieces(find_pieces(base)), InputError,
+                   "other coordinates than in an earlier piece");
 }
 
 TEST(Pieces, MissingOrMixedPiecesAreNamed) {
   const Pieces p = cut_bracket();
   const std::string base = write_all(p, "missing_pieces.exo");
   std::remove((base + ".3.2").c_str());
-  try {
-    find_pieces(base);
-    FAIL() << "found pieces with one missing";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(base + ".3.2: missing"), std::string::npos) << e.what();
-  }
+  EXPECT_THROW_MSG(find_pieces(base), InputError, base + ".3.2: missing");
   std::ofstream(base + ".4.0") << "stale";
   EXPECT_THROW(find_pieces(base), InputError);  // two rank counts
   EXPECT_THROW(find_pieces(test::fresh_dir("no_pieces") + "/none.exo"), InputError);

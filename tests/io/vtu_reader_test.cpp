@@ -110,13 +110,8 @@ std::string write_vtu(const std::string& name, const std::string& text) {
 }
 
 void expect_refused(const std::string& path, const std::string& must_say) {
-  try {
-    read_mesh(path);
-    FAIL() << "accepted " << path;
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find(must_say), std::string::npos) << e.what();
-  }
+  EXPECT_THROW_MSG(read_mesh(path), InputError, path + ":");
+  EXPECT_THROW_MSG(read_mesh(path), InputError, must_say);
 }
 
 const char* kHead =

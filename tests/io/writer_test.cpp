@@ -42,20 +42,10 @@ TEST(Writers, VtuHasPointsCellsAndScaledJacobian) {
 
 TEST(Writers, UnknownExtensionAndUnwritableFolderAreInputErrors) {
   const HexMesh m = make_perturbed_grid(1, 1, 1, 0, 1);
-  try {
-    write_mesh("/tmp/out.stl", m, {});
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "/tmp/out.stl: unknown output format '.stl' (use .vtk, .vtu, .exo or .e)");
-  }
-  try {
-    write_mesh("/nonexistent-dir/out.vtk", m, {});
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("/nonexistent-dir/out.vtk: cannot write here", 0), 0u)
-        << e.what();
-  }
+  EXPECT_THROW_MSG(write_mesh("/tmp/out.stl", m, {}), InputError,
+                   "/tmp/out.stl: unknown output format '.stl' (use .vtk, .vtu, .exo or .e)");
+  EXPECT_THROW_MSG(write_mesh("/nonexistent-dir/out.vtk", m, {}), InputError,
+                   "/nonexistent-dir/out.vtk: cannot write here");
 }
 
 }  // namespace

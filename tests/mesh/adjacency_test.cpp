@@ -5,6 +5,7 @@
 
 #include "mesh/hex_mesh.hpp"
 #include "mesh/structured_grid.hpp"
+#include "test_support.hpp"
 
 namespace hexsmooth {
 namespace {
@@ -64,12 +65,8 @@ TEST(Boundary, NodesOnSingleHexFaces) {
 TEST(GlobalIds, DuplicatesAreRejectedByValue) {
   HexMesh m = make_perturbed_grid(2, 2, 2, 0.0, 1);
   m.node_gid[5] = m.node_gid[3];
-  try {
-    ensure_global_ids(m);
-    FAIL() << "duplicate id accepted";
-  } catch (const std::runtime_error& e) {
-    EXPECT_STREQ(e.what(), "node global id 3 appears more than once");
-  }
+  EXPECT_THROW_MSG(ensure_global_ids(m), std::runtime_error,
+                   "node global id 3 appears more than once");
 }
 
 }  // namespace
