@@ -41,14 +41,10 @@ class ReferenceBackend final : public SmoothBackend {
     PassResult r;
     using Pass = SubPassPlan::Pass;
     for (int id : in_.sub_passes.ids(smart ? Pass::kColoured : Pass::kPlain)) {
-      moves_.clear();
-      for (int32_t n : in_.sub_passes.nodes(id)) {
-        double p[3], rel2;
-        if (hs_laplace_step(ARGS, adj_.nn_offsets.data(), adj_.nn_nodes.data(),
-                            in_.entity.offsets.data(), in_.entity.nodes.data(), edge2_.data(),
-                            KIND_ARGS, smart, plan_.objective_mode, n, p, &rel2))
-          record(n, p, rel2, r);
-      }
+      if (smart)
+        laplace_sub_pass<true>(in_.sub_passes.nodes(id), r);
+      else
+        laplace_sub_pass<false>(in_.sub_passes.nodes(id), r);
       commit(id);
     }
     return r;
@@ -117,6 +113,30 @@ class ReferenceBackend final : public SmoothBackend {
   void download(HexMesh& mesh) override { mesh.x = x_, mesh.y = y_, mesh.z = z_; }
 
  private:
+  // One Laplacian sub-pass over `set`, smart or plain as the two kernels are (laplace.cl). The
+  // arrays are taken once, before the loop: the moves' push_back would make the compiler load
+  // them again from the members for every node.
+  template <bool kSmart>
+  void laplace_sub_pass(const std::vector<int32_t>& set, PassResult& r) {
+    moves_.clear();
+    const double *x = x_.data(), *y = y_.data(), *z = z_.data(), *edge2 = edge2_.data();
+    const int32_t *hex_nodes = mesh_.hex_nodes.data(), *nh_offsets = adj_.nh_offsets.data(),
+                  *nh_hexes = adj_.nh_hexes.data(), *nn_offsets = adj_.nn_offsets.data(),
+                  *nn_nodes = adj_.nn_nodes.data(), *gn_offsets = in_.entity.offsets.data(),
+                  *gn_nodes = in_.entity.nodes.data(), *sa = in_.model.sa.data(),
+                  *sb = in_.model.sb.data();
+    const uint8_t *nh_corner = adj_.nh_corner.data(), *kind = in_.model.kind.data();
+    const double* prog = in_.model.program.data();
+    const int count = in_.model.count, mode = plan_.objective_mode;
+    for (int32_t n : set) {
+      double p[3], rel2;
+      if (hs_laplace_step(x, y, z, hex_nodes, nh_offsets, nh_hexes, nh_corner, nn_offsets, nn_nodes,
+                          gn_offsets, gn_nodes, edge2, prog, count, kind, sa, sb, kSmart, mode, n,
+                          p, &rel2))
+        record(n, p, rel2, r);
+    }
+  }
+
   struct Move {
     int32_t node;
     double p[3];
