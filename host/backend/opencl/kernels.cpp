@@ -44,31 +44,9 @@ size_t KernelSet::max_work_group() const {
   return most;
 }
 
-namespace {
-
-void set_raw(const ClKernel& k, cl_uint index, size_t size, const void* value) {
-  const cl_int status = clSetKernelArg(k.kernel(), index, size, value);
-  if (status != CL_SUCCESS)
-    throw OpenClError("clSetKernelArg(" + k.name + ", argument " + std::to_string(index) + ")",
-                      status);
-}
-
-}  // namespace
-
-void set_kernel_arg(const ClKernel& k, cl_uint index, const cl::Buffer& b) {
-  const cl_mem mem = b();
-  set_raw(k, index, sizeof mem, &mem);
-}
-void set_kernel_arg(const ClKernel& k, cl_uint index, int v) {
-  const cl_int value = v;
-  set_raw(k, index, sizeof value, &value);
-}
-void set_kernel_arg(const ClKernel& k, cl_uint index, double v) {
-  const cl_double value = v;
-  set_raw(k, index, sizeof value, &value);
-}
-void set_kernel_arg(const ClKernel& k, cl_uint index, LocalBytes local) {
-  set_raw(k, index, local.bytes, nullptr);
+void throw_arg_error(const ClKernel& k, cl_uint index, cl_int status) {
+  throw OpenClError("clSetKernelArg(" + k.name + ", argument " + std::to_string(index) + ")",
+                    status);
 }
 
 void check_arg_count(const ClKernel& k, size_t given) {

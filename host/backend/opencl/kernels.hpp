@@ -37,10 +37,29 @@ struct LocalBytes {
   size_t bytes;
 };
 
-void set_kernel_arg(const ClKernel& k, cl_uint index, const cl::Buffer& b);
-void set_kernel_arg(const ClKernel& k, cl_uint index, int v);
-void set_kernel_arg(const ClKernel& k, cl_uint index, double v);
-void set_kernel_arg(const ClKernel& k, cl_uint index, LocalBytes local);
+// Throws the OpenClError of a failed clSetKernelArg (the kernel, the argument, the status).
+[[noreturn]] void throw_arg_error(const ClKernel& k, cl_uint index, cl_int status);
+
+// One argument (inline: a launch sets up to 29 of them).
+inline void set_kernel_arg(const ClKernel& k, cl_uint index, size_t size, const void* value) {
+  const cl_int status = clSetKernelArg(k.kernel(), index, size, value);
+  if (status != CL_SUCCESS) throw_arg_error(k, index, status);
+}
+inline void set_kernel_arg(const ClKernel& k, cl_uint index, const cl::Buffer& b) {
+  const cl_mem mem = b();
+  set_kernel_arg(k, index, sizeof mem, &mem);
+}
+inline void set_kernel_arg(const ClKernel& k, cl_uint index, int v) {
+  const cl_int value = v;
+  set_kernel_arg(k, index, sizeof value, &value);
+}
+inline void set_kernel_arg(const ClKernel& k, cl_uint index, double v) {
+  const cl_double value = v;
+  set_kernel_arg(k, index, sizeof value, &value);
+}
+inline void set_kernel_arg(const ClKernel& k, cl_uint index, LocalBytes local) {
+  set_kernel_arg(k, index, local.bytes, nullptr);
+}
 // Throws std::logic_error naming the kernel when a bind gives the wrong number of arguments.
 void check_arg_count(const ClKernel& k, size_t given);
 
