@@ -9,21 +9,10 @@
 #include <string>
 
 #include "backend/opencl/devices.hpp"
+#include "test_support.hpp"
 
 namespace hexsmooth {
 namespace {
-
-// EXPECT_THROW with the message checked: it must contain every one of `parts`.
-template <typename E, typename F>
-void expect_throw_containing(F&& f, std::initializer_list<std::string> parts) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception";
-  } catch (const E& e) {
-    const std::string what = e.what();
-    for (const std::string& p : parts) EXPECT_NE(what.find(p), std::string::npos) << what;
-  }
-}
 
 TEST(OpenClErrors, EveryOpenCl12StatusHasItsName) {
   std::set<std::string> names;
@@ -42,17 +31,17 @@ TEST(OpenClErrors, EveryOpenCl12StatusHasItsName) {
 
 TEST(OpenClErrors, CheckNamesTheCallAndTheStatus) {
   EXPECT_NO_THROW(cl_check(CL_SUCCESS, "clFinish"));
-  expect_throw_containing<OpenClError>([] { cl_check(CL_OUT_OF_RESOURCES, "clFinish"); },
-                                       {"clFinish", "CL_OUT_OF_RESOURCES", "(-5)"});
+  EXPECT_THROW_MSG(cl_check(CL_OUT_OF_RESOURCES, "clFinish"), OpenClError,
+                   "OpenCL clFinish failed: CL_OUT_OF_RESOURCES (-5)");
   try {
     cl_check(CL_INVALID_VALUE, "clGetDeviceInfo");
   } catch (const OpenClError& e) {
     EXPECT_EQ(e.status, CL_INVALID_VALUE);
   }
   // An error of the C++ bindings (the call only) gets its status added.
-  expect_throw_containing<OpenClError>(
-      [] { with_cl_status([]() -> int { throw cl::Error(CL_INVALID_KERNEL, "clSetKernelArg"); }); },
-      {"clSetKernelArg", "CL_INVALID_KERNEL", "(-48)"});
+  EXPECT_THROW_MSG(
+      with_cl_status([]() -> int { throw cl::Error(CL_INVALID_KERNEL, "clSetKernelArg"); }),
+      OpenClError, "OpenCL clSetKernelArg failed: CL_INVALID_KERNEL (-48)");
 }
 
 TEST(OpenClErrors, FailingCallsOnTheDeviceNameCallKernelAndStatus) {
@@ -62,8 +51,8 @@ TEST(OpenClErrors, FailingCallsOnTheDeviceNameCallKernelAndStatus) {
   EXPECT_EQ(k.name, "hs_commit");
   EXPECT_EQ(k.num_args, 9u);  // x, y, z, nx, ny, nz, set_nodes, set_begin, set_count
   // A deliberately bad argument: an index past the kernel's last.
-  expect_throw_containing<OpenClError>([&] { set_kernel_arg(k, 99, 1); },
-                                       {"clSetKernelArg", "hs_commit", "CL_INVALID_ARG_INDEX"});
+  EXPECT_THROW_MSG(set_kernel_arg(k, 99, 1), OpenClError,
+                   "clSetKernelArg(hs_commit, argument 99) failed: CL_INVALID_ARG_INDEX");
   // A work-group larger than the device allows.
   const std::vector<double> xs(16, 0.0);
   const std::vector<int> nodes(16, 0);
@@ -71,11 +60,11 @@ TEST(OpenClErrors, FailingCallsOnTheDeviceNameCallKernelAndStatus) {
   const cl::Buffer n = make_buffer(rt->context, 4 * nodes.size(), nodes.data());
   bind(k, b, b, b, b, b, b, n, 0, 16);
   const size_t too_big = 4 * std::max(rt->info.max_work_group, k.max_work_group);
-  expect_throw_containing<OpenClError>([&] { launch(rt->queue, k, too_big, too_big); },
-                                       {"clEnqueueNDRangeKernel", "hs_commit", "CL_INVALID_WORK_"});
+  EXPECT_THROW_MSG(launch(rt->queue, k, too_big, too_big), OpenClError,
+                   "clEnqueueNDRangeKernel(hs_commit) failed: CL_INVALID_WORK_");
   // The wrong number of arguments never reaches the device.
-  expect_throw_containing<std::logic_error>([&] { bind(k, b, b, b); },
-                                            {"hs_commit", "3 arguments", "takes 9"});
+  EXPECT_THROW_MSG(bind(k, b, b, b), std::logic_error,
+                   "hs_commit: 3 arguments bound, the kernel takes 9");
 }
 
 }  // namespace
