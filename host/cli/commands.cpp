@@ -44,7 +44,7 @@ void print_phases(const std::vector<std::pair<std::string, double>>& before,
   for (const auto& [name, s] : after) std::printf("%-15s %7s %9s %9.4f\n", name.c_str(), "", "", s);
 }
 
-SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const SmoothArgs& a,
+SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothPlan& plan, const SmoothArgs& a,
                                   const BoundaryModel* model, const ParallelSetup* parallel,
                                   bool speaker) {
   Progress progress(!a.quiet && speaker);
@@ -55,7 +55,7 @@ SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const S
     phase = p;
     progress.update(line);
   };
-  const SmoothReport rep = smooth_mesh(mesh, o, on_pass, a.choice, model, parallel);
+  const SmoothReport rep = smooth_mesh(mesh, plan, on_pass, a.choice, model, parallel);
   progress.finish();
   if (!rep.notice.empty() && speaker) std::fprintf(stderr, "hexsmooth: %s\n", rep.notice.c_str());
   if (!rep.guards_intact)
@@ -111,20 +111,20 @@ int run_smooth(SmoothArgs a) {
     if (!demo) throw InputError("smooth " + a.input + ": no output given (-o OUT.vtk or OUT.vtu)");
     a.output = "hexsmooth-demo.vtu";
   }
-  check_output_path(a.output);  // fail before the work, not after it
-  const SmoothOptions o = a.options.resolved();
+  check_output_path(a.output);                          // fail before the work, not after it
+  const SmoothPlan plan = SmoothPlan::from(a.options);  // the options, resolved once
 
   auto t0 = std::chrono::steady_clock::now();
   HexMesh mesh = demo ? make_perturbed_grid(12, 10, 8, 0.6, 2026) : read_mesh(a.input);
   if (demo) a.input = "built-in demo block (12x10x8, interior tangled)";
   const std::string interfaces = fix_block_interfaces(mesh, a);
   const double read_s = seconds_since(t0);
-  const QualitySummary before = summarize(mesh, hex_scaled_jacobians(mesh), o.threshold);
+  const QualitySummary before = summarize(mesh, hex_scaled_jacobians(mesh), plan.threshold);
 
-  const SmoothReport rep = smooth_with_progress(mesh, o, a);
+  const SmoothReport rep = smooth_with_progress(mesh, plan, a);
 
   const std::vector<double> js = hex_scaled_jacobians(mesh);
-  const QualitySummary after = summarize(mesh, js, o.threshold);
+  const QualitySummary after = summarize(mesh, js, plan.threshold);
   t0 = std::chrono::steady_clock::now();
   write_mesh(a.output, mesh, js);
   if (!a.metrics.empty()) write_metrics(a.metrics, mesh);
@@ -132,7 +132,7 @@ int run_smooth(SmoothArgs a) {
 
   const long long fixed = std::count(mesh.fixed.begin(), mesh.fixed.end(), 1);
   std::printf("%s -> %s  (method %s, backend %s, %d colours, %lld fixed of %lld nodes%s)\n",
-              a.input.c_str(), a.output.c_str(), method_name(o.method), rep.backend.c_str(),
+              a.input.c_str(), a.output.c_str(), method_name(plan.method), rep.backend.c_str(),
               rep.colours, fixed, (long long)mesh.num_nodes(), interfaces.c_str());
   std::printf("%s", format_before_after(before, after).c_str());
   print_phases({{"read", read_s}}, rep, {{"write", write_s}});

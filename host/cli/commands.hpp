@@ -63,7 +63,7 @@ void resolve_mesh_args(MeshArgs& a);
 // summary's words for them ("" for a mesh of one block).
 std::string fix_block_interfaces(HexMesh& mesh, const SmoothArgs& a);
 // In a distributed run (parallel set) only the speaker (rank 0) shows progress and notices.
-SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothOptions& o, const SmoothArgs& a,
+SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothPlan& plan, const SmoothArgs& a,
                                   const BoundaryModel* model = nullptr,
                                   const ParallelSetup* parallel = nullptr, bool speaker = true);
 void print_phases(const std::vector<std::pair<std::string, double>>& before,

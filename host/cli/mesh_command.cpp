@@ -57,8 +57,8 @@ int run_mesh(MeshArgs a) {
 
   int64_t counts[4] = {0, 0, 0, 0};
   for (NodeKind k : gen.kind) ++counts[int(k)];
-  const SmoothOptions o = a.smooth.options.resolved();
-  const QualitySummary before = summarize(mesh, hex_scaled_jacobians(mesh), o.threshold);
+  const SmoothPlan plan = SmoothPlan::from(a.smooth.options);  // the options, resolved once
+  const QualitySummary before = summarize(mesh, hex_scaled_jacobians(mesh), plan.threshold);
   std::printf("%s: grid %dx%dx%d, cell %.4g, %lld cells kept (+%d for a manifold boundary)\n",
               g.name.c_str(), size.nx, size.ny, size.nz, size.h, (long long)gen.kept_cells,
               gen.manifold_fixes);
@@ -71,10 +71,10 @@ int run_mesh(MeshArgs a) {
   SmoothReport rep;
   if (!a.no_smooth) {
     const BoundaryModel model = boundary_model(g, gen, a.fix_boundary);
-    rep = smooth_with_progress(mesh, o, a.smooth, &model);
+    rep = smooth_with_progress(mesh, plan, a.smooth, &model);
   }
   const std::vector<double> js = hex_scaled_jacobians(mesh);
-  const QualitySummary after = summarize(mesh, js, o.threshold);
+  const QualitySummary after = summarize(mesh, js, plan.threshold);
   t0 = std::chrono::steady_clock::now();
   for (const std::string& out : outputs) write_mesh(out, mesh, js);
   if (!a.smooth.metrics.empty()) write_metrics(a.smooth.metrics, mesh);

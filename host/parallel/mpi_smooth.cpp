@@ -82,7 +82,7 @@ struct OutputChoice {
 // hex of this rank's part with enough layers around it) given each hex's rank; then writes the
 // output (one piece per rank, or merged on rank 0). `model` is indexed like `mesh`.
 DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t>& part,
-                                  const SmoothOptions& o, SmoothArgs args,
+                                  const SmoothPlan& plan, SmoothArgs args,
                                   const BoundaryModel* model, const OutputChoice& output) {
   BackendChoice& choice = args.choice;
   DistributedRun run;
@@ -98,7 +98,7 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
   setup.hooks = &hooks;
   setup.owned_node = lp.owned_node;
   setup.owned_hex = lp.owned_hex;
-  if (o.method == Method::kPaper) {  // all free nodes in one set
+  if (!plan.colour_sub_passes) {  // all free nodes in one set
     std::vector<int32_t> mine;
     for (int32_t n = 0; n < lp.mesh.num_nodes(); ++n)
       if (lp.owned_node[n] && !lp.mesh.fixed[n]) mine.push_back(n);
@@ -115,7 +115,7 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
       local_model.sa.push_back(model->sa[n]), local_model.sb.push_back(model->sb[n]);
     }
   }
-  run.before = global_summary(lp.mesh, lp, o.threshold, rank, ranks);
+  run.before = global_summary(lp.mesh, lp, plan.threshold, rank, ranks);
 
   // Fault injection for the tests: this rank fails in the middle of the run.
   if (const char* fail = std::getenv("HEXSMOOTH_FAIL_RANK"))
@@ -135,10 +135,10 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
   }
   HexMesh local = lp.mesh;
   run.report =
-      smooth_with_progress(local, o, args, model ? &local_model : nullptr, &setup, rank == 0);
+      smooth_with_progress(local, plan, args, model ? &local_model : nullptr, &setup, rank == 0);
   run.messages = hooks.sum(hooks.messages), run.bytes = hooks.sum(hooks.bytes);
   run.exchanges = hooks.exchanges;  // the same on every rank
-  run.after = global_summary(local, lp, o.threshold, rank, ranks);
+  run.after = global_summary(local, lp, plan.threshold, rank, ranks);
 
   t0 = std::chrono::steady_clock::now();
   NemesisMaps maps;
@@ -175,9 +175,9 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
 
 // source: what was smoothed (a file or a geometry's name), title: the histogram's.
 void print_run(const DistributedRun& run, const std::string& source, const std::string& title,
-               const SmoothOptions& o, const OutputChoice& output) {
+               const SmoothPlan& plan, const OutputChoice& output) {
   std::printf("%s -> %s  (method %s, %d ranks, %s decomposition, backend %s%s)\n", source.c_str(),
-              output.path.c_str(), method_name(o.method), run.ranks, run.decomposition.c_str(),
+              output.path.c_str(), method_name(plan.method), run.ranks, run.decomposition.c_str(),
               run.report.backend.c_str(), run.interfaces.c_str());
   std::printf("%s", format_before_after(run.before, run.after).c_str());
   print_phases(run.phases_before, run.report, run.phases_after);
@@ -271,7 +271,7 @@ int run_smooth_mpi(SmoothArgs a) {
   if (a.output.empty())
     throw InputError("smooth " + a.input + ": no output given (-o OUT.vtk or OUT.vtu)");
   const OutputChoice output = output_choice(a, a.output);
-  const SmoothOptions o = a.options.resolved();
+  const SmoothPlan plan = SmoothPlan::from(a.options);
   HexMesh mesh = read_mesh(a.input);  // every rank reads it: same partition on every rank
   const std::string interfaces = fix_block_interfaces(mesh, a);
   std::vector<uint8_t> in_a_hex(mesh.num_nodes(), 0);
@@ -283,10 +283,10 @@ int run_smooth_mpi(SmoothArgs a) {
                      " is in no hex; a distributed run needs every node in a hex (smooth this "
                      "mesh without mpirun, or drop the node)");
   const std::vector<int32_t> part = partition_hexes_metis(mesh, ranks);
-  DistributedRun run = distributed_smooth(mesh, part, o, a, nullptr, output);
+  DistributedRun run = distributed_smooth(mesh, part, plan, a, nullptr, output);
   run.interfaces = interfaces;
   write_merged(run, output);
-  if (run.rank == 0) print_run(run, a.input, base_name(a.input), o, output);
+  if (run.rank == 0) print_run(run, a.input, base_name(a.input), plan, output);
   return 0;
 }
 
@@ -327,18 +327,18 @@ int run_mesh_mpi(MeshArgs a) {
   long long generated = gen.mesh.num_hexes(), most = 0;
   mpi_check(MPI_Allreduce(&generated, &most, 1, MPI_LONG_LONG, MPI_MAX, MPI_COMM_WORLD),
             "MPI_Allreduce");
-  SmoothOptions o = a.smooth.options.resolved();
+  SmoothPlan plan = SmoothPlan::from(a.smooth.options);
   // --no-smooth: the mesh as generated (its fixed flags too) through the same path, no passes.
-  if (a.no_smooth) o.laplace_iters = 0, o.opt_iters = 0;
+  if (a.no_smooth) plan.laplace_passes = 0, plan.opt_passes = 0;
   const BoundaryModel model =
       a.no_smooth ? BoundaryModel{} : boundary_model(g, gen, a.fix_boundary);
   DistributedRun run =
-      distributed_smooth(gen.mesh, part, o, a.smooth, a.no_smooth ? nullptr : &model, output);
+      distributed_smooth(gen.mesh, part, plan, a.smooth, a.no_smooth ? nullptr : &model, output);
   run.decomposition = decomposition;
   run.phases_before.insert(run.phases_before.begin(), {"generate", generate_s});
   write_merged(run, output);
   if (run.rank != 0) return 0;
-  print_run(run, g.name, g.name, o, output);
+  print_run(run, g.name, g.name, plan, output);
   std::printf("generation: the largest rank's part had %lld of the mesh's %lld hexes (%.0f%%)\n",
               most, (long long)run.after.hexes, 100.0 * double(most) / double(run.after.hexes));
   return 0;

@@ -194,8 +194,8 @@ TEST(Cli, MetricsFilesHaveOneRowPerHex) {
   ASSERT_EQ(m.exit_code, 0) << m.output;
   EXPECT_TRUE(test::path_exists(dir + "/m.csv"));
 
-  const auto bad = test::run_cli("smooth -q " + pave + " -o " + dir + "/x.vtu --metrics " + dir +
-                                 "/x.txt");
+  const auto bad =
+      test::run_cli("smooth -q " + pave + " -o " + dir + "/x.vtu --metrics " + dir + "/x.txt");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_NE(bad.output.find("unknown format '.txt' (use .csv or .npy)"), std::string::npos)
       << bad.output;
@@ -213,8 +213,7 @@ namespace {
 TEST(Cli, EveryOutputPathIsCheckedBeforeTheMeshIsWritten) {
   const std::string dir = test::fresh_dir("cli_outputs_first");
   const std::string pave = test::mesquite("pave2.e.vtk");
-  for (const std::string extra : {"--histogram-svg /nonexistent/h.svg",
-                                  "--metrics /nonexistent/m.csv"}) {
+  for (const char* extra : {"--histogram-svg /nonexistent/h.svg", "--metrics /nonexistent/m.csv"}) {
     const auto r = test::run_cli("smooth -q " + pave + " -o " + dir + "/out.vtu " + extra);
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(r.output.find("/nonexistent/"), std::string::npos) << r.output;

@@ -172,7 +172,7 @@ TEST(Blocks, ExodusGroupsHexesByBlockAndKeepsIdsNamesAndSets) {
 
 TEST(Blocks, SmoothWritesThreeBlocksWithTheSameElementsAndSets) {
   const std::string dir = test::fresh_dir("blocks_smooth");
-  for (const std::string in :
+  for (const std::string& in :
        {three_block_file(), std::string(HEXSMOOTH_DATA_DIR) + "/hex8-three-blocks.exo"}) {
     const std::string out = dir + "/out.exo";
     const test::CommandResult r = smooth(in, out);
@@ -234,7 +234,9 @@ TEST(Blocks, InterfaceNodesStayFixedUnlessAsked) {
   EXPECT_GT(moved(a).second, 0);
   const std::vector<uint8_t> written = block_interface_nodes(a);
   for (int32_t n = 0; n < a.num_nodes(); ++n)  // the written fixed set holds them
-    if (written[n]) EXPECT_EQ(a.fixed[n], 1) << "node " << n;
+    if (written[n]) {
+      EXPECT_EQ(a.fixed[n], 1) << "node " << n;
+    }
 
   const test::CommandResult free =
       smooth(three_block_file(), dir + "/free.exo", "--move-interfaces");
@@ -248,7 +250,9 @@ TEST(Blocks, InterfaceNodesStayFixedUnlessAsked) {
   ASSERT_EQ(again.exit_code, 0) << again.output;
   const HexMesh b = read_mesh(dir + "/again.exo");
   for (int32_t n = 0; n < b.num_nodes(); ++n)
-    if (interface[n]) EXPECT_EQ(std::memcmp(&a.x[n], &b.x[n], sizeof(double)), 0);
+    if (interface[n]) {
+      EXPECT_EQ(std::memcmp(&a.x[n], &b.x[n], sizeof(double)), 0);
+    }
 }
 
 TEST(Blocks, VtkBlockIdArrayOnlyForSeveralBlocks) {
