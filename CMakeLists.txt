@@ -74,7 +74,6 @@ add_library(hexsmooth_core STATIC
   host/smooth/colouring.cpp
   host/backend/reference_backend.cpp
   host/backend/sub_passes.cpp
-  host/backend/smooth_problem.cpp
   host/smooth/smoother.cpp
   host/backend/backend_select.cpp
   host/backend/opencl/devices.cpp

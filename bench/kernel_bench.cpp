@@ -36,7 +36,6 @@ struct BenchMesh {
   HexMesh mesh;
   MeshAdjacency adj;
   std::vector<std::vector<int32_t>> all_free;
-  std::unique_ptr<SmoothProblem> problem;  // all free nodes, one set, volume kinds
 };
 
 std::map<std::string, std::unique_ptr<BenchMesh>> g_meshes;
@@ -59,13 +58,17 @@ BenchMesh& mesh_named(const std::string& name) {
   return *slot;
 }
 
+// All free nodes in one set, every node a volume node, the paper's per-node settings (the size
+// factor on, the objective over the node's own corners' affected set as before).
 std::unique_ptr<SmoothBackend> backend_for(BenchMesh& m, BackendKind kind) {
-  if (!m.problem) {
-    m.problem = std::make_unique<SmoothProblem>(
-        SmoothProblem{m.mesh, m.adj, m.all_free, m.all_free, {}, {}, {}, {}, nullptr, {}, {}});
-    prepare_problem(*m.problem);
-  }
-  return make_backend({kind}, *m.problem, nullptr);
+  BackendInput in(m.mesh, m.adj);
+  in.plan.objective_mode = 1;
+  in.plan.size_factor = true;
+  in.sub_passes = SubPassPlan(m.all_free, m.all_free);
+  const BoundaryModel none;
+  in.model = complete_model(&none, m.mesh.num_nodes());
+  in.entity = entity_neighbours(in.model, m.adj);
+  return make_backend({kind}, std::move(in), nullptr);
 }
 
 void report(benchmark::State& state, const bench::PassSize& size, double seconds, int passes,

@@ -149,4 +149,3 @@ std::unique_ptr<SmoothBackend> make_reference_backend(BackendInput input);
 
 }  // namespace hexsmooth
 
-#include "backend/smooth_problem.hpp"  // the earlier positional form, for bench/kernel_bench.cpp
