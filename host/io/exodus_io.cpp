@@ -260,79 +260,11 @@ struct Source {
 // too, as the project's inputs rule says). Local indices are int32.
 int64_t count_limit(uint64_t bytes) { return int64_t(std::min<uint64_t>(bytes, INT32_MAX)); }
 
-uint64_t padded4(uint64_t n) { return n + (4 - n % 4) % 4; }
-
 // netCDF reads the bytes missing from a cut classic file as zeros, without an error: a truncated
 // file would pass as a mesh of zeros (and a "fixed" set of node 0). netCDF-c writes a file out to
-// its full length even without fill, so the header and every variable's data are all in it; a
-// shorter file was cut. This is the least length the header, as the library parsed it, implies:
-// the header's own bytes plus each variable's data padded to 4 (alignment gaps only add to it).
-// netCDF-4 files are HDF5, which checks its own end of file when it opens one; they give 0.
-uint64_t classic_minimum_length(int nc) {
-  int format = 0, ndims = 0, nvars = 0, ngatts = 0, unlimited = -1;
-  if (nc_inq_format(nc, &format) || nc_inq(nc, &ndims, &nvars, &ngatts, &unlimited) ||
-      (format != NC_FORMAT_CLASSIC && format != NC_FORMAT_64BIT_OFFSET && format != NC_FORMAT_CDF5))
-    return 0;
-  const uint64_t count = format == NC_FORMAT_CDF5 ? 8 : 4;  // counts, lengths, sizes
-  const uint64_t offset = format == NC_FORMAT_CLASSIC ? 4 : 8;
-  bool overflow = false;  // sizes that wrap come only from a corrupt file
-  const auto add = [&](uint64_t& sum, uint64_t a) {
-    overflow |= __builtin_add_overflow(sum, a, &sum);
-  };
-  const auto mul = [&](uint64_t a, uint64_t b) {
-    uint64_t r = 0;
-    overflow |= __builtin_mul_overflow(a, b, &r);
-    return r;
-  };
-  uint64_t header = 4 + count + 3 * (4 + count);  // magic, numrecs; 3 list heads (tag, count)
-  uint64_t data = 0, record = 0;                  // fixed variables; one record of them all
-  const auto name = [&](const char* s) { add(header, count + padded4(std::strlen(s))); };
-  const auto attributes = [&](int var, int n) {
-    for (int a = 0; a < n; ++a) {
-      char att[NC_MAX_NAME + 1] = {0};
-      nc_type type = 0;
-      size_t len = 0, size = 0;
-      nc_inq_attname(nc, var, a, att);
-      nc_inq_att(nc, var, att, &type, &len);
-      nc_inq_type(nc, type, nullptr, &size);
-      name(att);
-      add(header, 4 + count + padded4(mul(len, size)));  // type, count, values
-    }
-  };
-  std::vector<size_t> dim_len(size_t(std::max(ndims, 0)));
-  for (int d = 0; d < ndims; ++d) {
-    char dim[NC_MAX_NAME + 1] = {0};
-    nc_inq_dim(nc, d, dim, &dim_len[d]);
-    name(dim);
-    add(header, count);
-  }
-  attributes(NC_GLOBAL, ngatts);
-  for (int v = 0; v < nvars; ++v) {
-    char var[NC_MAX_NAME + 1] = {0};
-    nc_type type = 0;
-    int rank = 0, natts = 0, dims[NC_MAX_VAR_DIMS] = {0};
-    size_t values = 0;
-    nc_inq_var(nc, v, var, &type, &rank, dims, &natts);
-    nc_inq_type(nc, type, nullptr, &values);
-    name(var);
-    add(header, count + uint64_t(rank) * count + 4 + count);  // rank, dimension ids, list head
-    attributes(v, natts);
-    add(header, 4 + count + offset);  // type, vsize, begin
-    bool is_record = false;
-    for (int r = 0; r < rank; ++r)
-      if (dims[r] == unlimited)
-        is_record = true;
-      else
-        values = mul(values, dim_len[dims[r]]);
-    add(is_record ? record : data, padded4(values));
-  }
-  add(header, data);
-  add(header, mul(unlimited >= 0 ? dim_len[unlimited] : 0, record));
-  return overflow ? UINT64_MAX : header;
-}
-
-void refuse_truncated(const Source& in) {
-  const uint64_t need = classic_minimum_length(in.exo);
+// its full length even without fill, so a file shorter than its header implies
+// (check_netcdf_header) was cut.
+void refuse_truncated(const Source& in, uint64_t need) {
   if (need > in.bytes)
     in.fail("truncated: its data runs past the end of the file (the netCDF header and data need " +
             (need == UINT64_MAX ? std::string("more bytes than a file can have")
@@ -650,7 +582,9 @@ void refuse_what_netcdf_cannot_open(const std::string& path) {
 HexMesh read_exodus_file(const std::string& path, NemesisMaps* nem) {
   quiet_exodus_library();
   const uint64_t bytes = check_input_file(path);
-  check_netcdf_header(path, bytes);  // before the library allocates what the header declares
+  // Before the library allocates what the header declares; 0 for netCDF-4 (HDF5), which checks
+  // its own end of file when it opens one.
+  const uint64_t least_length = check_netcdf_header(path, bytes);
   refuse_what_netcdf_cannot_open(path);
   int cpu_ws = sizeof(double), io_ws = 0;
   float version = 0;
@@ -662,7 +596,7 @@ HexMesh read_exodus_file(const std::string& path, NemesisMaps* nem) {
     ex_set_max_name_length(exo, kNameLength);
     // Exodus 6 returns the netCDF id as its own, so the netCDF inquiries work on it.
     const Source in{exo, path, bytes, count_limit(bytes)};
-    refuse_truncated(in);
+    refuse_truncated(in, least_length);
     read_mesh_parts(in, nem, m);
   } catch (...) {
     ex_close(exo);

@@ -55,6 +55,7 @@ class HeaderReader {
     skip_padded(n, what);
   }
   int version() const { return v_; }
+  uint64_t position() const { return pos_; }
   uint64_t file_size() const { return file_size_; }
 
  private:
@@ -66,6 +67,8 @@ class HeaderReader {
 };
 
 constexpr uint64_t kAbsent = 0, kDimension = 10, kVariable = 11, kAttribute = 12;
+
+uint64_t padded4(uint64_t n) { return n + (4 - n % 4) % 4; }
 
 int type_bytes(uint64_t nc_type) {
   switch (nc_type) {
@@ -114,16 +117,16 @@ void attributes(HeaderReader& in) {
 
 }  // namespace
 
-void check_netcdf_header(const std::string& path, uint64_t file_size) {
+uint64_t check_netcdf_header(const std::string& path, uint64_t file_size) {
   FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return;  // the library's open names the failure
+  if (!f) return 0;  // the library's open names the failure
   // The header is at the start; 64 MiB covers any header a mesher writes (every step below is
   // bounded by the bytes read, and a longer header is refused as ending early).
   std::vector<unsigned char> bytes(std::min<uint64_t>(file_size, uint64_t(64) << 20));
   const size_t got = std::fread(bytes.data(), 1, bytes.size(), f);
   std::fclose(f);
   bytes.resize(got);
-  if (got < 4 || bytes[0] != 'C' || bytes[1] != 'D' || bytes[2] != 'F') return;  // not classic
+  if (got < 4 || bytes[0] != 'C' || bytes[1] != 'D' || bytes[2] != 'F') return 0;  // not classic
   const int version = bytes[3];
   if (version != 1 && version != 2 && version != 5)
     throw InputError(path + ": netCDF classic version " + std::to_string(version) +
@@ -139,6 +142,8 @@ void check_netcdf_header(const std::string& path, uint64_t file_size) {
   }
   attributes(in);
   const uint64_t nvars = list_count(in, kVariable, "variable", 24);
+  uint64_t data = 0, records_bytes = 0;  // padded bytes of the fixed variables; of one record
+  bool overflow = false;                 // sizes that wrap come only from a corrupt file
   for (uint64_t v = 0; v < nvars; ++v) {
     in.name("a variable name");
     const uint64_t rank = in.count();
@@ -163,13 +168,18 @@ void check_netcdf_header(const std::string& path, uint64_t file_size) {
     const uint64_t begin = in.offset();
     if (values > in.file_size() / bytes) in.fail("a variable is larger than the file");
     const uint64_t extent = values * bytes;  // bytes per record for record variables
-    // Only sizes are bounded here: Exodus writes without fill, so a valid file may end before
-    // the last variable's extent (a truncated one is caught when the data is read).
     if (begin > in.file_size() || extent > in.file_size())
       in.fail("a variable's data lies past the end of the file");
     if (record && extent > 0 && numrecs != 0xFFFFFFFFu && numrecs > in.file_size() / extent)
       in.fail(std::to_string(numrecs) + " records cannot fit in the file");
+    uint64_t& sum = record ? records_bytes : data;
+    overflow |= __builtin_add_overflow(sum, padded4(extent), &sum);
   }
+  uint64_t need = 0, records = 0;
+  overflow |= __builtin_mul_overflow(numrecs == 0xFFFFFFFFu ? 0 : numrecs, records_bytes, &records);
+  overflow |= __builtin_add_overflow(in.position(), data, &need);
+  overflow |= __builtin_add_overflow(need, records, &need);
+  return overflow ? UINT64_MAX : need;
 }
 
 }  // namespace hexsmooth

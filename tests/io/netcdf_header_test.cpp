@@ -60,7 +60,8 @@ Bytes one_dimension(uint32_t n) {
 TEST(NetcdfHeader, RealExodusFilesPass) {
   for (const char* f : {"sphere-5.exo", "bracket-6.exo", "hex_5_tangled.exo"}) {
     const std::string path = std::string(HEXSMOOTH_SOURCE_DIR) + "/tests/fuzz/seeds/exodus/" + f;
-    EXPECT_NO_THROW(check_netcdf_header(path, test::slurp(path).size())) << f;
+    const uint64_t size = test::slurp(path).size();
+    EXPECT_EQ(check_netcdf_header(path, size), size) << f;  // netCDF-c writes the full length
   }
 }
 
