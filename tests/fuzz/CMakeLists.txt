@@ -11,13 +11,26 @@ set(HEXSMOOTH_FUZZ_SEEDS_exodus ${CMAKE_CURRENT_SOURCE_DIR}/seeds/exodus
 set(HEXSMOOTH_FUZZ_SEEDS_spec ${PROJECT_SOURCE_DIR}/examples
     ${PROJECT_SOURCE_DIR}/tests/malformed/spec)
 
+# The mesh readers share one target source, the file extension picking the reader.
+set(HEXSMOOTH_FUZZ_EXT_vtk .vtk)
+set(HEXSMOOTH_FUZZ_EXT_vtu .vtu)
+set(HEXSMOOTH_FUZZ_EXT_exodus .exo)
+
 foreach(target vtk vtu exodus spec)
   set(exe fuzz_${target})
+  if(target STREQUAL "spec")
+    set(source fuzz_spec.cpp)
+  else()
+    set(source fuzz_mesh_file.cpp)
+  endif()
   if(HEXSMOOTH_FUZZ)
-    add_executable(${exe} fuzz_${target}.cpp)
+    add_executable(${exe} ${source})
     target_link_options(${exe} PRIVATE -fsanitize=fuzzer)
   else()
-    add_executable(${exe} fuzz_${target}.cpp replay_main.cpp)
+    add_executable(${exe} ${source} replay_main.cpp)
+  endif()
+  if(DEFINED HEXSMOOTH_FUZZ_EXT_${target})
+    target_compile_definitions(${exe} PRIVATE HEXSMOOTH_FUZZ_EXT="${HEXSMOOTH_FUZZ_EXT_${target}}")
   endif()
   target_link_libraries(${exe} PRIVATE hexsmooth_core)
   target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
