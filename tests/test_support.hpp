@@ -1,10 +1,12 @@
 // Helpers shared by the tests: paths of the shared meshes and of the CLI, running a command.
 #pragma once
 
+#include <dirent.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -12,6 +14,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "mesh/hex_mesh.hpp"
 
@@ -82,6 +85,18 @@ inline bool path_exists(const std::string& path) {
   return stat(path.c_str(), &st) == 0;
 }
 
+// The names in a folder, sorted, hidden ones (".keep") left out; none when it cannot be read.
+inline std::vector<std::string> names_in(const std::string& dir) {
+  std::vector<std::string> names;
+  if (DIR* d = opendir(dir.c_str())) {
+    while (dirent* e = readdir(d))
+      if (e->d_name[0] != '.') names.emplace_back(e->d_name);
+    closedir(d);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
 // A fresh, empty folder under the test temp dir.
 inline std::string fresh_dir(const std::string& name) {
   const std::string d = ::testing::TempDir() + name;
@@ -91,6 +106,25 @@ inline std::string fresh_dir(const std::string& name) {
 
 inline bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// Two meshes equal bit for bit: coordinates (memcmp), hexes, global ids and fixed flags.
+inline void expect_same_mesh(const HexMesh& a, const HexMesh& b) {
+  EXPECT_TRUE(same_bits(a.x, b.x));
+  EXPECT_TRUE(same_bits(a.y, b.y));
+  EXPECT_TRUE(same_bits(a.z, b.z));
+  EXPECT_EQ(a.hex_nodes, b.hex_nodes);
+  EXPECT_EQ(a.node_gid, b.node_gid);
+  EXPECT_EQ(a.hex_gid, b.hex_gid);
+  EXPECT_EQ(a.fixed, b.fixed);
+}
+
+// A gtest parameter name from a string parameter: "binary-zlib" -> "binary_zlib".
+inline std::string param_name(const ::testing::TestParamInfo<const char*>& info) {
+  std::string s = info.param;
+  for (char& c : s)
+    if (!isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
 }
 
 // Named node and side sets equal: names, members and sides, in order.

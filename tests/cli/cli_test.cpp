@@ -20,15 +20,6 @@ using test::slurp;
 bool exists(const std::string& path) { return test::path_exists(path); }
 std::string fresh_dir(const std::string& name) { return test::fresh_dir("cli_" + name); }
 
-int entries(const std::string& dir) {
-  int n = 0;
-  if (DIR* d = opendir(dir.c_str())) {
-    while (dirent* e = readdir(d)) n += e->d_name[0] != '.';
-    closedir(d);
-  }
-  return n;
-}
-
 std::string tangled() { return slurp(test::mesquite("hex_5_tangled.vtk")); }
 
 struct BadInput {
@@ -53,7 +44,8 @@ TEST_P(BadInputs, ExitTwoWithOneLineAndNoOutput) {
   EXPECT_NE(r.output.find(in), std::string::npos) << "message does not name the file: " << r.output;
   EXPECT_NE(r.output.find(c.must_say), std::string::npos) << r.output;
   EXPECT_FALSE(exists(dir + "/out.vtu"));
-  EXPECT_EQ(entries(dir), content.empty() ? 0 : 1) << "something was left in " << dir;
+  EXPECT_EQ(test::names_in(dir).size(), content.empty() ? 0u : 1u)
+      << "something was left in " << dir;
   const auto q = run_cli("quality " + in);
   EXPECT_EQ(q.exit_code, 2) << q.output;
 }

@@ -34,21 +34,10 @@ bool is_sidecar(const std::string& name) {
   return false;
 }
 
-std::vector<std::string> entries(const std::string& dir) {
-  std::vector<std::string> names;
-  if (DIR* d = opendir(dir.c_str())) {
-    while (dirent* e = readdir(d))
-      if (e->d_name[0] != '.') names.emplace_back(e->d_name);
-    closedir(d);
-  }
-  std::sort(names.begin(), names.end());
-  return names;
-}
-
 std::vector<Malformed> all_malformed() {
   std::vector<Malformed> out;
-  for (const std::string& kind : entries(malformed_dir()))
-    for (const std::string& file : entries(malformed_dir() + "/" + kind))
+  for (const std::string& kind : test::names_in(malformed_dir()))
+    for (const std::string& file : test::names_in(malformed_dir() + "/" + kind))
       if (!is_sidecar(file)) out.push_back({kind, file});
   return out;
 }
@@ -96,7 +85,7 @@ TEST_P(MalformedInput, ExitTwoWithOneLineNamingTheFile) {
     EXPECT_NE(r.output.find(expect), std::string::npos) << "expected '" << expect << "' in\n"
                                                         << r.output;
   }
-  EXPECT_TRUE(entries(out_dir).empty()) << "a failed run left a file behind";
+  EXPECT_TRUE(test::names_in(out_dir).empty()) << "a failed run left a file behind";
 }
 
 std::string case_name(const ::testing::TestParamInfo<Malformed>& info) {

@@ -17,19 +17,9 @@
 namespace hexsmooth {
 namespace {
 
-std::vector<std::string> names_in(const std::string& dir) {
-  std::vector<std::string> out;
-  if (DIR* d = opendir(dir.c_str())) {
-    while (dirent* e = readdir(d))
-      if (e->d_name[0] != '.') out.emplace_back(e->d_name);
-    closedir(d);
-  }
-  return out;
-}
-
 // Size of the first OUT.tmp-XXXXXX in dir, -1 when there is none.
 long long temp_size(const std::string& dir) {
-  for (const std::string& n : names_in(dir))
+  for (const std::string& n : test::names_in(dir))
     if (n.find(".tmp-") != std::string::npos) {
       struct stat st;
       if (stat((dir + "/" + n).c_str(), &st) == 0) return st.st_size;
@@ -93,7 +83,7 @@ TEST_P(KilledWhileWriting, LeavesNoTemporaryAndTheOldOutputIntact) {
     break;
   }
   ASSERT_TRUE(killed_in_write) << "every run finished before its temporary file had data";
-  EXPECT_EQ(names_in(dir), std::vector<std::string>{"part.vtk"});
+  EXPECT_EQ(test::names_in(dir), std::vector<std::string>{"part.vtk"});
   EXPECT_EQ(test::slurp(out), old_text);
 }
 

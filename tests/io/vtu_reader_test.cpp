@@ -13,16 +13,6 @@
 namespace hexsmooth {
 namespace {
 
-void expect_same_mesh(const HexMesh& a, const HexMesh& b) {
-  EXPECT_TRUE(test::same_bits(a.x, b.x));
-  EXPECT_TRUE(test::same_bits(a.y, b.y));
-  EXPECT_TRUE(test::same_bits(a.z, b.z));
-  EXPECT_EQ(a.hex_nodes, b.hex_nodes);
-  EXPECT_EQ(a.node_gid, b.node_gid);
-  EXPECT_EQ(a.hex_gid, b.hex_gid);
-  EXPECT_EQ(a.fixed, b.fixed);
-}
-
 class RoundTrip : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RoundTrip, EveryWrittenFormatReadsBackBitForBit) {
@@ -30,7 +20,7 @@ TEST_P(RoundTrip, EveryWrittenFormatReadsBackBitForBit) {
   const std::string dir = test::fresh_dir(std::string("roundtrip") + GetParam());
   const std::string path = dir + "/pave2" + GetParam();
   write_mesh(path, mesh, {});
-  expect_same_mesh(read_mesh(path), mesh);
+  test::expect_same_mesh(read_mesh(path), mesh);
 }
 
 INSTANTIATE_TEST_SUITE_P(Formats, RoundTrip, ::testing::Values(".vtu", ".vtk", ".exo"),
@@ -67,13 +57,7 @@ TEST_P(MeshioVtu, ReadsTheMeshItWasWrittenFrom) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Encodings, MeshioVtu,
-                         ::testing::Values("ascii", "binary-raw", "binary-zlib"),
-                         [](const auto& info) {
-                           std::string s = info.param;
-                           for (char& c : s)
-                             if (c == '-') c = '_';
-                           return s;
-                         });
+                         ::testing::Values("ascii", "binary-raw", "binary-zlib"), test::param_name);
 
 // VTK 9's own writer (tests/data/vtk9/make_files.py), in the encodings ParaView uses.
 class Vtk9Vtu : public ::testing::TestWithParam<const char*> {};
@@ -96,12 +80,7 @@ INSTANTIATE_TEST_SUITE_P(Encodings, Vtk9Vtu,
                          ::testing::Values("appended-raw", "appended-raw-zlib", "appended-base64",
                                            "appended-base64-zlib", "inline-base64",
                                            "inline-base64-zlib"),
-                         [](const auto& info) {
-                           std::string s = info.param;
-                           for (char& c : s)
-                             if (c == '-') c = '_';
-                           return s;
-                         });
+                         test::param_name);
 
 std::string write_vtu(const std::string& name, const std::string& text) {
   const std::string path = test::fresh_dir("vtu_" + name) + "/" + name + ".vtu";

@@ -19,14 +19,7 @@ TEST(Writers, LegacyRoundTripIsBitwise) {
   for (double& v : m.x) v = v * 0.1 + 1e-7;  // values without short decimal forms
   const std::string path = ::testing::TempDir() + "round.vtk";
   write_mesh(path, m, hex_scaled_jacobians(m));
-  const HexMesh r = read_mesh(path);
-  EXPECT_TRUE(test::same_bits(m.x, r.x));
-  EXPECT_TRUE(test::same_bits(m.y, r.y));
-  EXPECT_TRUE(test::same_bits(m.z, r.z));
-  EXPECT_EQ(m.hex_nodes, r.hex_nodes);
-  EXPECT_EQ(m.fixed, r.fixed);
-  EXPECT_EQ(m.node_gid, r.node_gid);
-  EXPECT_EQ(m.hex_gid, r.hex_gid);
+  test::expect_same_mesh(read_mesh(path), m);
 }
 
 TEST(Writers, VtuHasPointsCellsAndScaledJacobian) {
