@@ -41,18 +41,32 @@ VertexCandidate VertexCandidate::get(ByteUnpacker& in) {
   return v;
 }
 
-std::vector<VertexCandidate> vertex_candidates(const BoundaryView& b, const Classification& c) {
-  std::vector<VertexCandidate> mine;
+namespace {
+
+// Calls add(n, p0, p, ids) for each outer node at `level` (3 vertex, 2 curve) that this rank
+// speaks for and that projects onto its entity: p0 where it is, p the projection, ids the surfaces.
+template <class Add>
+void for_each_projected_node(const BoundaryView& b, const Classification& c, int level, Add&& add) {
   const HexMesh& m = b.mesh;
   for (int32_t n = b.pillow.grid_nodes; n < m.num_nodes(); ++n) {
     const double p0[3] = {m.x[n], m.y[n], m.z[n]};
     double p[3];
     int ids[3];
-    if (c.level[n] != 3 || !b.pillow.speaks_for(n) ||
-        !project_node(b.g, b.h, c.around[n], p0, 3, p, ids))
+    if (c.level[n] != level || !b.pillow.speaks_for(n) ||
+        !project_node(b.g, b.h, c.around[n], p0, level, p, ids))
       continue;
-    mine.push_back({{ids[0], ids[1], ids[2]}, dist2(p, p0), m.node_gid[n]});
+    add(n, p0, p, ids);
   }
+}
+
+}  // namespace
+
+std::vector<VertexCandidate> vertex_candidates(const BoundaryView& b, const Classification& c) {
+  std::vector<VertexCandidate> mine;
+  for_each_projected_node(
+      b, c, 3, [&](int32_t n, const double* p0, const double* p, const int* ids) {
+        mine.push_back({{ids[0], ids[1], ids[2]}, dist2(p, p0), b.mesh.node_gid[n]});
+      });
   return mine;
 }
 
@@ -91,16 +105,10 @@ CurveCandidate CurveCandidate::get(ByteUnpacker& in) {
 
 std::vector<CurveCandidate> curve_candidates(const BoundaryView& b, const Classification& c) {
   std::vector<CurveCandidate> mine;
-  const HexMesh& m = b.mesh;
-  for (int32_t n = b.pillow.grid_nodes; n < m.num_nodes(); ++n) {
-    const double p0[3] = {m.x[n], m.y[n], m.z[n]};
-    double p[3];
-    int ids[3];
-    if (c.level[n] != 2 || !b.pillow.speaks_for(n) ||
-        !project_node(b.g, b.h, c.around[n], p0, 2, p, ids))
-      continue;
-    mine.push_back({{ids[0], ids[1]}, dist2(p, p0), m.node_gid[n], {p[0], p[1], p[2]}});
-  }
+  for_each_projected_node(
+      b, c, 2, [&](int32_t n, const double* p0, const double* p, const int* ids) {
+        mine.push_back({{ids[0], ids[1]}, dist2(p, p0), b.mesh.node_gid[n], {p[0], p[1], p[2]}});
+      });
   return mine;
 }
 
