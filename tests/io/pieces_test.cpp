@@ -204,18 +204,21 @@ TEST(Pieces, FindPiecesRefusesHugeRankCountsAndClosesTheFolder) {
   EXPECT_EQ(open_descriptors(), before);
 }
 
+// Overwrites one int of a netCDF variable in place (a piece broken on purpose).
+void poke_int(const std::string& path, const char* name, size_t index, int value) {
+  int nc = -1, var = -1;
+  ASSERT_EQ(nc_open(path.c_str(), NC_WRITE, &nc), NC_NOERR);
+  ASSERT_EQ(nc_inq_varid(nc, name, &var), NC_NOERR);
+  ASSERT_EQ(nc_put_var1_int(nc, var, &index, &value), NC_NOERR);
+  nc_close(nc);
+}
+
 // A piece file whose communication map names a node the piece does not have.
 TEST(Pieces, ReadPieceRefusesCommunicationMapNodesOutOfRange) {
   const Pieces p = cut_bracket();
   const std::string base = write_all(p, "cmap_pieces.exo");
   const std::string path = piece_path(base, kRanks, 1);
-  int nc = -1, var = -1;
-  ASSERT_EQ(nc_open(path.c_str(), NC_WRITE, &nc), NC_NOERR);
-  ASSERT_EQ(nc_inq_varid(nc, "n_comm_nids", &var), NC_NOERR);
-  const size_t index = 0;
-  const int node = 999999;
-  ASSERT_EQ(nc_put_var1_int(nc, var, &index, &node), NC_NOERR);
-  nc_close(nc);
+  ASSERT_NO_FATAL_FAILURE(poke_int(path, "n_comm_nids", 0, 999999));
   NemesisMaps maps;
   expect_input_error([&] { read_exodus_piece(path, maps); },
                      {path, "communication map 0", "entry 1", "node 999999"});
@@ -229,13 +232,7 @@ TEST(Pieces, ReadPieceRefusesRepeatedCommunicationMapIds) {
   ASSERT_EQ(p.maps[1].neighbours, (std::vector<int>{0, 2}));
   const std::string base = write_all(p, "cmap_ids_pieces.exo");
   const std::string path = piece_path(base, kRanks, 1);
-  int nc = -1, var = -1;
-  ASSERT_EQ(nc_open(path.c_str(), NC_WRITE, &nc), NC_NOERR);
-  ASSERT_EQ(nc_inq_varid(nc, "n_comm_ids", &var), NC_NOERR);
-  const size_t index = 1;
-  const int id = 0;
-  ASSERT_EQ(nc_put_var1_int(nc, var, &index, &id), NC_NOERR);
-  nc_close(nc);
+  ASSERT_NO_FATAL_FAILURE(poke_int(path, "n_comm_ids", 1, 0));
   NemesisMaps maps;
   expect_input_error([&] { read_exodus_piece(path, maps); },
                      {path, "communication map id 0 appears more than once"});
