@@ -13,7 +13,7 @@ include(HexsmoothFlags)
 option(HEXSMOOTH_BUILD_TESTS "Build the test suite" ON)
 option(HEXSMOOTH_BUILD_BENCH "Build the benchmarks" ON)
 set(HEXSMOOTH_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tests/data" CACHE PATH
-    "Folder of the real meshes used by tests and benchmarks (copied from ../shared/data)")
+    "Folder of the real meshes used by tests and benchmarks (tests/data, with their notices)")
 
 find_package(CLI11 REQUIRED)
 find_package(OpenCL REQUIRED)

@@ -19,7 +19,7 @@ namespace {
 
 struct Case {
   const char* file;
-  double mesquite_min_js, mesquite_seconds;  // ShapeImprover, shared/data/mesquite/README.md
+  double mesquite_min_js, mesquite_seconds;  // ShapeImprover, tests/data/mesquite/README.md
 };
 
 const Case kCases[] = {{"hex_5_tangled.vtk", 0.9989, 0.01},

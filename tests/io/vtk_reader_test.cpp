@@ -1,4 +1,4 @@
-// The reader on every shared Mesquite mesh (figures from shared/data/mesquite/README.md) and on
+// The reader on every shared Mesquite mesh (figures from tests/data/mesquite/README.md) and on
 // hand-made files of each dialect, ASCII and binary.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
