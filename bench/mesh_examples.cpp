@@ -50,7 +50,7 @@ int main(int argc, char** argv) {
         const double p[3] = {gen.mesh.x[n], gen.mesh.y[n], gen.mesh.z[n]};
         double grad[3];
         int s;
-        worst_phi = std::max(worst_phi, std::fabs(g.eval(p, grad, &s)) / gen.grid.h);
+        worst_phi = std::max(worst_phi, std::fabs(g.phi(p, grad, &s)) / gen.grid.h);
       }
       std::printf(
           "{\"example\": \"%s\", \"cells\": %d, \"backend\": \"%s\", \"hexes\": %d, "

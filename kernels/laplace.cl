@@ -3,7 +3,7 @@
  * hs_laplace_plain: one work-item per node of a node set (set_nodes[set_begin .. +set_count)).
  *   Reads  x, y, z (old positions), the edge-neighbour CSR, edge2 (the node's mean squared edge
  *          length from the input, the scale of the convergence measure); for boundary nodes
- *          (kind, sa, sb) their entity-neighbour CSR (gn) and the geometry program.
+ *          (kind, sa, sb) their entity-neighbour CSR (gn) and the geometry (geometry.h).
  *   Writes nx, ny, nz at the set's nodes: the mean of the neighbours' old positions (boundary
  *          nodes: of their entity neighbours, relaxed onto the entity);
  *          group_moved / group_max_rel2: per work-group count of moved nodes and largest squared
@@ -22,25 +22,23 @@
 #include "common/node_steps.h"
 #include "common/reduce.h"
 
-__kernel void hs_laplace_plain(__global const double *x, __global const double *y,
-                               __global const double *z, __global double *nx, __global double *ny,
-                               __global double *nz, __global const int *nn_offsets,
-                               __global const int *nn_nodes, __global const double *edge2,
-                               __global const int *set_nodes, int set_begin, int set_count,
-                               __global int *group_moved, __global double *group_max_rel2,
-                               __local int *scratch_int, __local double *scratch_double,
-                               int group_base, __global const int *gn_offsets,
-                               __global const int *gn_nodes, __global const double *prog,
-                               int geom_count, __global const unsigned char *kind,
-                               __global const int *sa, __global const int *sb) {
+__kernel void hs_laplace_plain(
+    __global const double *x, __global const double *y, __global const double *z,
+    __global double *nx, __global double *ny, __global double *nz, __global const int *nn_offsets,
+    __global const int *nn_nodes, __global const double *edge2, __global const int *set_nodes,
+    int set_begin, int set_count, __global int *group_moved, __global double *group_max_rel2,
+    __local int *scratch_int, __local double *scratch_double, int group_base,
+    __global const int *gn_offsets, __global const int *gn_nodes, HS_GEOMETRY_KERNEL_PARAMS,
+    __global const unsigned char *kind, __global const int *sa, __global const int *sb) {
   const int i = (int)get_global_id(0);
+  const hs_geometry geometry = HS_GEOMETRY_OF_KERNEL_PARAMS, *geom = &geometry;
   int moved = 0;
   double rel2 = 0.0;
   if (i < set_count) {
     const int node = set_nodes[set_begin + i];
     double p[3];
     moved = hs_laplace_step(x, y, z, 0, 0, 0, 0, nn_offsets, nn_nodes, gn_offsets, gn_nodes, edge2,
-                            prog, geom_count, kind, sa, sb, 0, 0, node, p, &rel2);
+                            geom, kind, sa, sb, 0, 0, node, p, &rel2);
     nx[node] = p[0];
     ny[node] = p[1];
     nz[node] = p[2];
@@ -57,17 +55,18 @@ __kernel void hs_laplace_smart(
     __local int *scratch_int, __local double *scratch_double, int group_base,
     __global const int *hex_nodes, __global const int *nh_offsets, __global const int *nh_hexes,
     __global const unsigned char *nh_corner, int mode, __global const int *gn_offsets,
-    __global const int *gn_nodes, __global const double *prog, int geom_count,
-    __global const unsigned char *kind, __global const int *sa, __global const int *sb) {
+    __global const int *gn_nodes, HS_GEOMETRY_KERNEL_PARAMS, __global const unsigned char *kind,
+    __global const int *sa, __global const int *sb) {
   const int i = (int)get_global_id(0);
+  const hs_geometry geometry = HS_GEOMETRY_OF_KERNEL_PARAMS, *geom = &geometry;
   int moved = 0;
   double rel2 = 0.0;
   if (i < set_count) {
     const int node = set_nodes[set_begin + i];
     double p[3];
-    moved = hs_laplace_step(x, y, z, hex_nodes, nh_offsets, nh_hexes, nh_corner, nn_offsets,
-                            nn_nodes, gn_offsets, gn_nodes, edge2, prog, geom_count, kind, sa, sb,
-                            1, mode, node, p, &rel2);
+    moved =
+        hs_laplace_step(x, y, z, hex_nodes, nh_offsets, nh_hexes, nh_corner, nn_offsets, nn_nodes,
+                        gn_offsets, gn_nodes, edge2, geom, kind, sa, sb, 1, mode, node, p, &rel2);
     nx[node] = p[0];
     ny[node] = p[1];
     nz[node] = p[2];

@@ -24,10 +24,10 @@ __kernel void hs_gradient(__global const double *x, __global const double *y,
                           __global const double *alpha, __global const double *target,
                           double eps_rel, int mode, __global double *f0, __global int *neg0,
                           __global double *dir, __global unsigned char *has_dir,
-                          __global const double *prog, int geom_count,
-                          __global const unsigned char *kind, __global const int *sa,
-                          __global const int *sb) {
+                          HS_GEOMETRY_KERNEL_PARAMS, __global const unsigned char *kind,
+                          __global const int *sa, __global const int *sb) {
   const int i = (int)get_global_id(0);
+  const hs_geometry geometry = HS_GEOMETRY_OF_KERNEL_PARAMS, *geom = &geometry;
   if (i >= set_count) return;
   const int node = set_nodes[set_begin + i];
   int ok = 0;
@@ -44,17 +44,20 @@ __kernel void hs_gradient(__global const double *x, __global const double *y,
   has_dir[i] = (unsigned char)ok;
 }
 
-__kernel void hs_line_search(
-    __global const double *x, __global const double *y, __global const double *z,
-    __global const int *hex_nodes, __global const int *nh_offsets, __global const int *nh_hexes,
-    __global const unsigned char *nh_corner, __global const int *set_nodes, int set_begin,
-    int set_count, __global const double *alpha, __global const double *target, int steps, int mode,
-    __global const double *f0, __global const int *neg0, __global const double *dir,
-    __global const unsigned char *has_dir, __global double *nx, __global double *ny,
-    __global double *nz, __global int *group_moved, __local int *scratch_int, int group_base,
-    __global const double *prog, int geom_count, __global const unsigned char *kind,
-    __global const int *sa, __global const int *sb) {
+__kernel void hs_line_search(__global const double *x, __global const double *y,
+                             __global const double *z, __global const int *hex_nodes,
+                             __global const int *nh_offsets, __global const int *nh_hexes,
+                             __global const unsigned char *nh_corner, __global const int *set_nodes,
+                             int set_begin, int set_count, __global const double *alpha,
+                             __global const double *target, int steps, int mode,
+                             __global const double *f0, __global const int *neg0,
+                             __global const double *dir, __global const unsigned char *has_dir,
+                             __global double *nx, __global double *ny, __global double *nz,
+                             __global int *group_moved, __local int *scratch_int, int group_base,
+                             HS_GEOMETRY_KERNEL_PARAMS, __global const unsigned char *kind,
+                             __global const int *sa, __global const int *sb) {
   const int i = (int)get_global_id(0);
+  const hs_geometry geometry = HS_GEOMETRY_OF_KERNEL_PARAMS, *geom = &geometry;
   int moved = 0;
   if (i < set_count) {
     const int node = set_nodes[set_begin + i];

@@ -35,7 +35,9 @@ BoundaryModel complete_model(const BoundaryModel* model, int32_t num_nodes) {
     m.kind.assign(num_nodes, HS_KIND_VOLUME);
     m.sa.assign(num_nodes, -1), m.sb.assign(num_nodes, -1);
   }
-  if (m.program.empty()) m.program.assign(HS_GEOM_STRIDE, 0.0);  // never read: no boundary kinds
+  // Never read without boundary kinds, but a device buffer cannot be empty.
+  if (m.geometry.reals.empty()) m.geometry.reals.assign(1, 0.0);
+  if (m.geometry.ints.empty()) m.geometry.ints.assign(1, 0);
   return m;
 }
 

@@ -16,9 +16,7 @@ namespace {
 #define ARGS                                                                       \
   x_.data(), y_.data(), z_.data(), mesh_.hex_nodes.data(), adj_.nh_offsets.data(), \
       adj_.nh_hexes.data(), adj_.nh_corner.data()
-#define KIND_ARGS                                                                        \
-  in_.model.program.data(), in_.model.count, in_.model.kind.data(), in_.model.sa.data(), \
-      in_.model.sb.data()
+#define KIND_ARGS &geom_, in_.model.kind.data(), in_.model.sa.data(), in_.model.sb.data()
 
 class ReferenceBackend final : public SmoothBackend {
  public:
@@ -33,7 +31,8 @@ class ReferenceBackend final : public SmoothBackend {
         alpha_(mesh_.num_nodes(), 0.0),
         target_(mesh_.num_nodes(), 0.0),
         edge2_(mean_edge2(mesh_, adj_)),
-        marked_(mesh_.num_nodes(), 0) {}
+        marked_(mesh_.num_nodes(), 0),
+        geom_(in_.model.geometry.view()) {}
 
   const char* name() const override { return "reference"; }
 
@@ -126,13 +125,12 @@ class ReferenceBackend final : public SmoothBackend {
                   *gn_nodes = in_.entity.nodes.data(), *sa = in_.model.sa.data(),
                   *sb = in_.model.sb.data();
     const uint8_t *nh_corner = adj_.nh_corner.data(), *kind = in_.model.kind.data();
-    const double* prog = in_.model.program.data();
-    const int count = in_.model.count, mode = plan_.objective_mode;
+    const int mode = plan_.objective_mode;
     for (int32_t n : set) {
       double p[3], rel2;
       if (hs_laplace_step(x, y, z, hex_nodes, nh_offsets, nh_hexes, nh_corner, nn_offsets, nn_nodes,
-                          gn_offsets, gn_nodes, edge2, prog, count, kind, sa, sb, kSmart, mode, n,
-                          p, &rel2))
+                          gn_offsets, gn_nodes, edge2, &geom_, kind, sa, sb, kSmart, mode, n, p,
+                          &rel2))
         record(n, p, rel2, r);
     }
   }
@@ -162,6 +160,7 @@ class ReferenceBackend final : public SmoothBackend {
   std::vector<double> alpha_, target_, edge2_;
   std::vector<uint8_t> marked_;
   std::vector<Move> moves_;
+  const hs_geometry geom_;  // a view of in_.model.geometry
 };
 
 #undef ARGS

@@ -16,7 +16,7 @@ std::vector<int32_t> face_surfaces(const Geometry& g, double h, const HexMesh& m
     for (int32_t n : faces.nodes[b]) c[0] += m.x[n] / 4, c[1] += m.y[n] / 4, c[2] += m.z[n] / 4;
     project_onto_boundary(g, h, c);
     double grad[3];
-    g.eval(c, grad, &surface[b]);
+    g.phi(c, grad, &surface[b]);
   }
   return surface;
 }

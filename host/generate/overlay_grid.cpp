@@ -60,7 +60,7 @@ double share_that_may_be_kept(const Geometry& g, const double n[3], double h,
       for (int i = 0; i < b[0]; ++i) {
         const double c[3] = {origin[0] + (i + 0.5) * size[0], origin[1] + (j + 0.5) * size[1],
                              origin[2] + (k + 0.5) * size[2]};
-        near += g.eval(c, grad, &surface) < r;
+        near += g.phi(c, grad, &surface) < r;
       }
   return double(near) / (double(b[0]) * b[1] * b[2]);
 }
@@ -135,7 +135,7 @@ void classify_cells(const Geometry& g, OverlayGrid& grid, int64_t begin, int64_t
                          s.origin[2] + (k + 0.5) * s.h};
     double grad[3];
     int surface;
-    const double phi = g.eval(c, grad, &surface);
+    const double phi = g.phi(c, grad, &surface);
     uint8_t inside = 0;
     if (std::fabs(phi) > s.h) {  // phi is a distance bound: the whole cell is on one side
       inside = phi < 0 ? kAll : 0;
@@ -144,7 +144,7 @@ void classify_cells(const Geometry& g, OverlayGrid& grid, int64_t begin, int64_t
         const double p[3] = {s.origin[0] + (i + (c3 % kSub + 0.5) / kSub) * s.h,
                              s.origin[1] + (j + (c3 / kSub % kSub + 0.5) / kSub) * s.h,
                              s.origin[2] + (k + (c3 / (kSub * kSub) + 0.5) / kSub) * s.h};
-        inside += g.eval(p, grad, &surface) < 0;
+        inside += g.phi(p, grad, &surface) < 0;
       }
     }
     grid.inside[id] = inside;

@@ -42,17 +42,17 @@ struct Landing {
 Landing landing(const Geometry& g, const double p0[3], const double p[3]) {
   double grad[3];
   int active;
-  return {dist2(p, p0), std::fabs(g.eval(p, grad, &active))};
+  return {dist2(p, p0), std::fabs(g.phi(p, grad, &active))};
 }
 
 }  // namespace
 
 void project_onto_boundary(const Geometry& g, double h, double p[3]) {
-  hs_project_phi(g.program.data(), g.count, generation_rule(h), p);
+  g.project_boundary(generation_rule(h), p);
 }
 
 bool project_onto_faces(const Geometry& g, double h, const int* ids, int m, double p[3]) {
-  return hs_project_faces(g.program.data(), g.count, ids, m, generation_rule(h), p) != 0;
+  return g.project(ids, m, generation_rule(h), p);
 }
 
 bool project_node(const Geometry& g, double h, const SurfaceCounts& around, const double p0[3],
@@ -72,7 +72,7 @@ bool project_node(const Geometry& g, double h, const SurfaceCounts& around, cons
     project_onto_boundary(g, h, p);
   }
   double grad[3];
-  g.eval(p, grad, &ids[0]);
+  g.phi(p, grad, &ids[0]);
   return true;
 }
 

@@ -9,18 +9,27 @@
 #include "util/errors.hpp"
 #include "util/input_file.hpp"
 
-extern "C" {
-#include "common/geometry.h"
-}
-
 namespace hexsmooth {
 
-double Geometry::eval(const double p[3], double grad[3], int* surface) const {
-  return hs_geom_eval(program.data(), count, p, grad, surface);
+double Geometry::phi(const double p[3], double grad[3], int* surface) const {
+  if (host_phi) return host_phi->phi(p, grad, surface);
+  const hs_geometry g = buffers.view();
+  return hs_geometry_phi(&g, p, grad, surface);
 }
 
-double Geometry::face(int surface, const double p[3], double grad[3]) const {
-  return hs_geom_face(program.data(), count, surface, p, grad);
+double Geometry::surface_distance(int surface, const double p[3], double grad[3]) const {
+  const hs_geometry g = buffers.view();
+  return hs_geometry_surface_distance(&g, surface, p, grad);
+}
+
+bool Geometry::project_boundary(const hs_projection_rule& rule, double p[3]) const {
+  const hs_geometry g = buffers.view();
+  return hs_geometry_project_boundary(&g, rule, p) != 0;
+}
+
+bool Geometry::project(const int* ids, int m, const hs_projection_rule& rule, double p[3]) const {
+  const hs_geometry g = buffers.view();
+  return hs_geometry_project(&g, ids, m, rule, p) != 0;
 }
 
 namespace {
@@ -311,7 +320,7 @@ class Parser {
 
  private:
   // The evaluator keeps one value per primitive until an operation folds two into one, in a
-  // fixed array of HS_GEOM_MAX_STACK (kernels/common/geometry.h, which does not check): a program
+  // fixed array of HS_GEOM_MAX_STACK (kernels/common/csg_geometry.h, which does not check): a program
   // needing more would write past it. Tracked as the program is emitted, in evaluation order.
   void push_value(const std::string& where) {
     if (++stack_ > HS_GEOM_MAX_STACK)
@@ -323,8 +332,8 @@ class Parser {
   void emit_op(int op) {
     std::vector<double> ins(HS_GEOM_STRIDE, 0.0);
     ins[0] = op;
-    g_.program.insert(g_.program.end(), ins.begin(), ins.end());
-    ++g_.count;
+    g_.buffers.reals.insert(g_.buffers.reals.end(), ins.begin(), ins.end());
+    ++g_.buffers.count;
     --stack_;  // two values in, one out
   }
 
@@ -437,8 +446,8 @@ class Parser {
     for (int a = 0; a < 3; ++a) ins[12 + a] = world.t[a];
     ins[15] = world.s;
     for (int k = 0; k < 6; ++k) ins[16 + k] = par[k];
-    g_.program.insert(g_.program.end(), ins.begin(), ins.end());
-    ++g_.count;
+    g_.buffers.reals.insert(g_.buffers.reals.end(), ins.begin(), ins.end());
+    ++g_.buffers.count;
     single_volume = volume < 0 ? -1 : volume * world.s * world.s * world.s;
 
     // Surface names: the node's "surfaces" list, else "<name>.<face>".

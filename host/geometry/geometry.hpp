@@ -1,29 +1,47 @@
-// host/geometry: implicit geometry from a JSON spec: constructive solid geometry over analytic
-// primitives, flattened into the postfix program that kernels/common/geometry.h evaluates on the
-// host and in the OpenCL kernels. Owns the surface names and the bounding box.
+// host/geometry: the geometry interface generation and smoothing use without knowing the kind
+// (kernels/common/geometry.h), and its kinds. A CSG spec (JSON: analytic primitives, unions,
+// intersections, differences) is the first kind, flattened into the postfix program that
+// kernels/common/csg_geometry.h evaluates on the host and in the OpenCL kernels.
 #pragma once
 
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "geometry/geometry_buffers.hpp"
+
 namespace hexsmooth {
 
+// Inside/outside where a kind's device buffers cannot tell it (say, winding numbers over a
+// triangle surface that only the host builds): the kind's phi replaces the buffers' one.
+struct HostPhi {
+  virtual ~HostPhi() = default;
+  virtual double phi(const double p[3], double grad[3], int* surface) const = 0;
+};
+
+// A part: what it is on a device (buffers), what its surfaces are called, where it lies. Every
+// question generation asks goes through the methods below; a kind only fills the fields.
 struct Geometry {
   std::string name;
-  std::string origin;                      // where the spec came from (a path), for messages
-  std::vector<double> program;             // HS_GEOM_STRIDE doubles per instruction
-  int count = 0;                           // instructions
+  std::string origin;                      // where it came from (a path), for messages
+  GeometryBuffers buffers;                 // what the kernels evaluate (kernels/common/geometry.h)
+  std::shared_ptr<const HostPhi> host_phi;  // null: phi from the buffers
   std::vector<std::string> surface_names;  // by surface id
   std::array<double, 3> lo{}, hi{};        // bounding box of the volume
   // Analytic volume where known (one primitive, or "volume" in the file): for checks only; the
   // memory guard never trusts it.
   double volume = -1;
 
-  // phi (< 0 inside), gradient and active surface id.
-  double eval(const double p[3], double grad[3], int* surface) const;
-  // The smooth function of one surface (its primitive face), with gradient.
-  double face(int surface, const double p[3], double grad[3]) const;
+  // phi (< 0 inside; near the boundary |phi| bounds the distance to it), its gradient and the
+  // surface active at p.
+  double phi(const double p[3], double grad[3], int* surface) const;
+  // The signed distance-like function of one surface alone, with its gradient.
+  double surface_distance(int surface, const double p[3], double grad[3]) const;
+  // Onto phi = 0, or onto the entity of m = 1..3 surfaces (a surface, the curve where two meet,
+  // the vertex where three meet), under the caller's rule; false where it did not converge.
+  bool project_boundary(const hs_projection_rule& rule, double p[3]) const;
+  bool project(const int* ids, int m, const hs_projection_rule& rule, double p[3]) const;
   int surfaces() const { return static_cast<int>(surface_names.size()); }
 };
 

@@ -6,13 +6,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "geometry/geometry_buffers.hpp"
+
 namespace hexsmooth {
 
-// Per node: its kind and surfaces (kernels/common/boundary_ops.h), with the CSG program they refer
+// Per node: its kind and surfaces (kernels/common/boundary_ops.h), with the geometry they refer
 // to. Without one every free node is a volume node.
 struct BoundaryModel {
-  std::vector<double> program;  // the CSG program of kernels/common/geometry.h
-  int count = 0;                // its instructions
+  GeometryBuffers geometry;
   std::vector<uint8_t> kind;    // HS_KIND_* per node
   std::vector<int32_t> sa, sb;  // the surface(s) of surface / curve nodes, -1 otherwise
 };

@@ -109,7 +109,7 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
   run.phases_before.push_back({"local part", hooks.max(seconds_since(t0))});
   BoundaryModel local_model;  // the geometry model on this rank's nodes
   if (model) {
-    local_model.program = model->program, local_model.count = model->count;
+    local_model.geometry = model->geometry;
     for (int32_t n : lp.global_node) {
       local_model.kind.push_back(model->kind[n]);
       local_model.sa.push_back(model->sa[n]), local_model.sb.push_back(model->sb[n]);

@@ -1,7 +1,8 @@
 /* Per-node smoothing operations shared verbatim by the reference backend and the OpenCL kernels:
- * Laplacian target, nodal objective (paper eqs. 3-6), finite-difference gradient (eq. 7) and the
- * binary-chop line search with the negative-Jacobian guard. Each reads the OLD coordinates only and
- * returns a proposed position; the caller commits proposals after the whole (sub-)pass (Jacobi).
+ * Laplacian target, nodal objective (paper eqs. 3-6) and the smart-Laplacian acceptance (the
+ * gradient and line search, for nodes of every kind, are in boundary_ops.h). Each reads the OLD
+ * coordinates only and returns a proposed position; the caller commits proposals after the whole
+ * (sub-)pass (Jacobi).
  *
  * Mesh arrays (CSR, every list in canonical global-id order so sums never depend on storage order):
  *   x, y, z             node coordinates (structure of arrays)
@@ -126,58 +127,6 @@ HS_INLINE int hs_laplace_accept(HS_NODE_MESH_PARAMS, int node, const double p[3]
       hs_node_objective(HS_NODE_MESH_ARGS, node, x[node], y[node], z[node], s_t, mode, &neg0);
   const double f1 = hs_node_objective(HS_NODE_MESH_ARGS, node, p[0], p[1], p[2], s_t, mode, &neg1);
   return neg1 < neg0 || (neg1 == neg0 && f1 >= f0);
-}
-
-/* Gradient half of an optimization step (paper section 2, eq. 7): forward differences of the
- * nodal objective with offset eps = eps_rel * alpha_max along x, y, z. Writes the objective f0
- * and its negative-corner count at the old position, and the unit gradient d. Returns 0 where the
- * gradient vanishes (the node stays). */
-HS_INLINE int hs_node_gradient(HS_NODE_MESH_PARAMS, int node, double s_t, double alpha_max,
-                               double eps_rel, int mode, double *f0, int *neg0, double d[3]) {
-  const double x0 = x[node], y0 = y[node], z0 = z[node];
-  int neg;
-  *f0 = hs_node_objective(HS_NODE_MESH_ARGS, node, x0, y0, z0, s_t, mode, neg0);
-  const double eps = eps_rel * alpha_max;
-  if (!(eps > 0.0)) return 0;
-  const double gx =
-      (hs_node_objective(HS_NODE_MESH_ARGS, node, x0 + eps, y0, z0, s_t, mode, &neg) - *f0) / eps;
-  const double gy =
-      (hs_node_objective(HS_NODE_MESH_ARGS, node, x0, y0 + eps, z0, s_t, mode, &neg) - *f0) / eps;
-  const double gz =
-      (hs_node_objective(HS_NODE_MESH_ARGS, node, x0, y0, z0 + eps, s_t, mode, &neg) - *f0) / eps;
-  const double gn = hs_sqrt(gx * gx + gy * gy + gz * gz);
-  if (!(gn > 0.0)) return 0;
-  d[0] = gx / gn;
-  d[1] = gy / gn;
-  d[2] = gz / gn;
-  return 1;
-}
-
-/* Line-search half: trial points x0 + alpha * d for alpha = alpha_max, alpha_max/2, ... (steps of
- * them, a binary chop; d is a unit vector, so alpha is a length); the best trial that raises the
- * objective above f0 without raising the count of negative corners above neg0 wins. Returns 1 and
- * writes p when the node moves. */
-HS_INLINE int hs_node_line_search(HS_NODE_MESH_PARAMS, int node, double s_t, double alpha_max,
-                                  int steps, int mode, double f0, int neg0, const double d[3],
-                                  double p[3]) {
-  const double x0 = x[node], y0 = y[node], z0 = z[node];
-  double best = f0;
-  int moved = 0;
-  double alpha = alpha_max;
-  for (int s = 0; s < steps; ++s) {
-    int neg;
-    const double px = x0 + alpha * d[0], py = y0 + alpha * d[1], pz = z0 + alpha * d[2];
-    const double f = hs_node_objective(HS_NODE_MESH_ARGS, node, px, py, pz, s_t, mode, &neg);
-    if (neg <= neg0 && f > best) {
-      best = f;
-      p[0] = px;
-      p[1] = py;
-      p[2] = pz;
-      moved = 1;
-    }
-    alpha *= 0.5;
-  }
-  return moved;
 }
 
 /* Targeted set (paper: hexes with Js <= threshold, expanded by one layer of elements), in two

@@ -2,29 +2,26 @@
  * the kernels' work-items both run, so that a backend only loops or launches. Written once here
  * and shared verbatim (host: -ffp-contract=off; kernels: FP_CONTRACT OFF).
  *
- * A node's kind (boundary_ops.h) picks its entity. A volume node's entity is the whole space: its
- * Laplacian neighbours are all its edge neighbours and its relax is the identity, so it takes the
- * plain operations of node_ops.h (the gradient along x, y, z with no relax, the bits they always
- * had). Surface and curve nodes take the mean of their entity neighbours (gn CSR) and relax onto
- * the entity (boundary_ops.h). Vertices are never in a sub-pass's node set.
+ * A node's kind (boundary_ops.h) picks its entity: the whole space for a volume node, its surface
+ * or curve otherwise. Vertices are never in a sub-pass's node set.
  *
  * Arrays besides node_ops.h's mesh arrays (HS_NODE_MESH_PARAMS):
  *   nn_offsets/nn_nodes  the edge neighbours of each node
  *   gn_offsets/gn_nodes  the neighbours of a surface or curve node on its entity
  *   edge2                each node's mean squared edge length at the input (hs_node_mean_edge2)
- *   prog, geom_count     the CSG program of geometry.h and its instruction count
+ *   geom                 the geometry (geometry.h; the kernels build it from their arguments)
  *   kind, sa, sb         each node's HS_KIND_* and surface ids (-1 where it has none) */
 #ifndef HEXSMOOTH_NODE_STEPS_H
 #define HEXSMOOTH_NODE_STEPS_H
 
 #include "boundary_ops.h"
 
-#define HS_NODE_KIND_PARAMS                                                          \
-  HS_GLOBAL const double *prog, int geom_count, HS_GLOBAL const unsigned char *kind, \
-      HS_GLOBAL const int *sa, HS_GLOBAL const int *sb
-#define HS_NODE_KIND_ARGS prog, geom_count, kind, sa, sb
+#define HS_NODE_KIND_PARAMS                                                              \
+  const hs_geometry *geom, HS_GLOBAL const unsigned char *kind, HS_GLOBAL const int *sa, \
+      HS_GLOBAL const int *sb
+#define HS_NODE_KIND_ARGS geom, kind, sa, sb
 
-/* Laplacian step (plain or smart pass): p = the node's Laplacian target (hs_any_laplace_target);
+/* Laplacian step (plain or smart pass): p = the node's Laplacian target (hs_entity_laplace_target);
  * in a smart pass (smart = 1; then the hex CSR must be given) the old position instead where
  * hs_laplace_accept refuses the move. Returns 1 when the node moves, with its squared move over
  * edge2 in *rel2 (0 otherwise). A caller passing a constant smart gets only its own branch. */
@@ -33,8 +30,8 @@ HS_INLINE int hs_laplace_step(HS_NODE_MESH_PARAMS, HS_GLOBAL const int *nn_offse
                               HS_GLOBAL const int *gn_nodes, HS_GLOBAL const double *edge2,
                               HS_NODE_KIND_PARAMS, int smart, int mode, int node, double p[3],
                               double *rel2) {
-  hs_any_laplace_target(x, y, z, nn_offsets, nn_nodes, gn_offsets, gn_nodes, prog, geom_count, kind,
-                        sa, sb, edge2, node, p);
+  hs_entity_laplace_target(x, y, z, nn_offsets, nn_nodes, gn_offsets, gn_nodes, geom, kind[node],
+                           sa[node], sb[node], edge2[node], node, p);
   if (smart && !hs_laplace_accept(HS_NODE_MESH_ARGS, node, p, 0.0, mode)) {
     p[0] = x[node];
     p[1] = y[node];
@@ -69,28 +66,22 @@ HS_INLINE int hs_node_is_target(HS_GLOBAL const unsigned char *fixed,
          hs_node_near_bad_hex(hex_nodes, nh_offsets, nh_hexes, touches_bad, node);
 }
 
-/* Gradient half of an optimization step for a node of any kind: the objective f0 and its
- * negative-corner count at the old position, and the unit ascent direction d (volume: along x, y,
- * z; surface: in the tangent plane; curve: along the curve). Returns 0 where the node stays. */
+/* The two halves of an optimization step for a node of any kind (boundary_ops.h): the objective
+ * f0 and its negative-corner count at the old position and the unit ascent direction d (volume:
+ * along x, y, z; surface: in the tangent plane; curve: along the curve); then the line search,
+ * which writes p and returns 1 when the node moves. */
 HS_INLINE int hs_gradient_step(HS_NODE_MESH_PARAMS, HS_NODE_KIND_PARAMS, int node, double s_t,
                                double alpha_max, double eps_rel, int mode, double *f0, int *neg0,
                                double d[3]) {
-  if (kind[node] == HS_KIND_VOLUME)
-    return hs_node_gradient(HS_NODE_MESH_ARGS, node, s_t, alpha_max, eps_rel, mode, f0, neg0, d);
-  return hs_boundary_gradient(HS_NODE_MESH_ARGS, prog, geom_count, kind[node], sa[node], sb[node],
-                              node, s_t, alpha_max, eps_rel, mode, f0, neg0, d);
+  return hs_entity_gradient(HS_NODE_MESH_ARGS, geom, kind[node], sa[node], sb[node], node, s_t,
+                            alpha_max, eps_rel, mode, f0, neg0, d);
 }
 
-/* Line-search half for a node of any kind (boundary trials relaxed onto the entity). Returns 1 and
- * writes p when the node moves; p is untouched otherwise. */
 HS_INLINE int hs_line_search_step(HS_NODE_MESH_PARAMS, HS_NODE_KIND_PARAMS, int node, double s_t,
                                   double alpha_max, int steps, int mode, double f0, int neg0,
                                   const double d[3], double p[3]) {
-  if (kind[node] == HS_KIND_VOLUME)
-    return hs_node_line_search(HS_NODE_MESH_ARGS, node, s_t, alpha_max, steps, mode, f0, neg0, d,
-                               p);
-  return hs_boundary_line_search(HS_NODE_MESH_ARGS, prog, geom_count, kind[node], sa[node],
-                                 sb[node], node, s_t, alpha_max, steps, mode, f0, neg0, d, p);
+  return hs_entity_line_search(HS_NODE_MESH_ARGS, geom, kind[node], sa[node], sb[node], node, s_t,
+                               alpha_max, steps, mode, f0, neg0, d, p);
 }
 
 /* A whole optimization step (gradient, then line search) for a backend that needs no split. */

@@ -13,8 +13,8 @@ void evaluate_at_box_points(const hexsmooth::Geometry& g) {
     double p[3], grad[3];
     for (int d = 0; d < 3; ++d) p[d] = g.lo[d] + 0.5 * i[d] * (g.hi[d] - g.lo[d]);
     int surface = -1;
-    g.eval(p, grad, &surface);
-    if (surface >= 0 && surface < g.surfaces()) g.face(surface, p, grad);
+    g.phi(p, grad, &surface);
+    if (surface >= 0 && surface < g.surfaces()) g.surface_distance(surface, p, grad);
   }
 }
 

@@ -62,7 +62,7 @@ TEST_P(Generated, ProjectionTopologyAndManifold) {
     const double p[3] = {m.x[n], m.y[n], m.z[n]};
     double grad[3];
     int active;
-    const double phi = g.eval(p, grad, &active);
+    const double phi = g.phi(p, grad, &active);
     switch (gen.kind[n]) {
       case NodeKind::kVolume:
         break;
@@ -72,11 +72,11 @@ TEST_P(Generated, ProjectionTopologyAndManifold) {
       case NodeKind::kCurve:
         ASSERT_LE(std::fabs(phi), tol) << "curve node " << n;
         for (int s : gen.curves[gen.entity[n]])
-          ASSERT_LE(std::fabs(g.face(s, p, grad)), tol) << "curve node " << n;
+          ASSERT_LE(std::fabs(g.surface_distance(s, p, grad)), tol) << "curve node " << n;
         break;
       case NodeKind::kVertex:
         ASSERT_LE(std::fabs(phi), tol) << "vertex node " << n;
-        for (int s : gen.vertices[gen.entity[n]]) ASSERT_LE(std::fabs(g.face(s, p, grad)), tol);
+        for (int s : gen.vertices[gen.entity[n]]) ASSERT_LE(std::fabs(g.surface_distance(s, p, grad)), tol);
         break;
     }
     EXPECT_EQ(m.fixed[n] != 0, gen.kind[n] != NodeKind::kVolume);

@@ -36,7 +36,7 @@ struct Eval {
 Eval at(const Geometry& g, double x, double y, double z) {
   Eval e;
   const double p[3] = {x, y, z};
-  e.phi = g.eval(p, e.g, &e.surface);
+  e.phi = g.phi(p, e.g, &e.surface);
   return e;
 }
 
@@ -154,14 +154,14 @@ TEST(Gradient, MatchesFiniteDifferencesOnTheExamples) {
         p[a] = std::uniform_real_distribution<double>(g.lo[a], g.hi[a])(rng);
       double grad[3], gd[3];
       int s0, s1;
-      const double f = g.eval(p, grad, &s0);
+      const double f = g.phi(p, grad, &s0);
       const double h = 1e-7;
       bool same_branch = true;
       for (int a = 0; a < 3; ++a) {
         double q[3] = {p[0], p[1], p[2]};
         q[a] += h;
         double scratch[3];
-        gd[a] = (g.eval(q, scratch, &s1) - f) / h;
+        gd[a] = (g.phi(q, scratch, &s1) - f) / h;
         same_branch &= s1 == s0;
       }
       if (!same_branch) continue;  // a CSG kink between p and p + h
@@ -178,9 +178,9 @@ TEST(FaceFunctions, VanishOnTheirSurface) {
   // axis turned to -y: the side is rho(x, z) = 1, the caps y = -+1
   double grad[3];
   const double side[3] = {0.6, 0.3, 0.8};
-  EXPECT_NEAR(g.face(0, side, grad), 0.0, 1e-15);
+  EXPECT_NEAR(g.surface_distance(0, side, grad), 0.0, 1e-15);
   const double cap[3] = {0.2, 1.0, 0.1};
-  EXPECT_NEAR(g.face(1, cap, grad) * g.face(2, cap, grad), 0.0, 1e-15);
+  EXPECT_NEAR(g.surface_distance(1, cap, grad) * g.surface_distance(2, cap, grad), 0.0, 1e-15);
 }
 
 void expect_error(const std::string& text, const std::string& message) {
@@ -251,7 +251,7 @@ std::string left_chain(int n, bool centre) {
 TEST(Limits, EvaluatorStackExactlyAtTheBoundIsAcceptedAndEvaluatesRight) {
   const int n = HS_GEOM_MAX_STACK - 1;  // needs HS_GEOM_MAX_STACK values: the largest accepted
   const Geometry g = parse_geometry(right_chain(n), "chain.json");
-  EXPECT_EQ(g.count, 2 * n + 1);
+  EXPECT_EQ(g.buffers.count, 2 * n + 1);
   std::mt19937 rng(11);
   for (int t = 0; t < 200; ++t) {
     double p[3];
@@ -270,7 +270,7 @@ TEST(Limits, EvaluatorStackExactlyAtTheBoundIsAcceptedAndEvaluatesRight) {
     }
     double grad[3];
     int surface = -1;
-    const double phi = g.eval(p, grad, &surface);
+    const double phi = g.phi(p, grad, &surface);
     EXPECT_DOUBLE_EQ(phi, best);
     EXPECT_EQ(surface, best_id);
   }
@@ -286,7 +286,7 @@ TEST(Limits, EvaluatorStackOnePastTheBoundIsRefusedWithThePath) {
 
 TEST(Limits, JsonNestingIsRefusedBeforeAnythingRecursesOnIt) {
   // At the bound (100 levels: 48 lists of a list, the last sphere's centre) is fine; one more not.
-  EXPECT_EQ(parse_geometry(left_chain(48, true), "deep.json").count, 97);
+  EXPECT_EQ(parse_geometry(left_chain(48, true), "deep.json").buffers.count, 97);
   EXPECT_INPUT_ERROR(left_chain(49, false), "nested more than 100 levels");
   EXPECT_INPUT_ERROR("{\"geometry\": " + std::string(10000, '[') + std::string(10000, ']') + "}",
                      "bad.json: /geometry/0/0/");
@@ -406,7 +406,7 @@ TEST(Limits, PrimitiveCount) {
     for (int i = 0; i < n; ++i) s += std::string(i ? ", " : "") + R"({"sphere": {"radius": 1}})";
     return s + "]}}";
   };
-  EXPECT_EQ(parse_geometry(wide(1000), "wide.json").count, 1999);
+  EXPECT_EQ(parse_geometry(wide(1000), "wide.json").buffers.count, 1999);
   EXPECT_INPUT_ERROR(wide(1001), "/geometry/union/1000/sphere: more than 1000 primitives");
 }
 

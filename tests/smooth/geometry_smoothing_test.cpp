@@ -70,7 +70,7 @@ TEST_P(GeometrySmoothing, StaysOnTheGeometryAndBackendsAgree) {
     const double p[3] = {m.x[n], m.y[n], m.z[n]};
     double grad[3];
     int active;
-    const double phi = ref.g.eval(p, grad, &active);
+    const double phi = ref.g.phi(p, grad, &active);
     const NodeKind k = ref.after.kind[n];
     if (k == NodeKind::kSurface || k == NodeKind::kCurve) {
       ASSERT_LE(std::fabs(phi), tol) << "node " << n;
@@ -78,7 +78,7 @@ TEST_P(GeometrySmoothing, StaysOnTheGeometryAndBackendsAgree) {
     }
     if (k == NodeKind::kCurve) {
       for (int s : ref.after.curves[ref.after.entity[n]])
-        ASSERT_LE(std::fabs(ref.g.face(s, p, grad)), tol);
+        ASSERT_LE(std::fabs(ref.g.surface_distance(s, p, grad)), tol);
     }
     if (k == NodeKind::kVertex) {
       ASSERT_EQ(p[0], ref.before.mesh.x[n]);

@@ -152,9 +152,10 @@ class OpenClBackend final : public SmoothBackend {
     fixed_ = input(mesh.fixed);
     edge2_ = input(mean_edge2(mesh, adj));
     gn_offsets_ = input(in.entity.offsets), gn_nodes_ = input(in.entity.nodes);
-    prog_ = input(in.model.program), kind_ = input(in.model.kind);
-    sa_ = input(in.model.sa), sb_ = input(in.model.sb);
-    geom_count_ = in.model.count;
+    const GeometryBuffers& g = in.model.geometry;
+    geom_kind_ = g.kind, geom_count_ = g.count;
+    geom_reals_ = input(g.reals), geom_ints_ = input(g.ints);
+    kind_ = input(in.model.kind), sa_ = input(in.model.sa), sb_ = input(in.model.sb);
   }
 
   // Every set of the sub-pass plan in one buffer, at set_begin_[id], set_count_[id] nodes.
@@ -223,11 +224,12 @@ class OpenClBackend final : public SmoothBackend {
       bind(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, edge2_, set_nodes_,
            set_begin_[set], set_count_[set], group_int_, group_double_, ints, doubles, group_base,
            hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, plan_.objective_mode, gn_offsets_,
-           gn_nodes_, prog_, geom_count_, kind_, sa_, sb_);
+           gn_nodes_, geom_kind_, geom_count_, geom_reals_, geom_ints_, kind_, sa_, sb_);
     else
       bind(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, edge2_, set_nodes_,
            set_begin_[set], set_count_[set], group_int_, group_double_, ints, doubles, group_base,
-           gn_offsets_, gn_nodes_, prog_, geom_count_, kind_, sa_, sb_);
+           gn_offsets_, gn_nodes_, geom_kind_, geom_count_, geom_reals_, geom_ints_, kind_, sa_,
+           sb_);
     return launch(q_, k, set_count_[set], wg_);
   }
 
@@ -250,7 +252,8 @@ class OpenClBackend final : public SmoothBackend {
   void run_gradient(int set) {  // optimize.cl
     bind(k_.gradient, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
          set_begin_[set], set_count_[set], marked_, alpha_, target_, plan_.eps_rel,
-         plan_.objective_mode, f0_, neg0_, dir_, has_dir_, prog_, geom_count_, kind_, sa_, sb_);
+         plan_.objective_mode, f0_, neg0_, dir_, has_dir_, geom_kind_, geom_count_, geom_reals_,
+         geom_ints_, kind_, sa_, sb_);
     launch(q_, k_.gradient, set_count_[set], wg_);
   }
 
@@ -258,7 +261,8 @@ class OpenClBackend final : public SmoothBackend {
     bind(k_.line_search, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
          set_begin_[set], set_count_[set], alpha_, target_, plan_.line_search_steps,
          plan_.objective_mode, f0_, neg0_, dir_, has_dir_, nx_, ny_, nz_, group_int_,
-         LocalBytes{4 * wg_}, group_base, prog_, geom_count_, kind_, sa_, sb_);
+         LocalBytes{4 * wg_}, group_base, geom_kind_, geom_count_, geom_reals_, geom_ints_, kind_,
+         sa_, sb_);
     return launch(q_, k_.line_search, set_count_[set], wg_);
   }
 
@@ -352,8 +356,8 @@ class OpenClBackend final : public SmoothBackend {
   std::vector<int> set_begin_, set_count_;  // per set id, into set_nodes_
   std::vector<bool> covers_all_free_;  // the set holds every free node (the paper's Jacobi pass)
   cl::Buffer x_, y_, z_, nx_, ny_, nz_, sx_, sy_, sz_;
-  cl::Buffer gn_offsets_, gn_nodes_, prog_, kind_, sa_, sb_;
-  int geom_count_ = 0;
+  cl::Buffer gn_offsets_, gn_nodes_, geom_reals_, geom_ints_, kind_, sa_, sb_;
+  int geom_kind_ = 0, geom_count_ = 0;
   cl::Buffer edge2_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, nn_offsets_, nn_nodes_,
       set_nodes_, fixed_;
   cl::Buffer marked_, touches_, alpha_, target_, hex_js_, f0_, neg0_, dir_, has_dir_;
