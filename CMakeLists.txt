@@ -75,6 +75,7 @@ add_library(hexsmooth_core STATIC
   host/backend/reference_backend.cpp
   host/backend/sub_passes.cpp
   host/smooth/smoother.cpp
+  host/smooth/constraint_release.cpp
   host/backend/backend_select.cpp
   host/backend/opencl/devices.cpp
   host/backend/opencl/opencl_backend.cpp

@@ -68,6 +68,8 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size,
 BoundaryModel boundary_model(const Geometry& g, GeneratedMesh& gen, bool fix_boundary) {
   BoundaryModel model;
   model.geometry = g.buffers;
+  model.releasable = !fix_boundary;
+  model.cell_size = gen.grid.h;
   const int32_t nn = gen.mesh.num_nodes();
   model.kind.assign(nn, HS_KIND_VOLUME);
   model.sa.assign(nn, -1), model.sb.assign(nn, -1);

@@ -16,6 +16,10 @@ struct BoundaryModel {
   GeometryBuffers geometry;
   std::vector<uint8_t> kind;    // HS_KIND_* per node
   std::vector<int32_t> sa, sb;  // the surface(s) of surface / curve nodes, -1 otherwise
+  // Whether the smoother may release a boundary node's constraint where the mesh stays inverted
+  // otherwise (smooth/constraint_release.hpp): not when the user fixed the boundary.
+  bool releasable = false;
+  double cell_size = 0;  // the scale release distances are reported in
 };
 
 }  // namespace hexsmooth

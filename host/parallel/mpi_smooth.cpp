@@ -110,6 +110,7 @@ DistributedRun distributed_smooth(const HexMesh& mesh, const std::vector<int32_t
   BoundaryModel local_model;  // the geometry model on this rank's nodes
   if (model) {
     local_model.geometry = model->geometry;
+    local_model.releasable = model->releasable, local_model.cell_size = model->cell_size;
     for (int32_t n : lp.global_node) {
       local_model.kind.push_back(model->kind[n]);
       local_model.sa.push_back(model->sa[n]), local_model.sb.push_back(model->sb[n]);

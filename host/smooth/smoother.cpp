@@ -9,6 +9,7 @@
 
 #include "backend/backend.hpp"
 #include "smooth/colouring.hpp"
+#include "smooth/constraint_release.hpp"
 #include "util/timing.hpp"
 
 extern "C" {
@@ -53,6 +54,7 @@ class Global {
     return q;
   }
   int64_t count(int64_t c) const { return hooks_ ? hooks_->sum(c) : c; }
+  double max(double v) const { return hooks_ ? hooks_->max(v) : v; }
   bool any(bool b) const { return hooks_ ? hooks_->max(b ? 1.0 : 0.0) > 0 : b; }
 
  private:
@@ -184,6 +186,51 @@ PhaseReport optimize_phase(SmoothBackend& backend, const SmoothPlan& plan, bool 
   return opt;
 }
 
+// A distributed run: ghosts take their owners' flags (an owned node sees every hex around it).
+void sync_flags(ParallelHooks& hooks, std::vector<uint8_t>& flags) {
+  std::vector<double> f(flags.begin(), flags.end()), unused_y(flags.size()), unused_z(flags.size());
+  hooks.exchange(f, unused_y, unused_z);
+  for (size_t n = 0; n < flags.size(); ++n) flags[n] = f[n] != 0.0;
+}
+
+// Constraint release after the optimization: while hexes stay inverted, release the constraints
+// of their nodes one level more (constraint_release.hpp) and optimize again from where the mesh
+// is, on a backend built for the new node kinds.
+void release_and_optimize(HexMesh& mesh, const MeshAdjacency& adj, const SmoothPlan& plan,
+                          const ParallelSetup* par,
+                          const std::vector<std::vector<int32_t>>& colours,
+                          const BackendChoice& choice, const Global& global,
+                          const ProgressFn& progress, BoundaryModel& model,
+                          std::unique_ptr<SmoothBackend>& backend, SmoothReport& rep) {
+  const BoundaryModel original = model;
+  const std::vector<uint8_t> owned = par ? par->owned_node : std::vector<uint8_t>{};
+  std::vector<uint8_t> level(size_t(mesh.num_nodes()), kNotReleased);
+  PhaseReport phase{"release"};
+  for (int round = 0; round < kReleaseRounds; ++round) {
+    if (global.quality(backend->quality_stats()).inverted == 0) break;
+    std::vector<uint8_t> flags = nodes_to_release(mesh, adj, backend->hex_quality(), round);
+    if (par) sync_flags(*par->hooks, flags);
+    const int64_t changed = global.count(apply_release(flags, round, mesh, model, level, owned));
+    if (progress)
+      progress("release round " + std::to_string(round + 1) + ": " + std::to_string(changed) +
+               " nodes leave their entity");
+    if (changed == 0) continue;  // the next round releases more
+    backend->download(mesh);
+    backend = make_backend(choice, backend_input(mesh, adj, plan, &model, par, colours), nullptr);
+    const PhaseReport opt =
+        optimize_phase(*backend, plan, has_boundary_nodes(model), global, progress);
+    phase.passes += opt.passes, phase.moves += opt.moves, phase.seconds += opt.seconds;
+  }
+  rep.phases.push_back(phase);
+  int64_t released = 0;
+  for (size_t n = 0; n < level.size(); ++n) released += level[n] && (owned.empty() || owned[n]);
+  rep.released_nodes = global.count(released);
+  if (rep.released_nodes == 0) return;
+  backend->download(mesh);
+  rep.release_distance = global.max(largest_release_distance(mesh, original, level, owned));
+  rep.released = std::move(level);
+}
+
 }  // namespace
 
 SmoothReport smooth_mesh(HexMesh& mesh, const SmoothPlan& plan, const ProgressFn& progress,
@@ -196,8 +243,8 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothPlan& plan, const ProgressFn
   rep.colours = static_cast<int>(colours.size());
   BackendInput input = backend_input(mesh, adj, plan, model, par, colours);
   const bool boundary_nodes = has_boundary_nodes(input.model);
-  const std::unique_ptr<SmoothBackend> backend =
-      make_backend(choice, std::move(input), &rep.notice);
+  BoundaryModel working = input.model;  // what constraint release changes
+  std::unique_ptr<SmoothBackend> backend = make_backend(choice, std::move(input), &rep.notice);
   rep.backend = backend->name();
   rep.phases.push_back({"setup", 0, 0, seconds_since(t0)});
 
@@ -210,6 +257,9 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothPlan& plan, const ProgressFn
   rep.phases.push_back(lap.plain);
   if (plan.guarded_laplace) rep.phases.push_back(lap.smart);
   rep.phases.push_back(optimize_phase(*backend, plan, boundary_nodes, global, progress));
+  if (working.releasable)
+    release_and_optimize(mesh, adj, plan, par, colours, choice, global, progress, working, backend,
+                         rep);
 
   backend->download(mesh);
   rep.guards_intact = backend->guards_intact();

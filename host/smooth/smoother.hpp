@@ -23,6 +23,12 @@ struct SmoothReport {
   std::string backend;        // which backend ran
   std::string notice;         // one line for the user (e.g. the fallback to the reference backend)
   bool guards_intact = true;  // no kernel wrote past a buffer
+  // Constraint release (smooth/constraint_release.hpp): per local node its ReleaseLevel (empty
+  // when nothing was released), how many nodes left their entity (owned ones, over every rank)
+  // and the largest distance from it, in cell sizes.
+  std::vector<uint8_t> released;
+  int64_t released_nodes = 0;
+  double release_distance = 0;
 };
 
 // Called with one line of progress per pass ("laplace 12/200 ...").

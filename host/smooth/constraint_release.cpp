@@ -1,0 +1,92 @@
+#include "smooth/constraint_release.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+extern "C" {
+#include "common/boundary_ops.h"
+}
+
+namespace hexsmooth {
+
+std::vector<uint8_t> nodes_to_release(const HexMesh& mesh, const MeshAdjacency& adj,
+                                      const std::vector<double>& hex_js, int round) {
+  const int32_t nh = mesh.num_hexes();
+  std::vector<uint8_t> bad_hex(size_t(nh), 0), flags(size_t(mesh.num_nodes()), 0);
+  for (int32_t h = 0; h < nh; ++h) bad_hex[h] = hex_js[h] <= 0.0;
+  for (int layer = 1; layer < round; ++layer) {  // round r: r - 1 layers of hexes around them
+    std::vector<uint8_t> near(size_t(mesh.num_nodes()), 0);
+    for (int32_t h = 0; h < nh; ++h)
+      if (bad_hex[h])
+        for (int c = 0; c < 8; ++c) near[mesh.hex_nodes[8 * size_t(h) + c]] = 1;
+    for (int32_t n = 0; n < mesh.num_nodes(); ++n)
+      if (near[n])
+        for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i)
+          bad_hex[adj.nh_hexes[i]] = 1;
+  }
+  for (int32_t h = 0; h < nh; ++h)
+    if (bad_hex[h])
+      for (int c = 0; c < 8; ++c) flags[mesh.hex_nodes[8 * size_t(h) + c]] = 1;
+  return flags;
+}
+
+int64_t apply_release(const std::vector<uint8_t>& flags, int round, const HexMesh& mesh,
+                      BoundaryModel& model, std::vector<uint8_t>& level,
+                      const std::vector<uint8_t>& count) {
+  if (!model.releasable) return 0;
+  int64_t changed = 0;
+  for (int32_t n = 0; n < mesh.num_nodes(); ++n) {
+    const uint8_t k = model.kind[n];
+    if (!flags[n] || mesh.fixed[n] || (k != HS_KIND_SURFACE && k != HS_KIND_CURVE)) continue;
+    const bool to_volume = round > 0;
+    if (!to_volume && k == HS_KIND_SURFACE) continue;
+    model.kind[n] = to_volume ? HS_KIND_VOLUME : HS_KIND_SURFACE;
+    if (to_volume)
+      model.sa[n] = model.sb[n] = -1;
+    else
+      model.sb[n] = -1;  // sa: the surface it keeps
+    level[n] = std::max<uint8_t>(level[n], to_volume ? kToVolume : kToSurface);
+    changed += count.empty() || count[n];
+  }
+  return changed;
+}
+
+namespace {
+
+double distance(const double a[3], const double b[3]) {
+  const double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+  return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+}
+
+// How far p is from the curve or surface the node was on: the distance to its projection there.
+double distance_from_entity(const hs_geometry& g, const BoundaryModel& original, int32_t n,
+                            const double p[3]) {
+  const int kind = original.kind[n];
+  double q[3] = {p[0], p[1], p[2]};
+  const hs_projection_rule rule = hs_relax_rule(original.cell_size);
+  if (kind == HS_KIND_CURVE) {
+    const int ids[2] = {original.sa[n], original.sb[n]};
+    hs_geometry_project(&g, ids, 2, rule, q);
+  } else {
+    hs_geometry_relax_surface(&g, original.sa[n], rule, q);
+  }
+  return distance(p, q);
+}
+
+}  // namespace
+
+double largest_release_distance(const HexMesh& mesh, const BoundaryModel& original,
+                                const std::vector<uint8_t>& level,
+                                const std::vector<uint8_t>& count) {
+  if (!(original.cell_size > 0)) return 0;
+  const hs_geometry g = original.geometry.view();
+  double worst = 0;
+  for (int32_t n = 0; n < mesh.num_nodes(); ++n) {
+    if (!level[n] || !(count.empty() || count[n])) continue;
+    const double p[3] = {mesh.x[n], mesh.y[n], mesh.z[n]};
+    worst = std::max(worst, distance_from_entity(g, original, n, p));
+  }
+  return worst / original.cell_size;
+}
+
+}  // namespace hexsmooth

@@ -1,0 +1,47 @@
+// Constraint release: where the optimization cannot untangle the mesh with every boundary node on
+// its geometric entity, the nodes of the hexes still inverted give that entity up one level at a
+// time, and the optimization runs again (docs/geometry-smoothing.md). What was released is
+// reported: how many nodes left their entity and how far, in cell sizes.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "mesh/boundary_model.hpp"
+#include "mesh/hex_mesh.hpp"
+
+namespace hexsmooth {
+
+// Per node, how far its constraint was released.
+enum ReleaseLevel : uint8_t {
+  kNotReleased = 0,
+  kToSurface = 1,  // a curve node became a surface node
+  kToVolume = 2,   // a boundary node became a volume node
+};
+
+// Rounds after the first optimization; each releases more than the one before.
+constexpr int kReleaseRounds = 3;
+
+// The nodes whose constraint round `round` releases (1 per node): the nodes of the hexes with
+// Js <= 0, and from round 2 on those of round - 1 layers of hexes around them too. A distributed run
+// gives ghosts their owners' flags before applying them.
+std::vector<uint8_t> nodes_to_release(const HexMesh& mesh, const MeshAdjacency& adj,
+                                      const std::vector<double>& hex_js, int round);
+
+// Applies a round to the flagged nodes in `model`: round 0 turns curve nodes into surface nodes,
+// later rounds turn surface and curve nodes into volume nodes. Only where the model lets go
+// (model.releasable) and never a fixed node: vertices stay (the colour sets hold free nodes
+// only). `level` (per node) records the highest release. Returns how many nodes changed among those counted (count: 1 per
+// node; empty: all).
+int64_t apply_release(const std::vector<uint8_t>& flags, int round, const HexMesh& mesh,
+                      BoundaryModel& model, std::vector<uint8_t>& level,
+                      const std::vector<uint8_t>& count);
+
+// The largest distance of a released node from the curve or surface it was on (`original`: the
+// model before any release), over the nodes counted (count: 1 per node; empty: all), in units of
+// the model's cell size.
+double largest_release_distance(const HexMesh& mesh, const BoundaryModel& original,
+                                const std::vector<uint8_t>& level,
+                                const std::vector<uint8_t>& count);
+
+}  // namespace hexsmooth
