@@ -68,8 +68,12 @@ add_library(hexsmooth_core STATIC
   host/generate/projection.cpp
   host/generate/numbering.cpp
   host/generate/boundary_sets.cpp
+  host/parallel/communicator.cpp
+  host/parallel/ghost_exchange.cpp
   host/parallel/local_part.cpp
   host/parallel/rank_piece.cpp
+  host/parallel/rank_steps.cpp
+  host/parallel/rank_generation.cpp
   host/smooth/smooth_options.cpp
   host/smooth/colouring.cpp
   host/backend/reference_backend.cpp
@@ -87,11 +91,12 @@ target_link_libraries(hexsmooth_core PUBLIC OpenCL::OpenCL nlohmann_json::nlohma
                       ${EXODUS_LIBRARY} ${NETCDF_LIBRARY} ${METIS_LIBRARY} pugixml::pugixml ZLIB::ZLIB)
 hexsmooth_set_flags(hexsmooth_core)
 
-add_executable(hexsmooth host/cli/main.cpp host/cli/commands.cpp host/cli/mesh_command.cpp host/cli/merge_command.cpp
+add_executable(hexsmooth host/cli/main.cpp host/cli/commands.cpp host/cli/smooth_on_ranks.cpp
+               host/cli/smooth_command.cpp host/cli/mesh_command.cpp host/cli/merge_command.cpp
                host/cli/progress.cpp)
 target_link_libraries(hexsmooth PRIVATE hexsmooth_core CLI11::CLI11)
 if(MPI_CXX_FOUND)
-  target_sources(hexsmooth PRIVATE host/parallel/mpi_smooth.cpp host/parallel/mpi_comm.cpp)
+  target_sources(hexsmooth PRIVATE host/parallel/mpi_comm.cpp)
   target_link_libraries(hexsmooth PRIVATE MPI::MPI_CXX)
   target_compile_definitions(hexsmooth PRIVATE HEXSMOOTH_HAVE_MPI)
 endif()

@@ -8,6 +8,7 @@
 #include "backend/sub_passes.hpp"
 #include "mesh/boundary_model.hpp"
 #include "mesh/hex_mesh.hpp"
+#include "parallel/ghost_exchange.hpp"
 #include "smooth/smooth_plan.hpp"
 
 namespace hexsmooth {
@@ -28,37 +29,6 @@ struct QualityStats {
 inline bool worse_than(const QualityStats& a, const QualityStats& b) {
   return a.inverted != b.inverted ? a.inverted > b.inverted : a.min_js < b.min_js;
 }
-
-// What a distributed run adds (host/parallel): ghost exchange after every sub-pass and global
-// reductions; counts and minima stay exact whatever the order ranks combine them in.
-struct ParallelHooks {
-  virtual ~ParallelHooks() = default;
-  // The smoother's sub-pass node sets, SubPassPlan::sets(): set ids are indices into this list.
-  // A sub-pass moves only its set's nodes, so its exchange sends only those.
-  virtual void define_sets(const std::vector<std::vector<int32_t>>& sets) = 0;
-  // The local nodes this rank sends (owned nodes other ranks hold) and receives (its ghosts)
-  // after a sub-pass of `set` (SubPassPlan::kAllNodes: every node), each once, so that a device
-  // backend moves only those.
-  virtual const std::vector<int32_t>& send_nodes(int set) const = 0;
-  virtual const std::vector<int32_t>& recv_nodes(int set) const = 0;
-  // send: x, y, z of each send node in turn; recv gets the same for each receive node.
-  virtual void exchange_packed(int set, const std::vector<double>& send,
-                               std::vector<double>& recv) = 0;
-  // The same on whole arrays: ghosts take their owners' values.
-  void exchange(std::vector<double>& x, std::vector<double>& y, std::vector<double>& z,
-                int set = SubPassPlan::kAllNodes) {
-    std::vector<double> send, recv;
-    send.reserve(3 * send_nodes(set).size());
-    for (int32_t n : send_nodes(set)) send.insert(send.end(), {x[n], y[n], z[n]});
-    exchange_packed(set, send, recv);
-    const std::vector<int32_t>& in = recv_nodes(set);
-    for (size_t i = 0; i < in.size(); ++i)
-      x[in[i]] = recv[3 * i], y[in[i]] = recv[3 * i + 1], z[in[i]] = recv[3 * i + 2];
-  }
-  virtual int64_t sum(int64_t v) = 0;
-  virtual double max(double v) = 0;
-  virtual double min(double v) = 0;
-};
 
 // The neighbours of each surface or curve node on its entity, CSR in canonical order: a surface
 // node's neighbours on the boundary, a curve node's on its curve or a vertex (none unless exactly
@@ -83,9 +53,9 @@ struct BackendInput {
   SubPassPlan sub_passes;
   BoundaryModel model;      // complete (complete_model): a kind for every node
   EntityNeighbours entity;  // of model (entity_neighbours)
-  // A distributed run (host/parallel): the exchange after each sub-pass, and what this rank
-  // counts (empty: everything).
-  ParallelHooks* parallel = nullptr;
+  // A distributed run (host/parallel): the ghost exchange after each sub-pass (its set ids those
+  // of sub_passes), and what this rank counts (empty: everything).
+  GhostExchange* parallel = nullptr;
   std::vector<uint8_t> owned_node, owned_hex;
 };
 

@@ -1,5 +1,5 @@
 // host/backend: the sub-pass plan: the node sets that the passes of a smoothing run are split
-// into, and the ids that name them to the ghost exchange of a distributed run (ParallelHooks).
+// into, and the ids that name them to the ghost exchange of a distributed run (GhostExchange).
 // The only place that knows the order of the sets: the coloured sets first, then the plain ones,
 // and kAllNodes for an exchange of every node.
 #pragma once
@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <vector>
+
+#include "parallel/ghost_exchange.hpp"
 
 namespace hexsmooth {
 
@@ -17,7 +19,7 @@ class SubPassPlan {
     kColoured,  // smart Laplacian and optimization passes: one sub-pass per colour and node kind
   };
   // The set id of an exchange after a pass over every node (not a sub-pass's set).
-  static constexpr int kAllNodes = -1;
+  static constexpr int kAllNodes = GhostExchange::kAllNodes;
 
   // The ids of one pass's sub-passes, in the order they run: for (int id : plan.ids(pass)).
   struct Ids {
@@ -50,7 +52,7 @@ class SubPassPlan {
   }
   // The nodes of set `id` (an id from ids()).
   const std::vector<int32_t>& nodes(int id) const { return sets_[size_t(id)]; }
-  // Every set, in id order: what ParallelHooks::define_sets is given.
+  // Every set, in id order: what GhostExchange::define_sets is given.
   const std::vector<std::vector<int32_t>>& sets() const { return sets_; }
   int count() const { return int(sets_.size()); }
   size_t largest() const;  // the most nodes in one set

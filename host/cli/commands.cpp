@@ -1,25 +1,19 @@
 #include "cli/commands.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 
 #include "backend/opencl/devices.hpp"
 #include "cli/progress.hpp"
 #include "io/mesh_io.hpp"
-#include "mesh/checksum.hpp"
-#include "mesh/structured_grid.hpp"
 #include "quality/metrics_file.hpp"
 #include "quality/quality.hpp"
 #include "smooth/smoother.hpp"
 #include "util/errors.hpp"
 #include "util/temp_files.hpp"
-#include "util/timing.hpp"
 
 namespace hexsmooth {
-namespace {}  // namespace
 
 void write_text_atomically(const std::string& path, const std::string& text) {
   TempOutput temp(path);
@@ -73,11 +67,11 @@ std::string fix_block_interfaces(HexMesh& mesh, const SmoothArgs& a) {
   return ", " + std::to_string(count) + " block interface nodes fixed";
 }
 
-void resolve_smooth_args(SmoothArgs& a) {
+void resolve_smooth_args(SmoothArgs& a, const Communicator& comm) {
 #ifndef HEXSMOOTH_HAVE_MPI
   if (a.per_rank) throw InputError("--per-rank: this build has no MPI");
 #endif
-  if (a.per_rank && !std::getenv("OMPI_COMM_WORLD_SIZE"))
+  if (a.per_rank && !comm.distributed())
     throw InputError("--per-rank writes one piece per MPI rank: run under mpirun -np P");
   if (!parse_method(a.method, a.options.method))
     throw InputError("--method " + a.method + ": unknown method (use guarded or paper)");
@@ -101,45 +95,6 @@ int run_quality(const QualityArgs& a) {
   if (!a.histogram_svg.empty())
     write_text_atomically(a.histogram_svg, histogram_svg(base_name(a.mesh), q, nullptr));
   if (!a.metrics.empty()) write_metrics(a.metrics, mesh);
-  return 0;
-}
-
-int run_smooth(SmoothArgs a) {
-  resolve_smooth_args(a);
-  const bool demo = a.input.empty();
-  if (a.output.empty()) {
-    if (!demo) throw InputError("smooth " + a.input + ": no output given (-o OUT.vtk or OUT.vtu)");
-    a.output = "hexsmooth-demo.vtu";
-  }
-  check_output_path(a.output);                          // fail before the work, not after it
-  const SmoothPlan plan = SmoothPlan::from(a.options);  // the options, resolved once
-
-  auto t0 = std::chrono::steady_clock::now();
-  HexMesh mesh = demo ? make_perturbed_grid(12, 10, 8, 0.6, 2026) : read_mesh(a.input);
-  if (demo) a.input = "built-in demo block (12x10x8, interior tangled)";
-  const std::string interfaces = fix_block_interfaces(mesh, a);
-  const double read_s = seconds_since(t0);
-  const QualitySummary before = summarize(mesh, hex_scaled_jacobians(mesh), plan.threshold);
-
-  const SmoothReport rep = smooth_with_progress(mesh, plan, a);
-
-  const std::vector<double> js = hex_scaled_jacobians(mesh);
-  const QualitySummary after = summarize(mesh, js, plan.threshold);
-  t0 = std::chrono::steady_clock::now();
-  write_mesh(a.output, mesh, js);
-  if (!a.metrics.empty()) write_metrics(a.metrics, mesh);
-  const double write_s = seconds_since(t0);
-
-  const long long fixed = std::count(mesh.fixed.begin(), mesh.fixed.end(), 1);
-  std::printf("%s -> %s  (method %s, backend %s, %d colours, %lld fixed of %lld nodes%s)\n",
-              a.input.c_str(), a.output.c_str(), method_name(plan.method), rep.backend.c_str(),
-              rep.colours, fixed, (long long)mesh.num_nodes(), interfaces.c_str());
-  std::printf("%s", format_before_after(before, after).c_str());
-  print_phases({{"read", read_s}}, rep, {{"write", write_s}});
-  if (a.checksum) std::printf("checksum %s\n", checksum_hex(coordinate_checksum(mesh)).c_str());
-  if (!a.histogram_svg.empty())
-    write_text_atomically(a.histogram_svg,
-                          histogram_svg(demo ? "demo block" : base_name(a.input), before, &after));
   return 0;
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "backend/backend.hpp"
+#include "parallel/communicator.hpp"
 #include "smooth/smooth_options.hpp"
 #include "smooth/smoother.hpp"
 
@@ -55,9 +56,9 @@ struct MeshArgs {
 };
 
 // Shared by the commands that smooth: option checks, the run with a progress line, the phase table.
-void resolve_smooth_args(SmoothArgs& a);
+void resolve_smooth_args(SmoothArgs& a, const Communicator& comm);
 // The same for `mesh`: the smoothing options, --surface-opt, one of --cells / --cell-size.
-void resolve_mesh_args(MeshArgs& a);
+void resolve_mesh_args(MeshArgs& a, const Communicator& comm);
 // The block interface rule of `smooth` on a file: nodes shared by hexes of two or more element
 // blocks are fixed, whatever the file's fixed array says, unless a.move_interfaces. Returns the
 // summary's words for them ("" for a mesh of one block).
@@ -76,11 +77,12 @@ std::string base_name(const std::string& path);
 // Writes a small text file (an SVG picture) through a temporary file and a rename.
 void write_text_atomically(const std::string& path, const std::string& text);
 
-// Each returns the process exit code; bad input surfaces as InputError.
+// Each returns the process exit code; bad input surfaces as InputError. `smooth` and `mesh` run on
+// the ranks of comm: a serial run is a run on one rank (SerialCommunicator).
 int run_quality(const QualityArgs& args);
-int run_smooth(SmoothArgs args);
+int run_smooth(SmoothArgs args, Communicator& comm);
 int run_devices(const DevicesArgs& args);
-int run_mesh(MeshArgs args);
+int run_mesh(MeshArgs args, Communicator& comm);
 int run_merge(const MergeArgs& args);
 
 }  // namespace hexsmooth

@@ -12,9 +12,7 @@
 
 #include "cli/commands.hpp"
 #ifdef HEXSMOOTH_HAVE_MPI
-#include <mpi.h>
-
-#include "parallel/mpi_smooth.hpp"
+#include "parallel/mpi_comm.hpp"
 #endif
 #include "util/errors.hpp"
 #include "util/temp_files.hpp"
@@ -155,6 +153,28 @@ void add_smooth_options(CLI::App* cmd, SmoothArgs& a) {
                   "volume) to this .csv or .npy file");
 }
 
+#ifdef HEXSMOOTH_HAVE_MPI
+// The same commands on every rank of mpirun. Any rank's failure ends every rank at once
+// (MPI_Abort), with that rank's message.
+int run_under_mpirun(const CLI::App& app, const SmoothArgs& sa, const MeshArgs& ma, int argc,
+                     char** argv) {
+  MpiCommunicator comm(&argc, &argv);
+  try {
+    if (app.got_subcommand("smooth")) return run_smooth(sa, comm);
+    if (app.got_subcommand("mesh")) return run_mesh(ma, comm);
+    throw InputError("under mpirun only `smooth` and `mesh` run distributed");
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "hexsmooth: rank %d: %s\n", comm.rank(), e.what());
+    remove_temp_outputs();  // the other ranks get SIGTERM, which removes theirs
+    comm.abort(2);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hexsmooth: rank %d: failed: %s\n", comm.rank(), e.what());
+    remove_temp_outputs();
+    comm.abort(1);
+  }
+}
+#endif
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -186,38 +206,15 @@ int main(int argc, char** argv) {
     return 2;
   }
 #ifdef HEXSMOOTH_HAVE_MPI
-  if (launched_by_mpirun()) {
-    // Any rank's failure ends every rank at once (MPI_Abort), with that rank's message.
-    MPI_Init(&argc, &argv);
-    int rank = 0;
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    int code = 0;
-    try {
-      if (app.got_subcommand("smooth"))
-        code = run_smooth_mpi(sa);
-      else if (app.got_subcommand("mesh"))
-        code = run_mesh_mpi(ma);
-      else
-        throw InputError("under mpirun only `smooth` and `mesh` run distributed");
-    } catch (const InputError& e) {
-      std::fprintf(stderr, "hexsmooth: rank %d: %s\n", rank, e.what());
-      remove_temp_outputs();  // the other ranks get SIGTERM, which removes theirs
-      MPI_Abort(MPI_COMM_WORLD, 2);
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "hexsmooth: rank %d: failed: %s\n", rank, e.what());
-      remove_temp_outputs();
-      MPI_Abort(MPI_COMM_WORLD, 1);
-    }
-    MPI_Finalize();
-    return code;
-  }
+  if (launched_by_mpirun()) return run_under_mpirun(app, sa, ma, argc, argv);
 #endif
+  SerialCommunicator one;
   try {
     if (app.got_subcommand("quality")) return run_quality(qa);
     if (app.got_subcommand("devices")) return run_devices(da);
-    if (app.got_subcommand("mesh")) return run_mesh(ma);
+    if (app.got_subcommand("mesh")) return run_mesh(ma, one);
     if (app.got_subcommand("merge")) return run_merge(ga);
-    return run_smooth(sa);
+    return run_smooth(sa, one);
   } catch (const InputError& e) {
     std::fprintf(stderr, "hexsmooth: %s\n", e.what());
     return 2;

@@ -11,12 +11,12 @@ constexpr uint8_t kPillowOuterSide = 6;  // the outer face of a pillow hex: VTK'
 
 // The surfaces that a face of the whole boundary has (this rank's owned faces, then the maximum
 // over the ranks).
-std::vector<uint8_t> surfaces_used(const Geometry& g, GenerationComm* comm,
+std::vector<uint8_t> surfaces_used(const Geometry& g, Communicator& comm,
                                    const BoundaryFaces& faces, const GeneratedMesh& gen) {
   std::vector<uint8_t> used(g.surfaces(), 0);
   for (size_t b = 0; b < faces.size(); ++b)
     if (faces.owned[b]) used[gen.boundary_surface[b]] = 1;
-  if (comm) comm->max_bytes(used);
+  comm.max_bytes(used);
   return used;
 }
 
@@ -40,7 +40,7 @@ NodeSet curve_set(const Geometry& g, const PillowLayer& pillow, const GeneratedM
 
 }  // namespace
 
-MeshSets boundary_sets(const Geometry& g, GenerationComm* comm, const BoundaryFaces& faces,
+MeshSets boundary_sets(const Geometry& g, Communicator& comm, const BoundaryFaces& faces,
                        const PillowLayer& pillow, const GeneratedMesh& gen) {
   MeshSets sets;
   sets.block_name = "volume";

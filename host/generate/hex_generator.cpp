@@ -25,18 +25,18 @@ GenerationScope GenerationScope::of(const GridSize& size, const GenerationPart* 
   scope.size = size;
   scope.region = part ? part->region : CellBox::whole(size);
   scope.owned = part ? part->owned : CellBox::whole(size);
-  scope.comm = part ? part->comm : nullptr;
+  if (part) scope.comm = part->comm;
   return scope;
 }
 
 std::vector<char> GenerationScope::gather(BytePacker& mine) const {
-  return comm ? comm->allgather(mine.bytes()) : mine.bytes();
+  return comm->allgather(mine.bytes());
 }
 
 GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size,
                                 const GenerationPart* part) {
   const GenerationScope scope = GenerationScope::of(size, part);
-  const OverlayGrid grid = build_overlay_grid(g, size, scope.comm);
+  const OverlayGrid grid = build_overlay_grid(g, size, *scope.comm);
   GeneratedMesh out;
   out.grid = size;
   out.manifold_fixes = grid.manifold_fixes;
@@ -61,7 +61,7 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size,
   place_outer_nodes(pillow, projected, out.mesh);
   set_pillow_thickness(size.h, faces, pillow, out.mesh);
   out.boundary_surface = std::move(c.face_surface);
-  out.mesh.sets = boundary_sets(g, scope.comm, faces, pillow, out);
+  out.mesh.sets = boundary_sets(g, *scope.comm, faces, pillow, out);
   return out;
 }
 

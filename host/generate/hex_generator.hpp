@@ -37,7 +37,7 @@ BoundaryModel boundary_model(const Geometry& g, GeneratedMesh& gen, bool fix_bou
 // the few decisions that need the whole boundary, which go through comm.
 struct GenerationPart {
   CellBox region, owned;
-  GenerationComm* comm = nullptr;
+  Communicator* comm = &one_rank();
 };
 
 // Overlay grid -> kept cells -> manifold repair -> hexes -> one pillow layer along the whole

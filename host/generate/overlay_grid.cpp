@@ -153,19 +153,19 @@ void classify_cells(const Geometry& g, OverlayGrid& grid, int64_t begin, int64_t
 
 }  // namespace
 
-OverlayGrid kept_cells(const Geometry& g, const GridSize& size, GenerationComm* comm) {
+OverlayGrid kept_cells(const Geometry& g, const GridSize& size, Communicator& comm) {
   OverlayGrid grid;
   grid.size = size;
   const int64_t n = size.cells();
-  const int rank = comm ? comm->rank() : 0, ranks = comm ? comm->ranks() : 1;
+  const int rank = comm.rank(), ranks = comm.ranks();
   classify_cells(g, grid, n * rank / ranks, n * (rank + 1) / ranks);
-  if (comm) comm->max_bytes(grid.inside);
+  comm.max_bytes(grid.inside);
   grid.keep.resize(n);
   for (int64_t c = 0; c < n; ++c) grid.keep[c] = grid.inside[c] >= kAll / 2;
   return grid;
 }
 
-OverlayGrid build_overlay_grid(const Geometry& g, const GridSize& size, GenerationComm* comm) {
+OverlayGrid build_overlay_grid(const Geometry& g, const GridSize& size, Communicator& comm) {
   OverlayGrid grid = kept_cells(g, size, comm);
   repair_manifold(grid);
   return grid;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "geometry/geometry.hpp"
+#include "parallel/communicator.hpp"
 
 namespace hexsmooth {
 
@@ -65,15 +66,6 @@ struct CellBox {
   }
 };
 
-// What generation spread over ranks needs from them (generate/ knows nothing of MPI).
-struct GenerationComm {
-  virtual ~GenerationComm() = default;
-  virtual int rank() const = 0;
-  virtual int ranks() const = 0;
-  virtual void max_bytes(std::vector<uint8_t>& v) = 0;  // element-wise maximum over the ranks
-  virtual std::vector<char> allgather(std::vector<char>& mine) = 0;  // in rank order
-};
-
 struct OverlayGrid {
   GridSize size;
   std::vector<uint8_t> inside;  // sub-samples inside (of 64) per cell: the volume fraction
@@ -82,9 +74,9 @@ struct OverlayGrid {
 };
 
 // Kept cells (step 2): volume fractions (4x4x4 sub-samples in cells near the surface, the
-// centre's sign elsewhere), kept where >= 1/2. With comm, each rank computes the fractions of 1/P
+// centre's sign elsewhere), kept where >= 1/2. With several ranks, each rank computes the fractions of 1/P
 // of the cells and they are combined, so every rank holds the whole grid (one byte per cell).
-OverlayGrid kept_cells(const Geometry& g, const GridSize& size, GenerationComm* comm = nullptr);
+OverlayGrid kept_cells(const Geometry& g, const GridSize& size, Communicator& comm = one_rank());
 
 // Manifold repair (step 3): around every grid point the kept and the empty cells must each be
 // face-connected and no two kept (or empty) cells may meet only along an edge; where that fails,
@@ -95,6 +87,6 @@ void repair_manifold(OverlayGrid& grid);
 
 // kept_cells, then repair_manifold (docs/mesh-generation.md).
 OverlayGrid build_overlay_grid(const Geometry& g, const GridSize& size,
-                               GenerationComm* comm = nullptr);
+                               Communicator& comm = one_rank());
 
 }  // namespace hexsmooth

@@ -39,10 +39,10 @@ inline constexpr int kFaceDir[6][3] = {{0, 0, -1}, {0, 0, 1}, {0, -1, 0},
 struct GenerationScope {
   GridSize size;
   CellBox region, owned;
-  GenerationComm* comm = nullptr;  // null: one process
+  Communicator* comm = &one_rank();  // the ranks that share the generation
 
   static GenerationScope of(const GridSize& size, const GenerationPart* part);
-  // Every rank's bytes in rank order (ours alone without comm).
+  // Every rank's bytes in rank order (ours alone on one rank).
   std::vector<char> gather(BytePacker& mine) const;
 };
 
@@ -247,7 +247,7 @@ void place_outer_nodes(const PillowLayer& pillow, const ProjectedNodes& p, HexMe
 // Exodus sets of a generated mesh (block "volume"): a side set (pillow hexes' outer sides) and a
 // node set per surface that a face of the whole boundary has (gathered through comm), and a node
 // set per curve: its curve nodes and the vertex nodes at its ends.
-MeshSets boundary_sets(const Geometry& g, GenerationComm* comm, const BoundaryFaces& faces,
+MeshSets boundary_sets(const Geometry& g, Communicator& comm, const BoundaryFaces& faces,
                        const PillowLayer& pillow, const GeneratedMesh& gen);
 
 }  // namespace hexsmooth

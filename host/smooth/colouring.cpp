@@ -31,10 +31,9 @@ class GreedyOrder {
 
 // Node n's greedy colour: the smallest colour not taken by a free neighbour (a node sharing a hex)
 // that comes before it; or -1 when such a neighbour has no colour yet (< 0), which *waiting_on
-// then names. Colour holds integers (a distributed run keeps them in doubles for the exchange).
-template <typename Colour>
+// then names.
 int32_t greedy_colour(const HexMesh& mesh, const MeshAdjacency& adj, const GreedyOrder& order,
-                      const std::vector<Colour>& colour, int32_t n, std::vector<uint8_t>& used,
+                      const std::vector<int32_t>& colour, int32_t n, std::vector<uint8_t>& used,
                       int32_t* waiting_on) {
   std::fill(used.begin(), used.end(), 0);
   for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i) {
@@ -55,8 +54,7 @@ int32_t greedy_colour(const HexMesh& mesh, const MeshAdjacency& adj, const Greed
 }
 
 // The nodes of each colour, in local index order (only the owned ones, where owned is given).
-template <typename Colour>
-std::vector<std::vector<int32_t>> nodes_by_colour(const std::vector<Colour>& colour,
+std::vector<std::vector<int32_t>> nodes_by_colour(const std::vector<int32_t>& colour,
                                                   const std::vector<uint8_t>* owned) {
   std::vector<std::vector<int32_t>> sets;
   for (int32_t n = 0; n < int32_t(colour.size()); ++n) {
@@ -98,19 +96,18 @@ std::vector<std::vector<int32_t>> colour_free_nodes(const HexMesh& mesh, const M
   return nodes_by_colour(colour, nullptr);
 }
 
-std::vector<std::vector<int32_t>> colour_free_nodes(const HexMesh& m,
-                                                    const std::vector<uint8_t>& owned_node,
-                                                    ParallelHooks& hooks) {
+std::vector<std::vector<int32_t>> colour_in_rounds(const HexMesh& m, const MeshAdjacency& adj,
+                                                   const std::vector<uint8_t>& owned_node,
+                                                   GhostExchange& exchange) {
   const int32_t nn = m.num_nodes();
-  const MeshAdjacency adj = MeshAdjacency::build(m);
+  Communicator& comm = exchange.comm();
   const GreedyOrder order(m);
-  // Colours travel through the coordinate exchange as small integers held exactly in doubles.
-  std::vector<double> colour(nn, -1), unused_y(nn, 0), unused_z(nn, 0);
+  std::vector<int32_t> colour(nn, -1);
   std::vector<int32_t> pending;
   for (int32_t n = 0; n < nn; ++n)
     if (owned_node[n] && !m.fixed[n]) pending.push_back(n);
   std::vector<uint8_t> used;
-  while (hooks.sum(int64_t(pending.size())) > 0) {
+  while (comm.sum(int64_t(pending.size())) > 0) {
     std::vector<std::pair<int32_t, int32_t>> ready;  // decided on the colours at the round's start
     std::vector<int32_t> waiting;
     for (int32_t n : pending) {
@@ -123,18 +120,26 @@ std::vector<std::vector<int32_t>> colour_free_nodes(const HexMesh& m,
     }
     for (const auto& [n, c] : ready) colour[n] = c;
     pending.swap(waiting);
-    hooks.exchange(colour, unused_y, unused_z);
+    exchange.exchange(colour);
   }
   std::vector<std::vector<int32_t>> sets = nodes_by_colour(colour, &owned_node);
   // Every rank runs every colour's sub-pass (and its exchange), even with no node of it.
-  sets.resize(size_t(hooks.max(double(sets.size()))));
+  sets.resize(size_t(comm.max(int64_t(sets.size()))));
   return sets;
 }
 
-std::vector<std::vector<int32_t>> single_free_set(const HexMesh& mesh) {
+std::vector<std::vector<int32_t>> colour_free_nodes(const HexMesh& mesh, const MeshAdjacency& adj,
+                                                    const std::vector<uint8_t>& owned_node,
+                                                    GhostExchange& exchange) {
+  if (exchange.comm().ranks() == 1) return colour_free_nodes(mesh, adj);
+  return colour_in_rounds(mesh, adj, owned_node, exchange);
+}
+
+std::vector<std::vector<int32_t>> single_free_set(const HexMesh& mesh,
+                                                  const std::vector<uint8_t>* owned) {
   std::vector<int32_t> all;
   for (int32_t n = 0; n < mesh.num_nodes(); ++n)
-    if (!mesh.fixed[n]) all.push_back(n);
+    if (!mesh.fixed[n] && (!owned || (*owned)[n])) all.push_back(n);
   return {all};
 }
 

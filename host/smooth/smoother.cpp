@@ -43,32 +43,39 @@ void report_laplace(const ProgressFn& progress, const char* phase, int pass, int
 // combined, exact in any order), the local ones otherwise.
 class Global {
  public:
-  explicit Global(ParallelHooks* hooks) : hooks_(hooks) {}
+  explicit Global(Communicator& comm) : comm_(comm) {}
   PassResult pass(PassResult r) const {
-    if (hooks_) r.moved = hooks_->sum(r.moved), r.max_rel_move2 = hooks_->max(r.max_rel_move2);
+    r.moved = comm_.sum(r.moved), r.max_rel_move2 = comm_.max(r.max_rel_move2);
     return r;
   }
   QualityStats quality(QualityStats q) const {
-    if (hooks_) q.min_js = hooks_->min(q.min_js), q.inverted = hooks_->sum(q.inverted);
+    q.min_js = comm_.min(q.min_js), q.inverted = comm_.sum(q.inverted);
     return q;
   }
-  int64_t count(int64_t c) const { return hooks_ ? hooks_->sum(c) : c; }
-  bool any(bool b) const { return hooks_ ? hooks_->max(b ? 1.0 : 0.0) > 0 : b; }
+  int64_t count(int64_t c) const { return comm_.sum(c); }
+  bool any(bool b) const { return comm_.any(b); }
 
  private:
-  ParallelHooks* hooks_;
+  Communicator& comm_;
 };
 
-// The free nodes' colours: a distributed run's global colouring, else the greedy colouring, or
-// one set of every free node without colour sub-passes (the paper).
+// The free nodes' colours (of those this rank owns, in a distributed run), or one set of every
+// free node without colour sub-passes (the paper).
 std::vector<std::vector<int32_t>> free_node_colours(const HexMesh& mesh, const MeshAdjacency& adj,
                                                     const SmoothPlan& plan,
                                                     const ParallelSetup* par) {
-  if (par) return par->colours;
-  return plan.colour_sub_passes ? colour_free_nodes(mesh, adj) : single_free_set(mesh);
+  if (!plan.colour_sub_passes) return single_free_set(mesh, par ? &par->owned_node : nullptr);
+  if (par) return colour_free_nodes(mesh, adj, par->owned_node, *par->exchange);
+  return colour_free_nodes(mesh, adj);
 }
 
-// Everything the backend needs, by name. A distributed run tells its exchange the sets here.
+// Spread over several ranks: on one rank there is nothing to exchange and every hex is owned, so
+// the backend runs as in a serial run (no empty sub-passes, no exchange after each).
+bool spread_over_ranks(const ParallelSetup* par) {
+  return par && par->exchange->comm().ranks() > 1;
+}
+
+// Everything the backend needs, by name. A run on several ranks tells its exchange the sets here.
 BackendInput backend_input(const HexMesh& mesh, const MeshAdjacency& adj, const SmoothPlan& plan,
                            const BoundaryModel* model, const ParallelSetup* par,
                            const std::vector<std::vector<int32_t>>& colours) {
@@ -76,12 +83,12 @@ BackendInput backend_input(const HexMesh& mesh, const MeshAdjacency& adj, const 
   in.plan = plan;
   in.model = complete_model(model, mesh.num_nodes());
   in.entity = entity_neighbours(in.model, adj);
-  in.sub_passes = SubPassPlan::by_kind(colours, in.model.kind, /*keep_empty=*/par != nullptr);
-  if (par) {
-    in.parallel = par->hooks;
+  in.sub_passes = SubPassPlan::by_kind(colours, in.model.kind, spread_over_ranks(par));
+  if (spread_over_ranks(par)) {
+    in.parallel = par->exchange;
     in.owned_node = par->owned_node;
     in.owned_hex = par->owned_hex;
-    par->hooks->define_sets(in.sub_passes.sets());
+    par->exchange->define_sets(in.sub_passes.sets());
   }
   return in;
 }
@@ -201,7 +208,7 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothPlan& plan, const ProgressFn
   rep.backend = backend->name();
   rep.phases.push_back({"setup", 0, 0, seconds_since(t0)});
 
-  const Global global(par ? par->hooks : nullptr);
+  const Global global(par ? par->exchange->comm() : one_rank());
   LaplacePhases lap;
   if (plan.guarded_laplace)
     guarded_laplace(*backend, plan, global, progress, lap);

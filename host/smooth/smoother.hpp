@@ -28,12 +28,11 @@ struct SmoothReport {
 // Called with one line of progress per pass ("laplace 12/200 ...").
 using ProgressFn = std::function<void(const std::string&)>;
 
-// A rank's share of a distributed run (host/parallel): the hooks, what it owns, and the global
-// colouring restricted to its nodes (local indices).
+// A rank's share of a distributed run (host/parallel): its ghost exchange (and through it the
+// communicator) and what it owns (local indices). On one rank: no neighbours, everything owned.
 struct ParallelSetup {
-  ParallelHooks* hooks = nullptr;
+  GhostExchange* exchange = nullptr;
   std::vector<uint8_t> owned_node, owned_hex;
-  std::vector<std::vector<int32_t>> colours;
 };
 
 // Runs the schedule of paper Fig. 2 (fixed nodes never move) on the mesh in place. The backend

@@ -344,16 +344,24 @@ TEST(Decisions, TheMiddleOfThreeCornersOnOneCurveBecomesASurfaceNode) {
 }
 
 // A second rank whose records are fixed bytes, after ours.
-struct TwoRanks : GenerationComm {
+struct TwoRanks final : Communicator {
   std::vector<char> theirs;
   int rank() const override { return 0; }
   int ranks() const override { return 2; }
+  bool distributed() const override { return true; }
+  int rank_on_machine() override { return 0; }
+  void allreduce(int64_t*, size_t, Op) override {}
+  void allreduce(double*, size_t, Op) override {}
   void max_bytes(std::vector<uint8_t>&) override {}
-  std::vector<char> allgather(std::vector<char>& mine) override {
+  std::vector<char> allgather(const std::vector<char>& mine) override {
     std::vector<char> all = mine;
     all.insert(all.end(), theirs.begin(), theirs.end());
     return all;
   }
+  std::vector<std::vector<char>> gather(const std::vector<char>& mine) override {
+    return {mine, theirs};
+  }
+  void exchange(const std::vector<Outgoing>&, const std::vector<Incoming>&) override {}
 };
 
 TEST(Decisions, RecordsGatherInRankOrderAndReadBackWhole) {

@@ -76,28 +76,16 @@ TEST(Colouring, EqualsGreedyInDecreasingHashOrder) {
 namespace hexsmooth {
 namespace {
 
-// One rank of a distributed run that owns everything: no ghosts, reductions are the values.
-struct SingleRank final : ParallelHooks {
-  void define_sets(const std::vector<std::vector<int32_t>>&) override {}
-  const std::vector<int32_t>& send_nodes(int) const override { return none; }
-  const std::vector<int32_t>& recv_nodes(int) const override { return none; }
-  void exchange_packed(int, const std::vector<double>&, std::vector<double>& recv) override {
-    recv.clear();
-    ++exchanges;
-  }
-  int64_t sum(int64_t v) override { return v; }
-  double max(double v) override { return v; }
-  double min(double v) override { return v; }
-  std::vector<int32_t> none;
-  int exchanges = 0;
-};
-
+// One rank that owns everything, coloured in rounds as a distributed run would be: the rounds
+// give the greedy colouring.
 TEST(Colouring, JonesPlassmannRoundsGiveTheGreedyColouring) {
   const HexMesh m = read_mesh(test::mesquite("pave2.e.vtk"));
-  SingleRank hooks;
-  const auto rounds = colour_free_nodes(m, std::vector<uint8_t>(m.num_nodes(), 1), hooks);
-  EXPECT_EQ(rounds, colour_free_nodes(m, MeshAdjacency::build(m)));
-  EXPECT_GT(hooks.exchanges, 1);  // it did take several rounds
+  const MeshAdjacency adj = MeshAdjacency::build(m);
+  SerialCommunicator one;
+  GhostExchange exchange(one, m.num_nodes(), {}, {}, {});
+  const auto rounds = colour_in_rounds(m, adj, std::vector<uint8_t>(m.num_nodes(), 1), exchange);
+  EXPECT_EQ(rounds, colour_free_nodes(m, adj));
+  EXPECT_GT(exchange.exchanges, 1);  // it did take several rounds
 }
 
 }  // namespace

@@ -344,7 +344,7 @@ class OpenClBackend final : public SmoothBackend {
   const KernelSet& k_;
   cl::CommandQueue q_;
   SmoothPlan plan_;
-  ParallelHooks* parallel_;
+  GhostExchange* parallel_;
   std::vector<uint8_t> owned_node_, owned_hex_;
   int nn_, nh_;
   size_t wg_ = 64;
