@@ -44,33 +44,40 @@ void report_laplace(const ProgressFn& progress, const char* phase, int pass, int
 // combined, exact in any order), the local ones otherwise.
 class Global {
  public:
-  explicit Global(ParallelHooks* hooks) : hooks_(hooks) {}
+  explicit Global(Communicator& comm) : comm_(comm) {}
   PassResult pass(PassResult r) const {
-    if (hooks_) r.moved = hooks_->sum(r.moved), r.max_rel_move2 = hooks_->max(r.max_rel_move2);
+    r.moved = comm_.sum(r.moved), r.max_rel_move2 = comm_.max(r.max_rel_move2);
     return r;
   }
   QualityStats quality(QualityStats q) const {
-    if (hooks_) q.min_js = hooks_->min(q.min_js), q.inverted = hooks_->sum(q.inverted);
+    q.min_js = comm_.min(q.min_js), q.inverted = comm_.sum(q.inverted);
     return q;
   }
-  int64_t count(int64_t c) const { return hooks_ ? hooks_->sum(c) : c; }
-  double max(double v) const { return hooks_ ? hooks_->max(v) : v; }
-  bool any(bool b) const { return hooks_ ? hooks_->max(b ? 1.0 : 0.0) > 0 : b; }
+  int64_t count(int64_t c) const { return comm_.sum(c); }
+  double max(double v) const { return comm_.max(v); }
+  bool any(bool b) const { return comm_.any(b); }
 
  private:
-  ParallelHooks* hooks_;
+  Communicator& comm_;
 };
 
-// The free nodes' colours: a distributed run's global colouring, else the greedy colouring, or
-// one set of every free node without colour sub-passes (the paper).
+// The free nodes' colours (of those this rank owns, in a distributed run), or one set of every
+// free node without colour sub-passes (the paper).
 std::vector<std::vector<int32_t>> free_node_colours(const HexMesh& mesh, const MeshAdjacency& adj,
                                                     const SmoothPlan& plan,
                                                     const ParallelSetup* par) {
-  if (par) return par->colours;
-  return plan.colour_sub_passes ? colour_free_nodes(mesh, adj) : single_free_set(mesh);
+  if (!plan.colour_sub_passes) return single_free_set(mesh, par ? &par->owned_node : nullptr);
+  if (par) return colour_free_nodes(mesh, adj, par->owned_node, *par->exchange);
+  return colour_free_nodes(mesh, adj);
 }
 
-// Everything the backend needs, by name. A distributed run tells its exchange the sets here.
+// Spread over several ranks: on one rank there is nothing to exchange and every hex is owned, so
+// the backend runs as in a serial run (no empty sub-passes, no exchange after each).
+bool spread_over_ranks(const ParallelSetup* par) {
+  return par && par->exchange->comm().ranks() > 1;
+}
+
+// Everything the backend needs, by name. A run on several ranks tells its exchange the sets here.
 BackendInput backend_input(const HexMesh& mesh, const MeshAdjacency& adj, const SmoothPlan& plan,
                            const BoundaryModel* model, const ParallelSetup* par,
                            const std::vector<std::vector<int32_t>>& colours) {
@@ -78,12 +85,12 @@ BackendInput backend_input(const HexMesh& mesh, const MeshAdjacency& adj, const 
   in.plan = plan;
   in.model = complete_model(model, mesh.num_nodes());
   in.entity = entity_neighbours(in.model, adj);
-  in.sub_passes = SubPassPlan::by_kind(colours, in.model.kind, /*keep_empty=*/par != nullptr);
-  if (par) {
-    in.parallel = par->hooks;
+  in.sub_passes = SubPassPlan::by_kind(colours, in.model.kind, spread_over_ranks(par));
+  if (spread_over_ranks(par)) {
+    in.parallel = par->exchange;
     in.owned_node = par->owned_node;
     in.owned_hex = par->owned_hex;
-    par->hooks->define_sets(in.sub_passes.sets());
+    par->exchange->define_sets(in.sub_passes.sets());
   }
   return in;
 }
@@ -186,13 +193,6 @@ PhaseReport optimize_phase(SmoothBackend& backend, const SmoothPlan& plan, bool 
   return opt;
 }
 
-// A distributed run: ghosts take their owners' flags (an owned node sees every hex around it).
-void sync_flags(ParallelHooks& hooks, std::vector<uint8_t>& flags) {
-  std::vector<double> f(flags.begin(), flags.end()), unused_y(flags.size()), unused_z(flags.size());
-  hooks.exchange(f, unused_y, unused_z);
-  for (size_t n = 0; n < flags.size(); ++n) flags[n] = f[n] != 0.0;
-}
-
 // Constraint release after the optimization: while hexes stay inverted, release the constraints
 // of their nodes one level more (constraint_release.hpp) and optimize again from where the mesh
 // is, on a backend built for the new node kinds.
@@ -209,7 +209,8 @@ void release_and_optimize(HexMesh& mesh, const MeshAdjacency& adj, const SmoothP
   for (int round = 0; round < kReleaseRounds; ++round) {
     if (global.quality(backend->quality_stats()).inverted == 0) break;
     std::vector<uint8_t> flags = nodes_to_release(mesh, adj, backend->hex_quality(), round);
-    if (par) sync_flags(*par->hooks, flags);
+    if (par) par->exchange->exchange(flags);  // ghosts take their owners' decision: an owned
+                                              // node sees every hex around it
     const int64_t changed = global.count(apply_release(flags, round, mesh, model, level, owned));
     if (progress)
       progress("release round " + std::to_string(round + 1) + ": " + std::to_string(changed) +
@@ -248,7 +249,7 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothPlan& plan, const ProgressFn
   rep.backend = backend->name();
   rep.phases.push_back({"setup", 0, 0, seconds_since(t0)});
 
-  const Global global(par ? par->hooks : nullptr);
+  const Global global(par ? par->exchange->comm() : one_rank());
   LaplacePhases lap;
   if (plan.guarded_laplace)
     guarded_laplace(*backend, plan, global, progress, lap);
