@@ -53,6 +53,8 @@ struct MeshArgs {
   std::string decomp = "grid";  // under mpirun: grid blocks or metis
   int procs[3] = {0, 0, 0};     // grid blocks per axis (0: from the rank count)
   SmoothArgs smooth;            // the smoothing options (input/output unused)
+  double min_quality = 0.2;     // the bar: every hex's Js at least this (and none inverted)
+  bool json = false;            // one JSON object instead of the summary
 };
 
 // Shared by the commands that smooth: option checks, the run with a progress line, the phase table.

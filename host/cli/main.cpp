@@ -33,7 +33,8 @@ const char* kExamples =
     "  hexsmooth devices\n"
     "  mpirun -np 4 hexsmooth mesh examples/torus.json -o torus.exo --per-rank\n"
     "  hexsmooth merge torus.exo -o torus-merged.exo\n"
-    "Exit codes: 0 success, 2 bad input (file, value or option), 1 failure.\n";
+    "Exit codes: 0 success, 2 bad input (file, value or option), 3 mesh written but below the\n"
+    "quality bar (mesh --min-quality, default 0.2, or an inverted hex), 1 failure.\n";
 
 void add_quality(CLI::App& app, QualityArgs& a) {
   auto* cmd = app.add_subcommand("quality", "Report the scaled Jacobian quality of a hex mesh");
@@ -78,6 +79,11 @@ void add_mesh(CLI::App& app, MeshArgs& a) {
                   "Grid blocks along x (with -j and -k; default from the rank count)");
   cmd->add_option("--procs-j", a.procs[1], "Grid blocks along y");
   cmd->add_option("--procs-k", a.procs[2], "Grid blocks along z");
+  cmd->add_option("--min-quality", a.min_quality,
+                  "The bar: exit 3 (mesh still written) when a hex has Js below it or is inverted")
+      ->capture_default_str()
+      ->check(CLI::Range(-1.0, 1.0));
+  cmd->add_flag("--json", a.json, "Print one JSON object (quality, releases, time) instead");
   add_smooth_options(cmd, a.smooth);
 }
 

@@ -1,5 +1,6 @@
 // `hexsmooth mesh`: implicit geometry -> grid-based hex mesh -> (by default) smoothing -> file, on
 // the ranks of the communicator (one in a serial run).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -56,6 +57,78 @@ void print_serial_run(const RankRun& run, const Geometry& g, const OutputChoice&
     std::printf("checksum %s\n", checksum_hex(coordinate_checksum(run.merged)).c_str());
 }
 
+// The bar (--min-quality): no inverted hex and every hex's Js at least min_quality.
+struct QualityBar {
+  double min_quality = 0.2;
+  int64_t below = 0;  // hexes with Js below it (inverted ones too)
+  bool met() const { return below == 0; }
+};
+
+QualityBar check_bar(const RankRun& run, double min_quality) {
+  QualityBar bar{min_quality, 0};
+  if (run.merged.num_hexes() == 0) {  // per-rank pieces only: the summary's minimum decides
+    bar.below = run.after.min_js < min_quality || run.after.inverted > 0;
+    return bar;
+  }
+  for (double js : hex_scaled_jacobians(run.merged)) bar.below += js < min_quality || js <= 0;
+  return bar;
+}
+
+// The worst hexes of the summary, as "Js at (x, y, z)" by their centres in the merged mesh.
+std::vector<std::string> worst_places(const RankRun& run, size_t count) {
+  std::vector<std::string> out;
+  const HexMesh& m = run.merged;
+  for (const auto& [gid, js] : run.after.worst) {
+    if (out.size() == count) break;
+    const auto at = std::find(m.hex_gid.begin(), m.hex_gid.end(), gid);
+    if (at == m.hex_gid.end()) continue;
+    double c[24], centre[3] = {0, 0, 0};
+    m.hex_coords(int32_t(at - m.hex_gid.begin()), c);
+    for (int k = 0; k < 8; ++k)
+      for (int a = 0; a < 3; ++a) centre[a] += c[3 * k + a] / 8;
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "%.3f at (%.4g, %.4g, %.4g)", js, centre[0], centre[1],
+                  centre[2]);
+    out.push_back(buf);
+  }
+  return out;
+}
+
+// One line on stderr when the mesh misses the bar: how many hexes and where the worst are.
+void report_missed_bar(const RankRun& run, const QualityBar& bar, const std::string& output) {
+  std::string places;
+  for (const std::string& p : worst_places(run, 3)) places += (places.empty() ? "" : "; ") + p;
+  std::fprintf(stderr,
+               "hexsmooth: %s misses the quality bar: %lld hexes below Js %.3g (%lld inverted, "
+               "min %.4f)%s%s; the mesh is written for inspection\n",
+               output.c_str(), (long long)bar.below, bar.min_quality, (long long)run.after.inverted,
+               run.after.min_js, places.empty() ? "" : ", worst ", places.c_str());
+}
+
+void print_json(const Geometry& g, const GridSize& size, const RankRun& run, const QualityBar& bar,
+                double seconds) {
+  std::string worst;
+  for (const std::string& p : worst_places(run, 10))
+    worst += std::string(worst.empty() ? "" : ", ") + "\"" + p + "\"";
+  std::printf(
+      "{\"geometry\": \"%s\", \"cells\": [%d, %d, %d], \"cell_size\": %.17g, \"hexes\": %lld, "
+      "\"min_js\": %.17g, \"mean_js\": %.17g, \"inverted\": %lld, \"min_quality\": %.17g, "
+      "\"below_min_quality\": %lld, \"passed\": %s, \"released_nodes\": %lld, "
+      "\"release_distance_cells\": %.6g, \"seconds\": %.4f, \"worst\": [%s]}\n",
+      g.name.c_str(), size.nx, size.ny, size.nz, size.h, (long long)run.after.hexes,
+      run.after.min_js, run.after.mean_js, (long long)run.after.inverted, bar.min_quality,
+      (long long)bar.below, bar.met() ? "true" : "false", (long long)run.report.released_nodes,
+      run.report.release_distance, seconds, worst.c_str());
+}
+
+void print_releases(const SmoothReport& rep) {
+  if (rep.released_nodes == 0) return;
+  std::printf(
+      "constraint release: %lld nodes left their curve or surface (largest distance %.3g cells; "
+      "point field released_constraint)\n",
+      (long long)rep.released_nodes, rep.release_distance);
+}
+
 }  // namespace
 
 void resolve_mesh_args(MeshArgs& a, const Communicator& comm) {
@@ -69,6 +142,7 @@ void resolve_mesh_args(MeshArgs& a, const Communicator& comm) {
 }
 
 int run_mesh(MeshArgs a, Communicator& comm) {
+  const auto start = std::chrono::steady_clock::now();
   resolve_mesh_args(a, comm);
   const OutputChoice output = output_choice(a.smooth, mesh_outputs(a, comm));
 
@@ -82,7 +156,7 @@ int run_mesh(MeshArgs a, Communicator& comm) {
   RankGeneration mine = generate_on_ranks(g, size, a.decomp, a.procs, comm);
   const double generate_s = comm.max(seconds_since(t0));
   const int64_t most_hexes = comm.max(int64_t(mine.gen.mesh.num_hexes()));
-  if (!comm.distributed()) print_generation(g, size, mine.gen);
+  if (!comm.distributed() && !a.json) print_generation(g, size, mine.gen);
 
   const SmoothPlan plan = SmoothPlan::from(a.smooth.options);  // the options, resolved once
   // --no-smooth: the mesh as generated (its fixed flags too) through the same path, no passes.
@@ -94,18 +168,25 @@ int run_mesh(MeshArgs a, Communicator& comm) {
   write_merged(run, output, comm);
   const double write_s = seconds_since(t0);
   if (comm.rank() != 0) return 0;
-  if (!comm.distributed()) {
+  const QualityBar bar = a.no_smooth ? QualityBar{} : check_bar(run, a.min_quality);
+  const int status = bar.met() ? 0 : kExitBelowQualityBar;
+  if (a.json) {
+    print_json(g, size, run, bar, seconds_since(start));
+  } else if (!comm.distributed()) {
     print_serial_run(run, g, output, {{"geometry", parse_s}, {"generate", generate_s}},
                      {{"write", write_s}});
-    return 0;
+    print_releases(run.report);
   }
+  if (!bar.met()) report_missed_bar(run, bar, output.paths[0]);
+  if (a.json || !comm.distributed()) return status;
   run.phases_before.insert(run.phases_before.begin(), {"generate", generate_s});
   if (!output.per_rank) run.phases_after.push_back({"write", write_s});
   print_distributed_run(run, g.name, g.name, plan, output, mine.decomposition, "", comm.ranks());
   std::printf("generation: the largest rank's part had %lld of the mesh's %lld hexes (%.0f%%)\n",
               (long long)most_hexes, (long long)run.after.hexes,
               100.0 * double(most_hexes) / double(run.after.hexes));
-  return 0;
+  print_releases(run.report);
+  return status;
 }
 
 }  // namespace hexsmooth

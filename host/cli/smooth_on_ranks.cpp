@@ -1,7 +1,9 @@
 #include "cli/smooth_on_ranks.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 
 #include "io/mesh_io.hpp"
 #include "mesh/checksum.hpp"
@@ -21,6 +23,40 @@ OutputChoice output_choice(const SmoothArgs& a, std::vector<std::string> paths) 
   for (const std::string& path : out.paths) check_output_path(path);  // every rank: pieces too
   return out;
 }
+
+namespace {
+
+// The global id and release level (smooth/constraint_release.hpp) of each owned released node.
+std::vector<int64_t> released_nodes(const LocalPart& lp, const std::vector<uint8_t>& level) {
+  std::vector<int64_t> out;  // global id, level, ...
+  for (int32_t n = 0; n < lp.mesh.num_nodes(); ++n)
+    if (level[n] && lp.owned_node[n]) out.insert(out.end(), {lp.mesh.node_gid[n], level[n]});
+  return out;
+}
+
+// Every rank's released nodes as the merged mesh's point field "released_constraint".
+void add_released_field(const std::vector<int64_t>& mine, Communicator& comm, HexMesh& merged) {
+  std::vector<char> bytes(mine.size() * sizeof(int64_t));
+  if (!bytes.empty()) std::memcpy(bytes.data(), mine.data(), bytes.size());
+  const std::vector<std::vector<char>> all = comm.gather(bytes);
+  if (comm.rank() != 0) return;
+  std::vector<std::pair<int64_t, int32_t>> by_gid;  // merged node of each global id
+  for (int32_t n = 0; n < merged.num_nodes(); ++n) by_gid.push_back({merged.node_gid[n], n});
+  std::sort(by_gid.begin(), by_gid.end());
+  NodeField field{"released_constraint", std::vector<int32_t>(size_t(merged.num_nodes()), 0)};
+  for (const std::vector<char>& from : all) {
+    std::vector<int64_t> pairs(from.size() / sizeof(int64_t));
+    if (!pairs.empty()) std::memcpy(pairs.data(), from.data(), from.size());
+    for (size_t i = 0; i + 1 < pairs.size(); i += 2) {
+      const auto at = std::lower_bound(by_gid.begin(), by_gid.end(), std::make_pair(pairs[i], 0));
+      if (at != by_gid.end() && at->first == pairs[i])
+        field.values[at->second] = int32_t(pairs[i + 1]);
+    }
+  }
+  merged.node_fields.push_back(std::move(field));
+}
+
+}  // namespace
 
 RankRun smooth_on_ranks(const HexMesh& mesh, const std::vector<int32_t>& hex_part,
                         const SmoothPlan& plan, SmoothArgs args, const BoundaryModel* model,
@@ -45,8 +81,13 @@ RankRun smooth_on_ranks(const HexMesh& mesh, const std::vector<int32_t>& hex_par
   run.after = global_summary(lp.mesh, lp, plan.threshold, comm);
 
   t0 = std::chrono::steady_clock::now();
+  const std::vector<int64_t> released = run.report.released.empty()
+                                            ? std::vector<int64_t>{}
+                                            : released_nodes(lp, run.report.released);
   run.merged =
       finish_pieces(mesh, lp, comm, output.per_rank ? output.paths[0] : "", output.needs_merged());
+  if (run.report.released_nodes > 0 && output.needs_merged())
+    add_released_field(released, comm, run.merged);
   run.phases_after.push_back(
       {output.per_rank ? "write pieces" : "gather", comm.max(seconds_since(t0))});
   return run;

@@ -168,6 +168,12 @@ void write_exodus(const std::string& path, const HexMesh& m, const NemesisMaps* 
     for (int32_t n = 0; n < m.num_nodes(); ++n)
       if (m.fixed[n]) fixed.nodes.push_back(n);
     node_sets.push_back(fixed);
+    for (const NodeField& field : m.node_fields) {
+      NodeSet set{field.name, {}};
+      for (int32_t n = 0; n < m.num_nodes(); ++n)
+        if (field.values[n]) set.nodes.push_back(n);
+      node_sets.push_back(std::move(set));
+    }
     const std::vector<ElementBlock> blocks = element_blocks(m);
     check(ex_put_init(exo, "hexsmooth", 3, m.num_nodes(), m.num_hexes(), int(blocks.size()),
                       int(node_sets.size()), int(m.sets.side_sets.size())),

@@ -90,6 +90,10 @@ void write_legacy(Out& o, const HexMesh& m, const std::vector<double>& js) {
   for (uint8_t f : m.fixed) o << (f ? "1\n" : "0\n");
   o << "SCALARS GLOBAL_ID long 1\nLOOKUP_TABLE default\n";
   for (int64_t g : m.node_gid) o.num(g) << '\n';
+  for (const NodeField& f : m.node_fields) {
+    o << "SCALARS " << f.name << " int 1\nLOOKUP_TABLE default\n";
+    for (int32_t v : f.values) o.num(v) << '\n';
+  }
   o << "CELL_DATA " << std::to_string(m.num_hexes()) << '\n';
   if (!js.empty()) {
     o << "SCALARS scaled_jacobian double 1\nLOOKUP_TABLE default\n";
@@ -129,6 +133,8 @@ void write_vtu(Out& o, const HexMesh& m, const std::vector<double>& js) {
   o << "      </Cells>\n      <PointData>\n";
   xml_array<int>(o, "Int32", "fixed", 1, nn, [&](size_t i) { return m.fixed[i]; });
   xml_array<int64_t>(o, "Int64", "GLOBAL_ID", 1, nn, [&](size_t i) { return m.node_gid[i]; });
+  for (const NodeField& f : m.node_fields)
+    xml_array<int>(o, "Int32", f.name.c_str(), 1, nn, [&](size_t i) { return f.values[i]; });
   o << "      </PointData>\n      <CellData Scalars=\"scaled_jacobian\">\n";
   if (!js.empty())
     xml_array<double>(o, "Float64", "scaled_jacobian", 1, nh, [&](size_t i) { return js[i]; });

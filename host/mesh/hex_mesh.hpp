@@ -34,15 +34,23 @@ struct MeshSets {
   std::vector<SideSet> side_sets;
 };
 
+// A per-node integer written beside the mesh for inspection: a point array in .vtk / .vtu, and
+// in Exodus a node set of the nodes where it is non-zero. Not read back.
+struct NodeField {
+  std::string name;
+  std::vector<int32_t> values;  // per node
+};
+
 struct HexMesh {
-  std::vector<double> x, y, z;     // node coordinates
-  std::vector<int32_t> hex_nodes;  // 8 local node indices per hex, VTK/Exodus order
-  std::vector<int64_t> node_gid;   // global node ids (unique)
-  std::vector<int64_t> hex_gid;    // global hex ids (unique)
-  std::vector<uint8_t> fixed;      // 1 = the node never moves
-  bool has_fixed_array = false;    // the input said which nodes are fixed
-  MeshSets sets;                   // blocks, named node/side sets (permuted() keeps the blocks)
-  std::vector<int32_t> hex_block;  // each hex's index in sets.blocks; empty: all in the first
+  std::vector<double> x, y, z;         // node coordinates
+  std::vector<int32_t> hex_nodes;      // 8 local node indices per hex, VTK/Exodus order
+  std::vector<int64_t> node_gid;       // global node ids (unique)
+  std::vector<int64_t> hex_gid;        // global hex ids (unique)
+  std::vector<uint8_t> fixed;          // 1 = the node never moves
+  bool has_fixed_array = false;        // the input said which nodes are fixed
+  MeshSets sets;                       // blocks, named node/side sets (permuted() keeps the blocks)
+  std::vector<int32_t> hex_block;      // each hex's index in sets.blocks; empty: all in the first
+  std::vector<NodeField> node_fields;  // output only (permuted() drops them)
 
   int32_t num_nodes() const { return static_cast<int32_t>(x.size()); }
   int32_t num_hexes() const { return static_cast<int32_t>(hex_nodes.size() / 8); }

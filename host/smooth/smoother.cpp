@@ -206,8 +206,10 @@ void release_and_optimize(HexMesh& mesh, const MeshAdjacency& adj, const SmoothP
   const std::vector<uint8_t> owned = par ? par->owned_node : std::vector<uint8_t>{};
   std::vector<uint8_t> level(size_t(mesh.num_nodes()), kNotReleased);
   PhaseReport phase{"release"};
+  int rounds = 0;
   for (int round = 0; round < kReleaseRounds; ++round) {
     if (global.quality(backend->quality_stats()).inverted == 0) break;
+    ++rounds;
     std::vector<uint8_t> flags = nodes_to_release(mesh, adj, backend->hex_quality(), round);
     if (par) par->exchange->exchange(flags);  // ghosts take their owners' decision: an owned
                                               // node sees every hex around it
@@ -222,7 +224,7 @@ void release_and_optimize(HexMesh& mesh, const MeshAdjacency& adj, const SmoothP
         optimize_phase(*backend, plan, has_boundary_nodes(model), global, progress);
     phase.passes += opt.passes, phase.moves += opt.moves, phase.seconds += opt.seconds;
   }
-  rep.phases.push_back(phase);
+  if (rounds > 0) rep.phases.push_back(phase);
   int64_t released = 0;
   for (size_t n = 0; n < level.size(); ++n) released += level[n] && (owned.empty() || owned[n]);
   rep.released_nodes = global.count(released);

@@ -12,4 +12,7 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// `mesh` wrote its mesh, but the mesh misses the quality bar (--min-quality, or an inverted hex).
+constexpr int kExitBelowQualityBar = 3;
+
 }  // namespace hexsmooth

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "test_support.hpp"
 
@@ -44,6 +46,54 @@ TEST(MeshCli, NoSmoothWritesTheGeneratedMesh) {
   ASSERT_EQ(smooth_q.exit_code, 0) << smooth_q.output;
   EXPECT_EQ(raw_q.output.find("\"inverted\": 0,"), std::string::npos) << raw_q.output;
   EXPECT_NE(smooth_q.output.find("\"inverted\": 0,"), std::string::npos) << smooth_q.output;
+}
+
+// The JSON object `mesh --json` prints (the one line that starts with '{').
+nlohmann::json json_line(const std::string& output) {
+  std::istringstream in(output);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] == '{') return nlohmann::json::parse(line);
+  ADD_FAILURE() << "no JSON line in: " << output;
+  return {};
+}
+
+std::string example(const std::string& name) {
+  return std::string(HEXSMOOTH_SOURCE_DIR) + "/examples/" + name + ".json";
+}
+
+TEST(MeshCli, TheQualityBarDecidesTheExitStatus) {
+  const std::string d = dir_for("bar");
+  const auto pass =
+      run_cli("mesh " + example("sphere") + " --cells 16 --json --min-quality 0.5 -o " + d +
+              "/pass.vtu --backend reference");
+  ASSERT_EQ(pass.exit_code, 0) << pass.output;
+  const auto p = json_line(pass.output);
+  EXPECT_TRUE(p["passed"].get<bool>());
+  EXPECT_GE(p["min_js"].get<double>(), 0.5);
+  EXPECT_EQ(p["released_nodes"].get<int64_t>(), 0);
+  // The same mesh against a bar it misses: still written, exit 3, one line saying where.
+  const auto miss = run_cli("mesh -q " + example("sphere") + " --cells 16 --min-quality 0.99 -o " +
+                            d + "/miss.vtu --backend reference");
+  EXPECT_EQ(miss.exit_code, 3) << miss.output;
+  EXPECT_TRUE(exists(d + "/miss.vtu"));
+  EXPECT_NE(miss.output.find("misses the quality bar"), std::string::npos) << miss.output;
+  EXPECT_NE(miss.output.find(" at ("), std::string::npos) << miss.output;
+}
+
+TEST(MeshCli, InvertedHexesReleaseConstraintsAndAreReported) {
+  // Hexes stay inverted along the cone's reflex edge with every node on its entity: constraints
+  // are released, reported in --json and as a point field, and the bar is missed (exit 3).
+  const std::string d = dir_for("release");
+  const std::string part = std::string(HEXSMOOTH_SOURCE_DIR) + "/tests/data/parts/cone-plate.json";
+  const auto r =
+      run_cli("mesh " + part + " --cells 24 --json -o " + d + "/out.vtu --backend reference");
+  const auto j = json_line(r.output);
+  EXPECT_GT(j["released_nodes"].get<int64_t>(), 0) << r.output;
+  EXPECT_GT(j["release_distance_cells"].get<double>(), 0) << r.output;
+  EXPECT_EQ(r.exit_code, j["passed"].get<bool>() ? 0 : 3) << r.output;
+  std::ifstream in(d + "/out.vtu");
+  const std::string vtu((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(vtu.find("Name=\"released_constraint\""), std::string::npos);
 }
 
 struct BadMesh {

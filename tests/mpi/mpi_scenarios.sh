@@ -24,7 +24,7 @@ list() {
     no-halo-disagrees mesh-tube-32-np3 mesh-sphere-no-smooth-np3 mesh-rimmed-hole-16-4x1x1 \
     mesh-rimmed-hole-16-1x3x2 per-rank-bracket-np2 per-rank-bracket-np3 per-rank-bracket-np4 \
     per-rank-pave2.e-np3 merge-missing-piece hex_5_tangled-np11 node-in-no-hex failing-rank \
-    bad-input smooth-three-blocks-np3
+    bad-input smooth-three-blocks-np3 mesh-release-np3
 }
 
 if [ "${1:-}" = --list ]; then
@@ -195,6 +195,20 @@ case $name in
       > "$work/bad.txt" 2>&1
     rc=$?
     [ $rc != 0 ] && grep -q "/nonexistent.vtk: cannot open file" "$work/bad.txt" || fail "exit $rc" ;;
+  mesh-release-np3)  # constraint release (exit 3: below the bar) decided on owners' flags
+    part=$(dirname "$0")/../data/parts/cone-plate.json
+    "$exe" mesh "$part" --cells 24 --backend reference -o "$work/serial.vtk" -q --checksum \
+      > "$work/serial.txt" 2>&1
+    rc=$?
+    [ $rc = 3 ] && grep -q "released_constraint" "$work/serial.vtk" || fail "serial exit $rc"
+    timeout 300 mpirun --oversubscribe -np 3 "$exe" mesh "$part" --cells 24 -o "$work/mpi.vtk" -q \
+      --checksum > "$work/mpi.txt" 2>&1
+    rc=$?
+    [ $rc = 3 ] || fail "mpirun exited $rc"
+    [ "$(sum_of "$work/serial.txt")" = "$(sum_of "$work/mpi.txt")" ] ||
+      fail "checksum $(sum_of "$work/mpi.txt"), serial $(sum_of "$work/serial.txt")"
+    cmp -s "$work/serial.vtk" "$work/mpi.vtk" || fail "merged file differs from the serial one"
+    no_temporaries ;;
   *) fail "unknown scenario" ;;
 esac
 echo "ok $name"
