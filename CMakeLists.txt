@@ -57,7 +57,13 @@ add_library(hexsmooth_core STATIC
   host/io/vtk_arrays.cpp
   host/io/vtu_reader.cpp
   host/io/mesh_pieces.cpp
+  host/io/stl_reader.cpp
   host/geometry/geometry.cpp
+  host/geometry/triangle_surface.cpp
+  host/geometry/triangle_topology.cpp
+  host/geometry/triangle_features.cpp
+  host/geometry/triangle_bvh.cpp
+  host/geometry/triangle_winding.cpp
   host/generate/overlay_grid.cpp
   host/generate/hex_generator.cpp
   host/generate/manifold_repair.cpp
