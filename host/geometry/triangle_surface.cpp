@@ -1,0 +1,127 @@
+#include "geometry/triangle_surface.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "geometry/triangle_parts.hpp"
+#include "util/errors.hpp"
+
+extern "C" {
+#include "common/triangle_geometry.h"
+}
+
+namespace hexsmooth {
+namespace {
+
+// The device buffers index with int: keep every offset well inside it.
+constexpr int kMaxTriangles = 100000000;
+
+}  // namespace
+
+std::string SurfaceReport::summary() const {
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "%d triangles (%d degenerate and %d duplicate dropped), %d open edges, %d "
+                "non-manifold edges, %d flipped triangles, %d of %d shells turned over; %d "
+                "patches, %d curves, %d vertices; volume %.10g",
+                triangles, degenerate, duplicate, open_edges, nonmanifold_edges, flipped,
+                inverted_components, components, patches, curves, feature_vertices, volume);
+  return buf;
+}
+
+TriangleSurface::TriangleSurface(const IndexedTriangles& input, const TriangleSurfaceOptions& opt) {
+  if (input.triangle_count() > kMaxTriangles)
+    throw InputError(std::to_string(input.triangle_count()) + " triangles: more than " +
+                     std::to_string(kMaxTriangles) + ", the most a surface may have");
+  auto impl = std::make_unique<Impl>();
+  impl->soup = tri::clean_triangles(input, report_);
+  if (impl->soup.tris.empty())
+    throw InputError("the surface has no triangle of positive area (" +
+                     std::to_string(report_.input_triangles) + " given)");
+  const tri::EdgeTable edges = tri::build_edges(impl->soup);
+  tri::orient_outward(impl->soup, edges, report_);
+  impl->features = tri::find_features(impl->soup, edges, opt, report_);
+  impl->bvh = tri::build_hierarchies(impl->soup, impl->features.patch, report_.patches);
+  impl->caps = tri::build_winding_caps(impl->soup, impl->bvh);
+  tri::flatten(impl->soup, impl->features, impl->bvh, reals_, ints_);
+  const std::array<double, 6>& root = impl->bvh.boxes[impl->bvh.roots[0]];
+  lo_ = {root[0], root[1], root[2]};
+  hi_ = {root[3], root[4], root[5]};
+  impl_ = std::move(impl);
+}
+
+TriangleSurface::~TriangleSurface() = default;
+TriangleSurface::TriangleSurface(TriangleSurface&&) noexcept = default;
+TriangleSurface& TriangleSurface::operator=(TriangleSurface&&) noexcept = default;
+
+const std::vector<double>& TriangleSurface::vertices() const { return impl_->soup.xyz; }
+const std::vector<std::array<int, 3>>& TriangleSurface::triangles() const {
+  return impl_->soup.tris;
+}
+const std::vector<int>& TriangleSurface::triangle_patch() const { return impl_->features.patch; }
+const std::vector<FeatureCurve>& TriangleSurface::curves() const { return impl_->features.curves; }
+const std::vector<FeatureVertex>& TriangleSurface::feature_vertices() const {
+  return impl_->features.vertices;
+}
+
+double TriangleSurface::winding_number(const double p[3]) const {
+  return tri::winding_number(impl_->soup, impl_->bvh, impl_->caps, p);
+}
+
+double TriangleSurface::phi(const double p[3], double grad[3], int* patch) const {
+  const double d = hs_tri_unsigned_distance(reals_.data(), ints_.data(), p, grad, patch);
+  if (!(d > 0.0) || !inside(p)) return d;  // on the surface grad is the outward normal already
+  for (int a = 0; a < 3; ++a) grad[a] = -grad[a];
+  return -d;
+}
+
+std::vector<double> TriangleSurface::phi_on_grid(const std::array<double, 3>& origin, double h,
+                                                 const std::array<int, 3>& dims,
+                                                 double band) const {
+  struct Block {
+    int lo[3], hi[3];  // point index ranges [lo, hi)
+  };
+  const size_t nx = dims[0], ny = dims[1];
+  std::vector<double> phi(nx * ny * static_cast<size_t>(dims[2]), 0.0);
+  auto at = [&](int i, int j, int k) -> double& { return phi[i + nx * (j + ny * k)]; };
+  std::vector<Block> todo;
+  if (dims[0] > 0 && dims[1] > 0 && dims[2] > 0) todo.push_back({{0, 0, 0}, {dims[0], dims[1], dims[2]}});
+  while (!todo.empty()) {
+    const Block b = todo.back();
+    todo.pop_back();
+    double c[3], r2 = 0.0;
+    int points = 1, axis = 0;
+    for (int a = 0; a < 3; ++a) {
+      const int span = b.hi[a] - b.lo[a];
+      c[a] = origin[a] + h * (0.5 * (b.lo[a] + b.hi[a] - 1));
+      r2 += 0.25 * h * h * (span - 1) * (span - 1);
+      points *= span;
+      if (span > b.hi[axis] - b.lo[axis]) axis = a;
+    }
+    if (points == 1) {
+      double g[3];
+      int patch;
+      at(b.lo[0], b.lo[1], b.lo[2]) = this->phi(c, g, &patch);
+      continue;
+    }
+    double g[3];
+    int patch;
+    const double d = hs_tri_unsigned_distance(reals_.data(), ints_.data(), c, g, &patch);
+    const double r = std::sqrt(r2);
+    if (d > r + band) {  // the whole block is on one side, at least d - r away
+      const double value = inside(c) ? -(d - r) : d - r;
+      for (int k = b.lo[2]; k < b.hi[2]; ++k)
+        for (int j = b.lo[1]; j < b.hi[1]; ++j)
+          for (int i = b.lo[0]; i < b.hi[0]; ++i) at(i, j, k) = value;
+      continue;
+    }
+    Block low = b, high = b;
+    low.hi[axis] = high.lo[axis] = b.lo[axis] + (b.hi[axis] - b.lo[axis]) / 2;
+    todo.push_back(high);
+    todo.push_back(low);
+  }
+  return phi;
+}
+
+}  // namespace hexsmooth
