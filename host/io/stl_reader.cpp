@@ -128,16 +128,14 @@ class Tokens {
   }
   void expect(const char* keyword) {
     const std::string_view t = next(keyword);
-    if (!same_word(t, keyword))
-      fail(std::string("expected '") + keyword + "', found '" + shown(t) + "'");
+    if (!same_word(t, keyword)) wrong(t, std::string("'") + keyword + "'");
   }
   double number(const char* what) {
     std::string_view t = next(what);
     std::string_view digits = t.size() > 1 && t[0] == '+' ? t.substr(1) : t;
     double v = 0.0;
     const auto r = std::from_chars(digits.data(), digits.data() + digits.size(), v);
-    if (r.ec != std::errc() || r.ptr != digits.data() + digits.size())
-      fail(std::string("expected ") + what + ", found '" + shown(t) + "'");
+    if (r.ec != std::errc() || r.ptr != digits.data() + digits.size()) wrong(t, what);
     return v;
   }
   void skip_line() {
@@ -155,6 +153,11 @@ class Tokens {
   }
 
  private:
+  // A wrong token; cut off by the end of the file, it is a truncated file.
+  [[noreturn]] void wrong(std::string_view t, const std::string& wanted) const {
+    if (pos_ == text_.size()) fail("ends early (truncated?): expected " + wanted);
+    fail("expected " + wanted + ", found '" + shown(t) + "'");
+  }
   void skip_space() {
     for (; pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_])); ++pos_)
       if (text_[pos_] == '\n') ++line_;
@@ -178,17 +181,19 @@ void parse_facet(Tokens& in, VertexMerger& merger, IndexedTriangles& out) {
   in.expect("outer");
   in.expect("loop");
   double v[9];
-  std::string where;
   for (int k = 0; k < 3; ++k) {
     in.expect("vertex");
-    if (k == 0) where = in.where();
-    for (int a = 0; a < 3; ++a) v[3 * k + a] = in.number("a vertex coordinate");
+    for (int a = 0; a < 3; ++a) {
+      v[3 * k + a] = in.number("a vertex coordinate");
+      if (!std::isfinite(v[3 * k + a]))
+        in.fail("vertex coordinate " + std::to_string(v[3 * k + a]) + " is not finite");
+    }
   }
   in.expect("endloop");
   in.expect("endfacet");
   if (out.triangle_count() >= static_cast<int>(kMaxTriangles))
     in.fail("more triangles than hexsmooth indexes");
-  add_triangle(v, merger, out, where);
+  add_triangle(v, merger, out, in.where());
 }
 
 IndexedTriangles parse_ascii(std::string_view text, const std::string& origin) {

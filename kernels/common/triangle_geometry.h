@@ -226,7 +226,7 @@ HS_INLINE int hs_tri_triangle_normal(HS_GLOBAL const double *reals, HS_GLOBAL co
 /* Outward unit normal of a patch at the closest point to p: that of the triangle found. */
 HS_INLINE int hs_tri_normal(HS_GLOBAL const double *reals, HS_GLOBAL const int *ints, int patch,
                             const double p[3], double n[3]) {
-  double q[3];
+  double q[3] = {0.0, 0.0, 0.0};
   int t;
   return hs_tri_closest(reals, ints, patch, p, q, &t) && hs_tri_triangle_normal(reals, ints, t, n);
 }
@@ -287,7 +287,7 @@ HS_INLINE int hs_tri_vertex_touches(HS_GLOBAL const int *ints, int f, const int 
  * patch, curve or vertex exists. */
 HS_INLINE int hs_tri_project(HS_GLOBAL const double *reals, HS_GLOBAL const int *ints,
                              const int *ids, int m, double p[3]) {
-  double q[3];
+  double q[3] = {0.0, 0.0, 0.0};
   if (m == 1) {
     int t;
     if (!hs_tri_closest(reals, ints, ids[0], p, q, &t)) return 0;
@@ -317,7 +317,7 @@ HS_INLINE int hs_tri_project(HS_GLOBAL const double *reals, HS_GLOBAL const int 
 HS_INLINE int hs_tri_curve_tangent(HS_GLOBAL const double *reals, HS_GLOBAL const int *ints,
                                    int sa, int sb, const double p[3], double t[3]) {
   const int c = hs_tri_find_curve(ints, sa, sb);
-  double q[3], a[3], b[3];
+  double q[3] = {0.0, 0.0, 0.0}, a[3], b[3];
   const int g = c < 0 ? -1 : hs_tri_closest_segment(reals, ints, c, p, q);
   if (g < 0) return 0;
   HS_GLOBAL const int *seg = ints + ints[HS_TRI_H_SEGMENT] + 2 * g;
@@ -335,7 +335,7 @@ HS_INLINE int hs_tri_curve_tangent(HS_GLOBAL const double *reals, HS_GLOBAL cons
 HS_INLINE double hs_tri_unsigned_distance(HS_GLOBAL const double *reals,
                                           HS_GLOBAL const int *ints, const double p[3],
                                           double grad[3], int *patch) {
-  double q[3];
+  double q[3] = {0.0, 0.0, 0.0};
   int t;
   grad[0] = grad[1] = grad[2] = 0.0;
   *patch = -1;
