@@ -10,16 +10,18 @@ set(HEXSMOOTH_FUZZ_SEEDS_exodus ${CMAKE_CURRENT_SOURCE_DIR}/seeds/exodus
     ${PROJECT_SOURCE_DIR}/tests/malformed/exodus)
 set(HEXSMOOTH_FUZZ_SEEDS_spec ${PROJECT_SOURCE_DIR}/examples
     ${PROJECT_SOURCE_DIR}/tests/malformed/spec)
+set(HEXSMOOTH_FUZZ_SEEDS_stl ${PROJECT_SOURCE_DIR}/tests/data/stl
+    ${PROJECT_SOURCE_DIR}/tests/malformed/stl)
 
 # The mesh readers share one target source, the file extension picking the reader.
 set(HEXSMOOTH_FUZZ_EXT_vtk .vtk)
 set(HEXSMOOTH_FUZZ_EXT_vtu .vtu)
 set(HEXSMOOTH_FUZZ_EXT_exodus .exo)
 
-foreach(target vtk vtu exodus spec)
+foreach(target vtk vtu exodus spec stl)
   set(exe fuzz_${target})
-  if(target STREQUAL "spec")
-    set(source fuzz_spec.cpp)
+  if(target STREQUAL "spec" OR target STREQUAL "stl")
+    set(source fuzz_${target}.cpp)
   else()
     set(source fuzz_mesh_file.cpp)
   endif()
