@@ -19,3 +19,10 @@ target_link_libraries(hexsmooth-bench-examples PRIVATE hexsmooth_core)
 target_compile_definitions(hexsmooth-bench-examples PRIVATE HEXSMOOTH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 hexsmooth_set_flags(hexsmooth-bench-examples)
 set_target_properties(hexsmooth-bench-examples PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+# hexsmooth-bench-stl: reading and building a triangle surface (1M-triangle sphere by default).
+add_executable(hexsmooth-bench-stl stl_bench.cpp)
+target_link_libraries(hexsmooth-bench-stl PRIVATE hexsmooth_core)
+target_include_directories(hexsmooth-bench-stl PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+hexsmooth_set_flags(hexsmooth-bench-stl)
+set_target_properties(hexsmooth-bench-stl PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -44,35 +44,62 @@ int new_node(Bvh& bvh) {
   return static_cast<int>(bvh.nodes.size() - 1);
 }
 
+// A triangle being sorted into the tree: its centroid (times 3: only the order matters) beside
+// its id, so the splits move contiguous records.
+struct Item {
+  double c[3];
+  int id;
+};
+
+// Leaf boxes from their triangles; an inner node's box is its children's, children coming after
+// their parent in the node array.
+void fill_boxes(const Soup& s, int root, double pad, Bvh& bvh) {
+  for (int node = static_cast<int>(bvh.nodes.size()) - 1; node >= root; --node) {
+    const std::array<int, 4>& n = bvh.nodes[node];
+    std::array<double, 6>& box = bvh.boxes[node];
+    if (n[3] > 0) {
+      for (int i = n[2]; i < n[2] + n[3]; ++i)
+        for (int k = 0; k < 3; ++k) add_point(box, s.v(s.tris[bvh.items[i]][k]));
+      for (int a = 0; a < 3; ++a) box[a] -= pad, box[3 + a] += pad;
+      continue;
+    }
+    for (int child : {n[0], n[1]})
+      for (int a = 0; a < 3; ++a) {
+        box[a] = std::min(box[a], bvh.boxes[child][a]);
+        box[3 + a] = std::max(box[3 + a], bvh.boxes[child][3 + a]);
+      }
+  }
+}
+
 // Adds the tree over `tris` (triangle ids) to bvh; returns its root (-1: no triangles).
-int add_tree(const Soup& s, const std::vector<double>& centre, std::vector<int> tris, double pad,
-             Bvh& bvh) {
+int add_tree(const Soup& s, const std::vector<double>& centre, const std::vector<int>& tris,
+             double pad, Bvh& bvh) {
   if (tris.empty()) return -1;
+  std::vector<Item> items(tris.size());
+  for (size_t i = 0; i < tris.size(); ++i) {
+    const double* c = &centre[3 * static_cast<size_t>(tris[i])];
+    items[i] = {{c[0], c[1], c[2]}, tris[i]};
+  }
   const int root = new_node(bvh);
   std::vector<Pending> todo = {{root, 0, static_cast<int>(tris.size()), 0}};
   while (!todo.empty()) {
     const Pending job = todo.back();
     todo.pop_back();
     bvh.depth = std::max(bvh.depth, job.depth);
-    std::array<double, 6> box = empty_box(), centres = empty_box();
-    for (int i = job.begin; i < job.end; ++i) {
-      for (int k = 0; k < 3; ++k) add_point(box, s.v(s.tris[tris[i]][k]));
-      add_point(centres, &centre[3 * tris[i]]);
-    }
-    for (int a = 0; a < 3; ++a) box[a] -= pad, box[3 + a] += pad;
-    bvh.boxes[job.node] = box;
     if (job.end - job.begin <= kLeafSize) {
-      std::sort(tris.begin() + job.begin, tris.begin() + job.end);
       bvh.nodes[job.node] = {-1, -1, static_cast<int>(bvh.items.size()), job.end - job.begin};
-      bvh.items.insert(bvh.items.end(), tris.begin() + job.begin, tris.begin() + job.end);
+      const size_t first = bvh.items.size();
+      for (int i = job.begin; i < job.end; ++i) bvh.items.push_back(items[i].id);
+      std::sort(bvh.items.begin() + first, bvh.items.end());
       continue;
     }
+    std::array<double, 6> centres = empty_box();
+    for (int i = job.begin; i < job.end; ++i) add_point(centres, items[i].c);
     const int axis = longest_axis(centres);
     const int mid = job.begin + (job.end - job.begin) / 2;
-    std::nth_element(tris.begin() + job.begin, tris.begin() + mid, tris.begin() + job.end,
-                     [&](int a, int b) {
-                       const double ca = centre[3 * a + axis], cb = centre[3 * b + axis];
-                       return ca != cb ? ca < cb : a < b;
+    std::nth_element(items.begin() + job.begin, items.begin() + mid, items.begin() + job.end,
+                     [axis](const Item& a, const Item& b) {
+                       return a.c[axis] != b.c[axis] ? a.c[axis] < b.c[axis] : a.id < b.id;
                      });
     const int left = new_node(bvh), right = new_node(bvh);
     bvh.nodes[job.node] = {left, right, 0, 0};
@@ -83,6 +110,7 @@ int add_tree(const Soup& s, const std::vector<double>& centre, std::vector<int> 
     throw std::runtime_error("triangle hierarchy " + std::to_string(bvh.depth) +
                              " levels deep: more than the device traversal stack (HS_TRI_STACK " +
                              std::to_string(HS_TRI_STACK) + ") holds");
+  fill_boxes(s, root, pad, bvh);
   return root;
 }
 
@@ -106,8 +134,11 @@ Bvh build_hierarchies(const Soup& s, const std::vector<int>& patch, int patches)
     all[t] = static_cast<int>(t);
     by_patch[patch[t]].push_back(static_cast<int>(t));
   }
-  bvh.roots.push_back(add_tree(s, centre, std::move(all), pad, bvh));
-  for (int p = 0; p < patches; ++p) bvh.roots.push_back(add_tree(s, centre, std::move(by_patch[p]), pad, bvh));
+  bvh.roots.push_back(add_tree(s, centre, all, pad, bvh));
+  bvh.tree0_nodes = static_cast<int>(bvh.nodes.size());
+  for (int p = 0; p < patches; ++p)  // a patch of every triangle shares the whole tree
+    bvh.roots.push_back(by_patch[p].size() == all.size() ? bvh.roots[0]
+                                                         : add_tree(s, centre, by_patch[p], pad, bvh));
   return bvh;
 }
 

@@ -51,8 +51,9 @@ struct Bvh {
   std::vector<std::array<int, 4>> nodes;     // left, right, first item, item count
   std::vector<std::array<double, 6>> boxes;  // padded
   std::vector<int> items;
-  std::vector<int> roots;  // per tree
+  std::vector<int> roots;  // per tree; a patch of every triangle shares tree 0
   int depth = 0;           // deepest root-to-leaf path over all trees
+  int tree0_nodes = 0;     // tree 0 is nodes [0, tree0_nodes)
 };
 // The hierarchy of all triangles (tree 0) and of each patch (trees 1..patches).
 Bvh build_hierarchies(const Soup& s, const std::vector<int>& patch, int patches);
@@ -60,17 +61,20 @@ Bvh build_hierarchies(const Soup& s, const std::vector<int>& patch, int patches)
 void flatten(const Soup& s, const Features& f, const Bvh& bvh, std::vector<double>& reals,
              std::vector<int>& ints);
 
-// Per node of tree 0, the boundary of its triangles as directed edges (cancelling pairs removed),
-// kept where it is much shorter than the node's triangle list (triangle_winding.cpp).
-struct WindingCaps {
-  std::vector<int> first;                 // per node: offset into edges, or -1 (use triangles)
-  std::vector<int> size;                  // per node: edges in its cap
-  std::vector<std::array<int, 2>> edges;  // directed (from, to), repeated by multiplicity
+// The winding number's data per node of tree 0 (triangle_winding.cpp): the boundary of its
+// triangles as directed edges where that "cap" is short, and the far-field expansion of its
+// solid angle: area vector N = sum of a_T, area-weighted centroid c, first moment
+// M = sum of a_T (x_T - c)^T (row-major), and the radius of a ball around c holding the node.
+struct WindingTree {
+  std::vector<int> cap_first;             // per node: offset into cap_edges, or -1 (no cap)
+  std::vector<int> cap_size;              // per node: edges in its cap
+  std::vector<std::array<int, 2>> cap_edges;  // directed (from, to), repeated by multiplicity
+  std::vector<std::array<double, 16>> far;    // per node: N (3), c (3), M (9), radius
 };
 // Solid angle of triangle abc seen from p (Van Oosterom and Strackee), signed by orientation.
 double solid_angle(const double p[3], const double* a, const double* b, const double* c);
-WindingCaps build_winding_caps(const Soup& s, const Bvh& bvh);
-double winding_number(const Soup& s, const Bvh& bvh, const WindingCaps& caps, const double p[3]);
+WindingTree build_winding_tree(const Soup& s, const Bvh& bvh);
+double winding_number(const Soup& s, const Bvh& bvh, const WindingTree& tree, const double p[3]);
 
 }  // namespace hexsmooth::tri
 
@@ -80,7 +84,7 @@ struct TriangleSurface::Impl {
   tri::Soup soup;
   tri::Features features;
   tri::Bvh bvh;
-  tri::WindingCaps caps;
+  tri::WindingTree winding;
 };
 
 }  // namespace hexsmooth

@@ -17,6 +17,43 @@ namespace {
 // The device buffers index with int: keep every offset well inside it.
 constexpr int kMaxTriangles = 100000000;
 
+// A lower bound of the distance from p to the surface, above `radius`; 0 as soon as a triangle
+// lies within radius. Cheaper than the closest point where all triangles are about equally far
+// (inside a sphere), which the blocks of phi_on_grid often are.
+double distance_beyond(const tri::Soup& s, const tri::Bvh& bvh, const double p[3], double radius) {
+  double bound = HUGE_VAL;
+  std::vector<int> stack = {bvh.roots[0]};
+  while (!stack.empty()) {
+    const int node = stack.back();
+    stack.pop_back();
+    const std::array<double, 6>& box = bvh.boxes[node];
+    double d2 = 0.0;
+    for (int a = 0; a < 3; ++a) {
+      const double d = std::max({box[a] - p[a], p[a] - box[3 + a], 0.0});
+      d2 += d * d;
+    }
+    if (d2 > radius * radius) {
+      bound = std::min(bound, std::sqrt(d2));
+      continue;
+    }
+    const std::array<int, 4>& n = bvh.nodes[node];
+    if (n[3] == 0) {
+      stack.push_back(n[1]);
+      stack.push_back(n[0]);
+      continue;
+    }
+    for (int i = n[2]; i < n[2] + n[3]; ++i) {
+      const tri::Tri& t = s.tris[bvh.items[i]];
+      double q[3];
+      hs_tri_closest_on_triangle(p, s.v(t[0]), s.v(t[1]), s.v(t[2]), q);
+      const double d = std::sqrt(hs_tri_dist2(p, q));
+      if (d <= radius) return 0.0;
+      bound = std::min(bound, d);
+    }
+  }
+  return bound;
+}
+
 }  // namespace
 
 std::string SurfaceReport::summary() const {
@@ -43,7 +80,7 @@ TriangleSurface::TriangleSurface(const IndexedTriangles& input, const TriangleSu
   tri::orient_outward(impl->soup, edges, report_);
   impl->features = tri::find_features(impl->soup, edges, opt, report_);
   impl->bvh = tri::build_hierarchies(impl->soup, impl->features.patch, report_.patches);
-  impl->caps = tri::build_winding_caps(impl->soup, impl->bvh);
+  impl->winding = tri::build_winding_tree(impl->soup, impl->bvh);
   tri::flatten(impl->soup, impl->features, impl->bvh, reals_, ints_);
   const std::array<double, 6>& root = impl->bvh.boxes[impl->bvh.roots[0]];
   lo_ = {root[0], root[1], root[2]};
@@ -66,7 +103,7 @@ const std::vector<FeatureVertex>& TriangleSurface::feature_vertices() const {
 }
 
 double TriangleSurface::winding_number(const double p[3]) const {
-  return tri::winding_number(impl_->soup, impl_->bvh, impl_->caps, p);
+  return tri::winding_number(impl_->soup, impl_->bvh, impl_->winding, p);
 }
 
 double TriangleSurface::phi(const double p[3], double grad[3], int* patch) const {
@@ -105,10 +142,8 @@ std::vector<double> TriangleSurface::phi_on_grid(const std::array<double, 3>& or
       at(b.lo[0], b.lo[1], b.lo[2]) = this->phi(c, g, &patch);
       continue;
     }
-    double g[3];
-    int patch;
-    const double d = hs_tri_unsigned_distance(reals_.data(), ints_.data(), c, g, &patch);
     const double r = std::sqrt(r2);
+    const double d = distance_beyond(impl_->soup, impl_->bvh, c, r + band);
     if (d > r + band) {  // the whole block is on one side, at least d - r away
       const double value = inside(c) ? -(d - r) : d - r;
       for (int k = b.lo[2]; k < b.hi[2]; ++k)

@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "geometry/stl_shapes.hpp"
+#include "geometry/triangle_parts.hpp"
 #include "test_support.hpp"
 #include "util/errors.hpp"
 
@@ -188,6 +189,30 @@ TEST(TriangleSurface, RealSurfacesMatchTheirReadme) {
     EXPECT_EQ(r.flipped + r.inverted_components + r.degenerate + r.duplicate, 0);
     EXPECT_NEAR(r.volume, c.volume, c.volume_tolerance);
     EXPECT_EQ(r.sharp_edges, c.sharp_edges);
+  }
+}
+
+// The hierarchical winding number (exact near, far-field expansion far) against the plain sum of
+// every triangle's solid angle, at points in and around the box of each surface.
+TEST(TriangleSurface, WindingNumberAgreesWithTheExactSum) {
+  const std::string dir = std::string(HEXSMOOTH_DATA_DIR) + "/stl/";
+  const TriangleSurface surfaces[] = {surface_of(test::sphere_facets(1.0, 40, 80)),
+                                      TriangleSurface(read_stl(dir + "bunny_3K.stl")),
+                                      TriangleSurface(read_stl(dir + "example016.stl"))};
+  for (const TriangleSurface& s : surfaces) {
+    const auto lo = s.lo(), hi = s.hi();
+    for (int i = 0; i < 300; ++i) {
+      double p[3];
+      for (int a = 0; a < 3; ++a)
+        p[a] = lo[a] + (hi[a] - lo[a]) * (1.2 * std::fmod(0.618034 * (3 * i + a + 1), 1.0) - 0.1);
+      double exact = 0.0;
+      for (const auto& t : s.triangles())
+        exact += tri::solid_angle(p, &s.vertices()[3 * t[0]], &s.vertices()[3 * t[1]],
+                                  &s.vertices()[3 * t[2]]);
+      exact /= 4 * M_PI;
+      EXPECT_NEAR(s.winding_number(p), exact, 0.03);
+      EXPECT_EQ(s.inside(p), exact > 0.5);
+    }
   }
 }
 
