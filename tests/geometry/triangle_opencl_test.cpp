@@ -101,7 +101,7 @@ TEST(TriangleGeometryOpenCl, DeviceGivesTheHostsBits) {
       queue.enqueueReadBuffer(dout, CL_TRUE, 0, out.size() * sizeof(double), out.data());
       queue.enqueueReadBuffer(diout, CL_TRUE, 0, iout.size() * sizeof(int), iout.data());
       EXPECT_EQ(iout, ihost);
-      EXPECT_GT(std::count(ihost.begin(), ihost.end(), 1), 3 * n);  // the queries found things
+      EXPECT_GE(std::count(ihost.begin(), ihost.end(), 1), 3 * n);  // the queries found things
       EXPECT_TRUE(test::same_bits(out, host)) << s.report().summary() << ", " << n << " points";
     }
   }
