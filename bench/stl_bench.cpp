@@ -26,8 +26,8 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 struct Stages {
-  double read = 1e300, clean = 1e300, edges = 1e300, orient = 1e300, features = 1e300,
-         bvh = 1e300, caps = 1e300, flatten = 1e300, total = 1e300;
+  double read = 1e300, clean = 1e300, edges = 1e300, orient = 1e300, features = 1e300, bvh = 1e300,
+         caps = 1e300, flatten = 1e300, total = 1e300;
 };
 
 // Times one pass through the stages of TriangleSurface's constructor; keeps the fastest of each.
@@ -67,10 +67,14 @@ int main(int argc, char** argv) {
   int repeat = 3, cells = 64;
   std::string path;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--triangles")) triangles = std::atol(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--repeat")) repeat = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--cells")) cells = std::atoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--file")) path = argv[i + 1];
+    if (!std::strcmp(argv[i], "--triangles"))
+      triangles = std::atol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--repeat"))
+      repeat = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--cells"))
+      cells = std::atoi(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--file"))
+      path = argv[i + 1];
     else {
       std::fprintf(stderr, "hexsmooth-bench-stl: %s: unknown option\n", argv[i]);
       return 2;
@@ -80,7 +84,8 @@ int main(int argc, char** argv) {
   if (path.empty()) {  // rings x 2 rings segments: 4 rings^2 triangles
     const int rings = std::max(2, static_cast<int>(std::lround(std::sqrt(triangles / 4.0))));
     made = "/tmp/hexsmooth-bench-sphere-" + std::to_string(getpid()) + ".stl";
-    std::ofstream(made, std::ios::binary) << test::binary_stl(test::sphere_facets(1.0, rings, 2 * rings));
+    std::ofstream(made, std::ios::binary)
+        << test::binary_stl(test::sphere_facets(1.0, rings, 2 * rings));
     path = made;
   }
   try {
@@ -94,7 +99,8 @@ int main(int argc, char** argv) {
     double sink = 0.0;
     for (int i = 0; i < queries; ++i) {
       double p[3], q[3] = {0.0, 0.0, 0.0};
-      for (int a = 0; a < 3; ++a) p[a] = lo[a] + (hi[a] - lo[a]) * std::fmod(0.618034 * (i * 3 + a + 1), 1.0);
+      for (int a = 0; a < 3; ++a)
+        p[a] = lo[a] + (hi[a] - lo[a]) * std::fmod(0.618034 * (i * 3 + a + 1), 1.0);
       int tri;
       hs_tri_closest(surface.reals().data(), surface.ints().data(), -1, p, q, &tri);
       sink += q[0];
@@ -102,13 +108,16 @@ int main(int argc, char** argv) {
     const double closest_s = seconds_since(t);
     const double h = (hi[0] - lo[0]) / (cells - 1);
     t = Clock::now();
-    const std::vector<double> phi = surface.phi_on_grid({lo[0], lo[1], lo[2]}, h, {cells, cells, cells}, h);
+    const std::vector<double> phi =
+        surface.phi_on_grid({lo[0], lo[1], lo[2]}, h, {cells, cells, cells}, h);
     const double grid_s = seconds_since(t);
     std::printf(
-        "{\"file\": \"%s\", \"triangles\": %d, \"read_s\": %.3f, \"clean_s\": %.3f, \"edges_s\": %.3f, "
+        "{\"file\": \"%s\", \"triangles\": %d, \"read_s\": %.3f, \"clean_s\": %.3f, \"edges_s\": "
+        "%.3f, "
         "\"orient_s\": %.3f, \"features_s\": %.3f, \"bvh_s\": %.3f, \"winding_tree_s\": %.3f, "
         "\"flatten_s\": %.3f, \"read_to_buffers_s\": %.3f, \"read_plus_bvh_s\": %.3f, "
-        "\"closest_per_s\": %.0f, \"grid_points\": %d, \"grid_s\": %.3f, \"volume\": %.9f, \"sink\": %g}\n",
+        "\"closest_per_s\": %.0f, \"grid_points\": %d, \"grid_s\": %.3f, \"volume\": %.9f, "
+        "\"sink\": %g}\n",
         made.empty() ? path.c_str() : "generated sphere", surface.report().triangles, s.read,
         s.clean, s.edges, s.orient, s.features, s.bvh, s.caps, s.flatten, s.total, s.read + s.bvh,
         queries / closest_s, cells * cells * cells, grid_s, surface.report().volume, sink + phi[0]);

@@ -25,10 +25,13 @@ struct Pending {
   int node, begin, end, depth;
 };
 
-std::array<double, 6> empty_box() { return {HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL}; }
+std::array<double, 6> empty_box() {
+  return {HUGE_VAL, HUGE_VAL, HUGE_VAL, -HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
+}
 
 void add_point(std::array<double, 6>& box, const double* p) {
-  for (int a = 0; a < 3; ++a) box[a] = std::min(box[a], p[a]), box[3 + a] = std::max(box[3 + a], p[a]);
+  for (int a = 0; a < 3; ++a)
+    box[a] = std::min(box[a], p[a]), box[3 + a] = std::max(box[3 + a], p[a]);
 }
 
 int longest_axis(const std::array<double, 6>& box) {
@@ -137,8 +140,9 @@ Bvh build_hierarchies(const Soup& s, const std::vector<int>& patch, int patches)
   bvh.roots.push_back(add_tree(s, centre, all, pad, bvh));
   bvh.tree0_nodes = static_cast<int>(bvh.nodes.size());
   for (int p = 0; p < patches; ++p)  // a patch of every triangle shares the whole tree
-    bvh.roots.push_back(by_patch[p].size() == all.size() ? bvh.roots[0]
-                                                         : add_tree(s, centre, by_patch[p], pad, bvh));
+    bvh.roots.push_back(by_patch[p].size() == all.size()
+                            ? bvh.roots[0]
+                            : add_tree(s, centre, by_patch[p], pad, bvh));
   return bvh;
 }
 
@@ -186,7 +190,8 @@ void flatten(const Soup& s, const Features& f, const Bvh& bvh, std::vector<doubl
     first += n;
   }
   section(HS_TRI_H_FVPATCH);
-  for (const FeatureVertex& v : f.vertices) ints.insert(ints.end(), v.patches.begin(), v.patches.end());
+  for (const FeatureVertex& v : f.vertices)
+    ints.insert(ints.end(), v.patches.begin(), v.patches.end());
   ints[HS_TRI_H_R_VERTS] = 0;
   ints[HS_TRI_H_R_BOXES] = static_cast<int>(s.xyz.size());
   reals = s.xyz;

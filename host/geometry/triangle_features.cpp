@@ -150,7 +150,7 @@ std::vector<FeatureCurve> curves_between_patches(const EdgeTable& e, const std::
 std::vector<FeatureVertex> feature_vertices(const Soup& s, const std::vector<int>& patch,
                                             const std::vector<FeatureCurve>& curves) {
   std::map<int, std::vector<int>> patches_at;  // vertex on a curve -> patches around it
-  std::map<std::pair<int, int>, int> degree;  // (curve, vertex) -> segments
+  std::map<std::pair<int, int>, int> degree;   // (curve, vertex) -> segments
   for (size_t c = 0; c < curves.size(); ++c)
     for (const auto& seg : curves[c].segments)
       for (int v : seg) patches_at[v], ++degree[{static_cast<int>(c), v}];

@@ -25,8 +25,8 @@ struct Edge {
 };
 
 struct EdgeTable {
-  std::vector<Edge> edges;         // sorted by (lo, hi)
-  std::vector<Tri> tri_edges;      // per triangle, the edge from vertex k to k + 1
+  std::vector<Edge> edges;     // sorted by (lo, hi)
+  std::vector<Tri> tri_edges;  // per triangle, the edge from vertex k to k + 1
 };
 
 // triangle_topology.cpp
@@ -66,8 +66,8 @@ void flatten(const Soup& s, const Features& f, const Bvh& bvh, std::vector<doubl
 // solid angle: area vector N = sum of a_T, area-weighted centroid c, first moment
 // M = sum of a_T (x_T - c)^T (row-major), and the radius of a ball around c holding the node.
 struct WindingTree {
-  std::vector<int> cap_first;             // per node: offset into cap_edges, or -1 (no cap)
-  std::vector<int> cap_size;              // per node: edges in its cap
+  std::vector<int> cap_first;                 // per node: offset into cap_edges, or -1 (no cap)
+  std::vector<int> cap_size;                  // per node: edges in its cap
   std::vector<std::array<int, 2>> cap_edges;  // directed (from, to), repeated by multiplicity
   std::vector<std::array<double, 16>> far;    // per node: N (3), c (3), M (9), radius
 };

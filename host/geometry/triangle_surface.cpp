@@ -118,39 +118,45 @@ std::vector<double> TriangleSurface::phi_on_grid(const std::array<double, 3>& or
                                                  double band) const {
   struct Block {
     int lo[3], hi[3];  // point index ranges [lo, hi)
+    double sign;       // -1 inside, +1 outside, 0 not known yet
   };
   const size_t nx = dims[0], ny = dims[1];
   std::vector<double> phi(nx * ny * static_cast<size_t>(dims[2]), 0.0);
   auto at = [&](int i, int j, int k) -> double& { return phi[i + nx * (j + ny * k)]; };
   std::vector<Block> todo;
-  if (dims[0] > 0 && dims[1] > 0 && dims[2] > 0) todo.push_back({{0, 0, 0}, {dims[0], dims[1], dims[2]}});
+  if (dims[0] > 0 && dims[1] > 0 && dims[2] > 0)
+    todo.push_back({{0, 0, 0}, {dims[0], dims[1], dims[2]}, 0.0});
   while (!todo.empty()) {
-    const Block b = todo.back();
+    Block b = todo.back();
     todo.pop_back();
     double c[3], r2 = 0.0;
-    int points = 1, axis = 0;
+    int axis = 0;
     for (int a = 0; a < 3; ++a) {
       const int span = b.hi[a] - b.lo[a];
       c[a] = origin[a] + h * (0.5 * (b.lo[a] + b.hi[a] - 1));
       r2 += 0.25 * h * h * (span - 1) * (span - 1);
-      points *= span;
       if (span > b.hi[axis] - b.lo[axis]) axis = a;
     }
-    if (points == 1) {
+    const double r = std::sqrt(r2);
+    if (b.hi[axis] - b.lo[axis] == 1) {  // one point: its distance, and its sign if not known
       double g[3];
       int patch;
-      at(b.lo[0], b.lo[1], b.lo[2]) = this->phi(c, g, &patch);
+      at(b.lo[0], b.lo[1], b.lo[2]) =
+          b.sign == 0.0
+              ? this->phi(c, g, &patch)
+              : b.sign * hs_tri_unsigned_distance(reals_.data(), ints_.data(), c, g, &patch);
       continue;
     }
-    const double r = std::sqrt(r2);
     const double d = distance_beyond(impl_->soup, impl_->bvh, c, r + band);
-    if (d > r + band) {  // the whole block is on one side, at least d - r away
-      const double value = inside(c) ? -(d - r) : d - r;
+    if (b.sign == 0.0 && d > r) b.sign = inside(c) ? -1.0 : 1.0;  // no surface in the block
+    if (d > r + band) {  // every point at least d - r > band away
       for (int k = b.lo[2]; k < b.hi[2]; ++k)
         for (int j = b.lo[1]; j < b.hi[1]; ++j)
-          for (int i = b.lo[0]; i < b.hi[0]; ++i) at(i, j, k) = value;
+          for (int i = b.lo[0]; i < b.hi[0]; ++i) at(i, j, k) = b.sign * (d - r);
       continue;
     }
+    if (b.sign == 0.0 && distance_beyond(impl_->soup, impl_->bvh, c, r) > r)
+      b.sign = inside(c) ? -1.0 : 1.0;
     Block low = b, high = b;
     low.hi[axis] = high.lo[axis] = b.lo[axis] + (b.hi[axis] - b.lo[axis]) / 2;
     todo.push_back(high);

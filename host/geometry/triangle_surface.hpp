@@ -36,13 +36,13 @@ struct TriangleSurfaceOptions {
 // What was found, and what was wrong with the surface.
 struct SurfaceReport {
   int input_triangles = 0;
-  int triangles = 0;          // kept: input less degenerate and duplicate ones
-  int degenerate = 0;         // a repeated vertex or zero area
-  int duplicate = 0;          // the same three vertices as an earlier triangle, in any order
-  int open_edges = 0;         // edges of one triangle
-  int nonmanifold_edges = 0;  // edges of three or more triangles
-  int flipped = 0;            // triangles turned to agree with the rest of their component
-  int components = 0;         // edge-connected shells
+  int triangles = 0;            // kept: input less degenerate and duplicate ones
+  int degenerate = 0;           // a repeated vertex or zero area
+  int duplicate = 0;            // the same three vertices as an earlier triangle, in any order
+  int open_edges = 0;           // edges of one triangle
+  int nonmanifold_edges = 0;    // edges of three or more triangles
+  int flipped = 0;              // triangles turned to agree with the rest of their component
+  int components = 0;           // edge-connected shells
   int inverted_components = 0;  // shells turned over to face outward (or, for cavities, inward)
   int sharp_edges = 0;          // two triangles meeting at more than feature_angle
   int feature_edges = 0;        // sharp edges left between two different patches
@@ -94,11 +94,12 @@ class TriangleSurface {
   // Signed distance (< 0 inside), its gradient (outward) and the patch of the closest triangle.
   double phi(const double p[3], double grad[3], int* patch) const;
 
-  // phi at the points origin + h (i, j, k), 0 <= i < dims[0] ..., stored i fastest. |phi| is the
-  // exact distance where it is below `band`; farther points get the right sign and a lower bound
-  // of their distance that is at least `band` (a whole block of points decided by one distance
-  // at its centre), so the cost grows with the points near the surface, not with all of them
-  // times the triangles.
+  // phi at the points origin + h (i, j, k), 0 <= i < dims[0] ..., stored i fastest, by blocks
+  // of points halved until the surface is farther than the block's radius plus `band` from its
+  // centre (then each point's |phi| is a lower bound of its distance, above band) or the block is
+  // one point (the exact distance). A block the surface does not cross takes the sign at its
+  // centre (which is each point's own, but near a hole). The cost grows with the points near
+  // the surface, not with all the points times the triangles.
   std::vector<double> phi_on_grid(const std::array<double, 3>& origin, double h,
                                   const std::array<int, 3>& dims, double band) const;
 

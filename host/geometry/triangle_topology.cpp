@@ -40,7 +40,7 @@ int edge_slot(const Tri& t, const Edge& e) {
 // Triangles joined across manifold edges (two triangles), and for each pair whether they run the
 // shared edge the same way (so one of them is flipped relative to the other).
 struct Components {
-  std::vector<int> of;    // per triangle
+  std::vector<int> of;     // per triangle
   std::vector<char> flip;  // per triangle: to agree with its component's first triangle
   int count = 0;
 };
@@ -118,7 +118,8 @@ std::vector<char> cavities(const Soup& s, const std::vector<std::vector<int>>& s
     for (int o = 0; o < n; ++o) {
       if (o == c || !box[c].inside(box[o]) || shells[o].size() < 4) continue;
       double w = 0.0;
-      for (int t : shells[o]) w += solid_angle(p, s.v(s.tris[t][0]), s.v(s.tris[t][1]), s.v(s.tris[t][2]));
+      for (int t : shells[o])
+        w += solid_angle(p, s.v(s.tris[t][0]), s.v(s.tris[t][1]), s.v(s.tris[t][2]));
       around += w / (4.0 * M_PI) > 0.5;
     }
     cavity[c] = around % 2;
@@ -155,9 +156,8 @@ Soup clean_triangles(const IndexedTriangles& in, SurfaceReport& report) {
   std::iota(order.begin(), order.end(), 0);
   std::vector<Tri> keys(kept.size());
   for (size_t t = 0; t < kept.size(); ++t) keys[t] = sorted(kept[t]);
-  std::sort(order.begin(), order.end(), [&](int a, int b) {
-    return keys[a] != keys[b] ? keys[a] < keys[b] : a < b;
-  });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
   std::vector<char> dup(kept.size(), 0);
   for (size_t i = 1; i < order.size(); ++i)
     if (keys[order[i]] == keys[order[i - 1]]) dup[order[i]] = 1, ++report.duplicate;

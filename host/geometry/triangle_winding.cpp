@@ -53,7 +53,7 @@ Far leaf_far(const Soup& s, const Bvh& bvh, const std::array<int, 4>& n, double*
     const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
     std::array<double, 6> p = {0.5 * (u[1] * v[2] - u[2] * v[1]), 0.5 * (u[2] * v[0] - u[0] * v[2]),
                                0.5 * (u[0] * v[1] - u[1] * v[0]), (a[0] + b[0] + c[0]) / 3.0,
-                               (a[1] + b[1] + c[1]) / 3.0, (a[2] + b[2] + c[2]) / 3.0};
+                               (a[1] + b[1] + c[1]) / 3.0,        (a[2] + b[2] + c[2]) / 3.0};
     const double area = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
     for (int k = 0; k < 3; ++k) f[k] += p[k], f[3 + k] += area * p[3 + k];
     weight += area;
@@ -69,7 +69,8 @@ Far leaf_far(const Soup& s, const Bvh& bvh, const std::array<int, 4>& n, double*
 
 Far merge_far(const Far& l, const Far& r, double wl, double wr) {
   Far f{};
-  for (int k = 0; k < 3; ++k) f[k] = l[k] + r[k], f[3 + k] = (wl * l[3 + k] + wr * r[3 + k]) / (wl + wr);
+  for (int k = 0; k < 3; ++k)
+    f[k] = l[k] + r[k], f[3 + k] = (wl * l[3 + k] + wr * r[3 + k]) / (wl + wr);
   for (int i = 0; i < 3; ++i)  // moments moved to the new centroid
     for (int j = 0; j < 3; ++j)
       f[6 + 3 * i + j] = l[6 + 3 * i + j] + l[i] * (l[3 + j] - f[3 + j]) + r[6 + 3 * i + j] +

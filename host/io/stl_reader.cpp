@@ -238,6 +238,8 @@ IndexedTriangles parse_stl(const std::string& bytes, const std::string& origin) 
                    " bytes) but the file has " + std::to_string(bytes.size()) + " bytes");
 }
 
-IndexedTriangles read_stl(const std::string& path) { return parse_stl(read_input_file(path), path); }
+IndexedTriangles read_stl(const std::string& path) {
+  return parse_stl(read_input_file(path), path);
+}
 
 }  // namespace hexsmooth

@@ -123,7 +123,8 @@ HS_INLINE void hs_tri_closest_on_triangle(const double p[3], const double a[3], 
   const double va = d3 * d6 - d5 * d4;
   if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0) {
     const double w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    q[0] = b[0] + w * (c[0] - b[0]), q[1] = b[1] + w * (c[1] - b[1]), q[2] = b[2] + w * (c[2] - b[2]);
+    q[0] = b[0] + w * (c[0] - b[0]), q[1] = b[1] + w * (c[1] - b[1]),
+    q[2] = b[2] + w * (c[2] - b[2]);
     return;
   }
   const double sum = va + vb + vc;
@@ -143,8 +144,8 @@ HS_INLINE void hs_tri_closest_on_triangle(const double p[3], const double a[3], 
 }
 
 /* Closest point on triangle t, and its squared distance. */
-HS_INLINE double hs_tri_closest_on(HS_GLOBAL const double *reals, HS_GLOBAL const int *ints,
-                                   int t, const double p[3], double q[3]) {
+HS_INLINE double hs_tri_closest_on(HS_GLOBAL const double *reals, HS_GLOBAL const int *ints, int t,
+                                   const double p[3], double q[3]) {
   HS_GLOBAL const int *tv = ints + ints[HS_TRI_H_TRI_VERTS] + 3 * t;
   double a[3], b[3], c[3];
   hs_tri_vertex(reals, ints, tv[0], a);
@@ -314,8 +315,8 @@ HS_INLINE int hs_tri_project(HS_GLOBAL const double *reals, HS_GLOBAL const int 
 
 /* Unit tangent of the curve between sa and sb at its closest segment to p, pointing along the
  * chain (segments run from -> to, as the builder chained them). 0 where there is no such curve. */
-HS_INLINE int hs_tri_curve_tangent(HS_GLOBAL const double *reals, HS_GLOBAL const int *ints,
-                                   int sa, int sb, const double p[3], double t[3]) {
+HS_INLINE int hs_tri_curve_tangent(HS_GLOBAL const double *reals, HS_GLOBAL const int *ints, int sa,
+                                   int sb, const double p[3], double t[3]) {
   const int c = hs_tri_find_curve(ints, sa, sb);
   double q[3] = {0.0, 0.0, 0.0}, a[3], b[3];
   const int g = c < 0 ? -1 : hs_tri_closest_segment(reals, ints, c, p, q);
@@ -332,9 +333,8 @@ HS_INLINE int hs_tri_curve_tangent(HS_GLOBAL const double *reals, HS_GLOBAL cons
 
 /* Distance from p to the surface, its gradient (p - q) / d (the closest triangle's normal where
  * p lies on the surface) and the patch of the closest triangle; -1 for an empty surface. */
-HS_INLINE double hs_tri_unsigned_distance(HS_GLOBAL const double *reals,
-                                          HS_GLOBAL const int *ints, const double p[3],
-                                          double grad[3], int *patch) {
+HS_INLINE double hs_tri_unsigned_distance(HS_GLOBAL const double *reals, HS_GLOBAL const int *ints,
+                                          const double p[3], double grad[3], int *patch) {
   double q[3] = {0.0, 0.0, 0.0};
   int t;
   grad[0] = grad[1] = grad[2] = 0.0;

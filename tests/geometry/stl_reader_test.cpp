@@ -74,7 +74,8 @@ TEST(StlReader, BadBinaryInput) {
                    "counts 4294967295 triangles (214748364834 bytes)");
   EXPECT_THROW_MSG(parse_stl(good.substr(0, 84).replace(80, 4, 4, '\0'), "empty.stl"), InputError,
                    "empty.stl: binary STL with no triangles");
-  for (float bad : {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
+  for (float bad :
+       {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
     std::string b = good;
     std::memcpy(&b[84 + 50 * 3 + 12 + 4 * 5], &bad, 4);
     EXPECT_THROW_MSG(parse_stl(b, "nan.stl"), InputError, "nan.stl: triangle 4: vertex coordinate");

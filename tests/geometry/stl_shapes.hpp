@@ -21,7 +21,8 @@ inline Facet outward(Facet f, const double centre[3]) {
     u[a] = f[3 + a] - f[a], v[a] = f[6 + a] - f[a];
     m[a] = (f[a] + f[3 + a] + f[6 + a]) / 3.0 - centre[a];
   }
-  n[0] = u[1] * v[2] - u[2] * v[1], n[1] = u[2] * v[0] - u[0] * v[2], n[2] = u[0] * v[1] - u[1] * v[0];
+  n[0] = u[1] * v[2] - u[2] * v[1], n[1] = u[2] * v[0] - u[0] * v[2],
+  n[2] = u[0] * v[1] - u[1] * v[0];
   if (n[0] * m[0] + n[1] * m[1] + n[2] * m[2] < 0)
     for (int a = 0; a < 3; ++a) std::swap(f[3 + a], f[6 + a]);
   return f;

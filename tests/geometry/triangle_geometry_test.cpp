@@ -103,7 +103,8 @@ TEST(TriangleGeometry, ProjectionOntoPatchCurveAndVertexOfABox) {
   const TriangleSurface s = box_surface();
   const double* R = s.reals().data();
   const int* I = s.ints().data();
-  const int px = patch_facing(s, 0, 1.0), py = patch_facing(s, 1, 1.0), pz = patch_facing(s, 2, 1.0);
+  const int px = patch_facing(s, 0, 1.0), py = patch_facing(s, 1, 1.0),
+            pz = patch_facing(s, 2, 1.0);
   const int mz = patch_facing(s, 2, -1.0);
   ASSERT_TRUE(px >= 0 && py >= 0 && pz >= 0 && mz >= 0);
 

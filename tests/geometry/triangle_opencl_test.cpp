@@ -56,7 +56,8 @@ std::vector<double> points_around(const TriangleSurface& s, int n) {
   const auto lo = s.lo(), hi = s.hi();
   for (int i = 0; i < n; ++i)
     for (int a = 0; a < 3; ++a)
-      p[3 * i + a] = lo[a] + (hi[a] - lo[a]) * (1.3 * std::fmod(0.618034 * (3 * i + a + 1), 1.0) - 0.15);
+      p[3 * i + a] =
+          lo[a] + (hi[a] - lo[a]) * (1.3 * std::fmod(0.618034 * (3 * i + a + 1), 1.0) - 0.15);
   return p;
 }
 
@@ -81,7 +82,8 @@ TEST(TriangleGeometryOpenCl, DeviceGivesTheHostsBits) {
   const TriangleSurface surfaces[] = {
       TriangleSurface(parse_stl(test::binary_stl(test::box_facets(lo, hi)), "box.stl")),
       TriangleSurface(parse_stl(test::binary_stl(test::cylinder_facets(1, 2, 31)), "cyl.stl")),
-      TriangleSurface(read_stl(dir + "bunny_3K.stl")), TriangleSurface(read_stl(dir + "example016.stl")),
+      TriangleSurface(read_stl(dir + "bunny_3K.stl")),
+      TriangleSurface(read_stl(dir + "example016.stl")),
       TriangleSurface(read_stl(dir + "NO_PRINT_feeder_guide_arm.stl"))};
   for (const TriangleSurface& s : surfaces) {
     for (int n : {7, 93}) {

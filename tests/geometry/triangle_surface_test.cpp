@@ -63,7 +63,7 @@ TEST(TriangleSurface, CylinderHasThreePatchesTwoCurvesNoVertex) {
     for (size_t g = 0; g < 32; ++g) EXPECT_EQ(c.segments[g][1], c.segments[(g + 1) % 32][0]);
   }
   const double exact = 32 / 2.0 * std::sin(2 * M_PI / 32) * 3.0;  // the 32-gon prism
-  EXPECT_NEAR(r.volume, exact, 1e-6 * exact);  // its corners rounded to floats
+  EXPECT_NEAR(r.volume, exact, 1e-6 * exact);                     // its corners rounded to floats
   // A 6-gon's 60-degree facet edges are sharp at the default angle, not at 65.
   EXPECT_EQ(surface_of(test::cylinder_facets(1.0, 3.0, 6)).report().patches, 8);
   TriangleSurfaceOptions wide;
@@ -105,8 +105,8 @@ TEST(TriangleSurface, BoxWithOneTriangleRemovedAndOneFlipped) {
 TEST(TriangleSurface, InwardNormalsDuplicatesAndDegenerateTrianglesAreRepaired) {
   std::vector<test::Facet> f;
   for (const test::Facet& t : test::box_facets(kLo, kHi)) f.push_back(flipped(t));
-  f.push_back(f[3]);           // a duplicate
-  f.push_back(flipped(f[5]));  // a duplicate facing the other way
+  f.push_back(f[3]);                              // a duplicate
+  f.push_back(flipped(f[5]));                     // a duplicate facing the other way
   f.push_back({0, 0, 1, 0.25, 0, 1, 0.5, 0, 1});  // collinear: zero area
   const TriangleSurface s = surface_of(f);
   const SurfaceReport& r = s.report();
