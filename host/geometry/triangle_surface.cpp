@@ -69,12 +69,13 @@ std::string SurfaceReport::summary() const {
 
 TriangleSurface::TriangleSurface(const IndexedTriangles& input, const TriangleSurfaceOptions& opt) {
   if (input.triangle_count() > kMaxTriangles)
-    throw InputError(std::to_string(input.triangle_count()) + " triangles: more than " +
-                     std::to_string(kMaxTriangles) + ", the most a surface may have");
+    throw InputError(input.origin + ": " + std::to_string(input.triangle_count()) +
+                     " triangles, more than the " + std::to_string(kMaxTriangles) +
+                     " a surface may have");
   auto impl = std::make_unique<Impl>();
   impl->soup = tri::clean_triangles(input, report_);
   if (impl->soup.tris.empty())
-    throw InputError("the surface has no triangle of positive area (" +
+    throw InputError(input.origin + ": no triangle of positive area (" +
                      std::to_string(report_.input_triangles) + " given)");
   const tri::EdgeTable edges = tri::build_edges(impl->soup);
   tri::orient_outward(impl->soup, edges, report_);

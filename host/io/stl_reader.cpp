@@ -227,8 +227,12 @@ bool looks_ascii(std::string_view bytes) {
 }  // namespace
 
 IndexedTriangles parse_stl(const std::string& bytes, const std::string& origin) {
-  if (is_binary(bytes)) return parse_binary(bytes, origin);
-  if (looks_ascii(bytes)) return parse_ascii(bytes, origin);
+  if (is_binary(bytes) || looks_ascii(bytes)) {
+    IndexedTriangles t =
+        is_binary(bytes) ? parse_binary(bytes, origin) : parse_ascii(bytes, origin);
+    t.origin = origin;
+    return t;
+  }
   if (bytes.size() < kHeaderBytes)
     throw InputError(origin + ": not an STL file (" + std::to_string(bytes.size()) +
                      " bytes: shorter than a binary header, and no 'solid' keyword)");

@@ -22,6 +22,7 @@ namespace hexsmooth {
 struct IndexedTriangles {
   std::vector<double> vertices;  // x, y, z per vertex
   std::vector<int> triangles;    // three vertex ids per triangle, in the file's order
+  std::string origin;            // the file, for messages about the surface
 
   int vertex_count() const { return static_cast<int>(vertices.size() / 3); }
   int triangle_count() const { return static_cast<int>(triangles.size() / 3); }

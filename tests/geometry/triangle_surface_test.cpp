@@ -165,7 +165,7 @@ TEST(TriangleSurface, PhiOnAGridIsExactNearTheSurfaceAndSignedEverywhere) {
 
 TEST(TriangleSurface, NoTriangleOfPositiveArea) {
   EXPECT_THROW_MSG(surface_of({{0, 0, 0, 1, 0, 0, 2, 0, 0}}), InputError,
-                   "no triangle of positive area (1 given)");
+                   "test.stl: no triangle of positive area (1 given)");
 }
 
 // tests/data/stl/README.md: volume (to the digits it gives) and sharp edges at 35 degrees.
