@@ -54,6 +54,7 @@ struct MeshArgs {
   int procs[3] = {0, 0, 0};     // grid blocks per axis (0: from the rank count)
   SmoothArgs smooth;            // the smoothing options (input/output unused)
   double min_quality = 0.2;     // the bar: every hex's Js at least this (and none inverted)
+  double feature_angle = 35;    // STL: sharp edges (curves) beyond this dihedral angle, degrees
   bool json = false;            // one JSON object instead of the summary
 };
 

@@ -53,14 +53,18 @@ void add_smooth_options(CLI::App* cmd, SmoothArgs& a);
 
 void add_mesh(CLI::App& app, MeshArgs& a) {
   auto* cmd = app.add_subcommand(
-      "mesh", "Generate a hex mesh from an implicit geometry (JSON), then smooth it");
+      "mesh", "Generate a hex mesh from a geometry (a JSON spec or an STL surface), then smooth it");
   cmd->add_option(
       "geometry", a.geometry,
-      "Geometry spec (.json, see examples/); none: the built-in default part, written to "
-      "hexsmooth-demo.exo and .vtu");
+      "Geometry: a spec (.json, see examples/) or a triangle surface (.stl, binary or ASCII); "
+      "none: the built-in default part, written to hexsmooth-demo.exo and .vtu");
   cmd->add_option("-o,--output", a.output,
                   "Output mesh (.exo, .e, .vtu or .vtk; default NAME.exo)");
   cmd->add_option("--cell-size", a.cell_size, "Overlay grid cell size")->check(CLI::PositiveNumber);
+  cmd->add_option("--feature-angle", a.feature_angle,
+                  "STL: edges whose faces meet at more than this many degrees are curves")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 179.0));
   cmd->add_option("--cells", a.cells, "Cells along the longest axis (default 32)")
       ->check(CLI::Range(1, 100000));
   cmd->add_flag("--no-smooth", a.no_smooth, "Write the mesh as generated (it has inverted hexes)");

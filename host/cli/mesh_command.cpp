@@ -149,14 +149,17 @@ int run_mesh(MeshArgs a, Communicator& comm) {
   auto t0 = std::chrono::steady_clock::now();
   const Geometry g = a.geometry.empty()
                          ? parse_geometry(default_geometry_json(), "built-in geometry")
-                         : load_geometry(a.geometry);
+                         : load_geometry(a.geometry, {a.feature_angle});
   const GridSize size = size_grid(g, a.cell_size, a.cells);
   const double parse_s = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   RankGeneration mine = generate_on_ranks(g, size, a.decomp, a.procs, comm);
   const double generate_s = comm.max(seconds_since(t0));
   const int64_t most_hexes = comm.max(int64_t(mine.gen.mesh.num_hexes()));
-  if (!comm.distributed() && !a.json) print_generation(g, size, mine.gen);
+  if (!comm.distributed() && !a.json) {
+    if (!g.report.empty()) std::printf("%s: %s\n", g.name.c_str(), g.report.c_str());
+    print_generation(g, size, mine.gen);
+  }
 
   const SmoothPlan plan = SmoothPlan::from(a.smooth.options);  // the options, resolved once
   // --no-smooth: the mesh as generated (its fixed flags too) through the same path, no passes.

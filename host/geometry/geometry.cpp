@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "geometry/stl_geometry.hpp"
 #include "util/errors.hpp"
 #include "util/input_file.hpp"
 
@@ -586,7 +587,13 @@ Geometry parse_geometry(const std::string& text, const std::string& origin) {
   return g;
 }
 
-Geometry load_geometry(const std::string& path) {
+Geometry load_geometry(const std::string& path, const GeometryOptions& options) {
+  const std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+  if (ext == ".stl" || ext == ".STL") {
+    TriangleSurfaceOptions surface;
+    surface.feature_angle = options.feature_angle;
+    return stl_geometry(read_stl(path), surface);
+  }
   return parse_geometry(read_input_file(path, kMaxSpecBytes), path);
 }
 

@@ -32,6 +32,7 @@ struct Geometry {
   // Analytic volume where known (one primitive, or "volume" in the file): for checks only; the
   // memory guard never trusts it.
   double volume = -1;
+  std::string report;  // what loading found worth saying (an STL surface's defects), one line
 
   // phi (< 0 inside; near the boundary |phi| bounds the distance to it), its gradient and the
   // surface active at p.
@@ -52,7 +53,13 @@ struct Geometry {
 // lengths outside 1e-12 .. 1e12 (after the transforms too), a part smaller than 1e-9 of its
 // distance from the origin, and files over 16 MiB.
 Geometry parse_geometry(const std::string& text, const std::string& origin);
-Geometry load_geometry(const std::string& path);
+
+struct GeometryOptions {
+  double feature_angle = 35;  // STL: an edge is sharp (a curve) beyond this dihedral angle
+};
+// A part from a file, by extension: .stl a triangle surface (geometry/stl_geometry.hpp), anything
+// else a JSON spec.
+Geometry load_geometry(const std::string& path, const GeometryOptions& options = {});
 
 // The built-in default part (README's main job): a block with a cylindrical hole and a
 // torus-shaped rim around it, a high-curvature feature like the paper's Fig. 3.

@@ -14,13 +14,20 @@
  *                  point (any length; the caller normalizes), for moves in the tangent plane
  *
  * Kinds:
- *   HS_GEOMETRY_CSG  csg_geometry.h: reals = the postfix program, count = its instructions. */
+ *   HS_GEOMETRY_CSG        csg_geometry.h: reals = the postfix program, count = its instructions.
+ *   HS_GEOMETRY_TRIANGLES  triangle_geometry.h (an STL part): vertices, hierarchies, patches as
+ *                          surfaces, feature curves and vertices; exact closest points, so the
+ *                          projection rule does not apply. Its phi here is the unsigned distance:
+ *                          inside/outside (winding numbers) is the host's (Geometry::host_phi),
+ *                          and only generation asks it. */
 #ifndef HEXSMOOTH_GEOMETRY_H
 #define HEXSMOOTH_GEOMETRY_H
 
 #include "csg_geometry.h"
+#include "triangle_geometry.h"
 
 #define HS_GEOMETRY_CSG 0
+#define HS_GEOMETRY_TRIANGLES 1
 
 typedef struct {
   int kind;
@@ -47,41 +54,66 @@ HS_INLINE hs_geometry hs_geometry_of(int kind, int count, HS_GLOBAL const double
 
 HS_INLINE double hs_geometry_phi(const hs_geometry *g, const double p[3], double grad[3],
                                  int *surface) {
+  if (g->kind == HS_GEOMETRY_TRIANGLES)
+    return hs_tri_unsigned_distance(g->reals, g->ints, p, grad, surface);
   return hs_geom_eval(g->reals, g->count, p, grad, surface);
 }
 
+/* Triangles: the distance to the patch's closest point (never negative). */
 HS_INLINE double hs_geometry_surface_distance(const hs_geometry *g, int surface, const double p[3],
                                               double grad[3]) {
+  if (g->kind == HS_GEOMETRY_TRIANGLES) {
+    double q[3];
+    int t;
+    grad[0] = grad[1] = grad[2] = 0.0;
+    if (!hs_tri_closest(g->reals, g->ints, surface, p, q, &t)) return 0.0;
+    const double d[3] = {p[0] - q[0], p[1] - q[1], p[2] - q[2]};
+    const double len = hs_sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (len > 0.0) grad[0] = d[0] / len, grad[1] = d[1] / len, grad[2] = d[2] / len;
+    return len;
+  }
   return hs_geom_face(g->reals, g->count, surface, p, grad);
 }
 
 HS_INLINE int hs_geometry_project_boundary(const hs_geometry *g, hs_projection_rule rule,
                                            double p[3]) {
+  if (g->kind == HS_GEOMETRY_TRIANGLES) {
+    const int all = -1;
+    return hs_tri_project(g->reals, g->ints, &all, 1, p);
+  }
   return hs_project_phi(g->reals, g->count, rule, p);
 }
 
 HS_INLINE int hs_geometry_project(const hs_geometry *g, const int *ids, int m,
                                   hs_projection_rule rule, double p[3]) {
+  if (g->kind == HS_GEOMETRY_TRIANGLES) return hs_tri_project(g->reals, g->ints, ids, m, p);
   return hs_project_faces(g->reals, g->count, ids, m, rule, p);
 }
 
 /* CSG: Newton on the whole phi rather than on the surface's face function, so that a node near
- * where its face ends stays on the part's boundary. */
+ * where its face ends stays on the part's boundary. Triangles: the patch's closest point. */
 HS_INLINE int hs_geometry_relax_surface(const hs_geometry *g, int surface, hs_projection_rule rule,
                                         double p[3]) {
-  (void)surface;
+  if (g->kind == HS_GEOMETRY_TRIANGLES) return hs_tri_project(g->reals, g->ints, &surface, 1, p);
   return hs_geometry_project_boundary(g, rule, p);
 }
 
 HS_INLINE void hs_geometry_surface_normal(const hs_geometry *g, int surface, const double p[3],
                                           double n[3]) {
   int active;
-  (void)surface;
+  if (g->kind == HS_GEOMETRY_TRIANGLES) {
+    if (!hs_tri_normal(g->reals, g->ints, surface, p, n)) n[0] = n[1] = n[2] = 0.0;
+    return;
+  }
   hs_geom_eval(g->reals, g->count, p, n, &active);
 }
 
 HS_INLINE void hs_geometry_curve_direction(const hs_geometry *g, int sa, int sb, const double p[3],
                                            double t[3]) {
+  if (g->kind == HS_GEOMETRY_TRIANGLES) {
+    if (!hs_tri_curve_tangent(g->reals, g->ints, sa, sb, p, t)) t[0] = t[1] = t[2] = 0.0;
+    return;
+  }
   double ga[3], gb[3];
   hs_geom_face(g->reals, g->count, sa, p, ga);
   hs_geom_face(g->reals, g->count, sb, p, gb);

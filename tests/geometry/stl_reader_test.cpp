@@ -103,28 +103,8 @@ TEST(StlReader, BadAsciiInputNamesTheLine) {
   EXPECT_THROW_MSG(read_stl("/nonexistent/part.stl"), InputError, "/nonexistent/part.stl");
 }
 
-// The hand-made malformed files (tests/malformed/stl, made by make_malformed.py) and what the
-// reader says about each. The CLI's malformed-input driver runs them too.
-TEST(StlReader, MalformedFiles) {
-  const std::string dir = std::string(HEXSMOOTH_SOURCE_DIR) + "/tests/malformed/stl/";
-  const std::pair<const char*, const char*> cases[] = {
-      {"truncated-binary.stl", "but the file has"},
-      {"truncated-ascii.stl", "ends early (truncated?)"},
-      {"nan-vertex-binary.stl", "triangle 2: vertex coordinate"},
-      {"nan-vertex-ascii.stl", ":6: vertex coordinate nan is not finite"},
-      {"zero-triangles-binary.stl", "binary STL with no triangles"},
-      {"zero-triangles-ascii.stl", "ASCII STL with no triangles"},
-      {"count-4-billion.stl", "counts 4294967295 triangles"},
-      {"not-an-stl.stl", "not an STL file"},
-      {"solid-header-truncated-binary.stl", "but the file has"},
-  };
-  for (const auto& [file, message] : cases) {
-    SCOPED_TRACE(file);
-    EXPECT_THROW_MSG(read_stl(dir + file), InputError, dir + file + ":");
-    EXPECT_THROW_MSG(read_stl(dir + file), InputError, message);
-  }
-  EXPECT_EQ(test::names_in(dir).size(), std::size(cases) + 1) << "a file without a case here";
-}
+// The hand-made malformed files (tests/malformed/stl, made by make_malformed.py) run through
+// `hexsmooth mesh` in the malformed-input driver, each with the message of its .expect file.
 
 }  // namespace
 }  // namespace hexsmooth

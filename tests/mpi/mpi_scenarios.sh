@@ -24,7 +24,7 @@ list() {
     no-halo-disagrees mesh-tube-32-np3 mesh-sphere-no-smooth-np3 mesh-rimmed-hole-16-4x1x1 \
     mesh-rimmed-hole-16-1x3x2 per-rank-bracket-np2 per-rank-bracket-np3 per-rank-bracket-np4 \
     per-rank-pave2.e-np3 merge-missing-piece hex_5_tangled-np11 node-in-no-hex failing-rank \
-    bad-input smooth-three-blocks-np3 mesh-release-np3
+    bad-input smooth-three-blocks-np3 mesh-release-np3 mesh-stl-bunny-np2 mesh-stl-bunny-np4
 }
 
 if [ "${1:-}" = --list ]; then
@@ -195,6 +195,10 @@ case $name in
       > "$work/bad.txt" 2>&1
     rc=$?
     [ $rc != 0 ] && grep -q "/nonexistent.vtk: cannot open file" "$work/bad.txt" || fail "exit $rc" ;;
+  mesh-stl-bunny-np*)  # an STL part (triangle geometry on the device), generated per rank
+    bunny=$(dirname "$0")/../data/stl/bunny_3K.stl
+    serial mesh "$bunny" --cells 20 --backend reference
+    same_as_serial "${name##*-np}" mesh "$bunny" --cells 20 ;;
   mesh-release-np3)  # constraint release (exit 3: below the bar) decided on owners' flags
     part=$(dirname "$0")/../data/parts/cone-plate.json
     "$exe" mesh "$part" --cells 24 --backend reference -o "$work/serial.vtk" -q --checksum \

@@ -13,8 +13,12 @@
 namespace hexsmooth {
 namespace {
 
+// An example spec by name, or "stl:NAME" a real STL surface of tests/data/stl.
 Geometry example(const std::string& name) {
-  return load_geometry(std::string(HEXSMOOTH_SOURCE_DIR) + "/examples/" + name + ".json");
+  const std::string root(HEXSMOOTH_SOURCE_DIR);
+  if (name.rfind("stl:", 0) == 0)
+    return load_geometry(root + "/tests/data/stl/" + name.substr(4) + ".stl");
+  return load_geometry(root + "/examples/" + name + ".json");
 }
 
 struct Smoothed {
@@ -103,10 +107,13 @@ INSTANTIATE_TEST_SUITE_P(Examples, GeometrySmoothing,
                                            Case{"torus", 16, 0.035}, Case{"bracket", 16},
                                            Case{"rimmed-hole", 16}, Case{"sphere", 32},
                                            Case{"tube", 32}, Case{"torus", 32}, Case{"bracket", 32},
-                                           Case{"rimmed-hole", 32}),
+                                           Case{"rimmed-hole", 32},
+                                           // a real scan (STL): its volume is the surface's
+                                           Case{"stl:bunny_3K", 20, 0.02}),
                          [](const auto& info) {
                            std::string n = info.param.name + "_" + std::to_string(info.param.cells);
                            std::replace(n.begin(), n.end(), '-', '_');
+                           std::replace(n.begin(), n.end(), ':', '_');
                            return n;
                          });
 
@@ -126,10 +133,12 @@ INSTANTIATE_TEST_SUITE_P(Examples, ReachesTheBar,
                                            Case{"bracket", 16}, Case{"rimmed-hole", 16},
                                            Case{"sphere", 32}, Case{"tube", 32}, Case{"torus", 32},
                                            Case{"bracket", 32}, Case{"rimmed-hole", 32},
-                                           Case{"bracket", 64}),  // the benchmark's hardest
+                                           Case{"bracket", 64},  // the benchmark's hardest
+                                           Case{"stl:bunny_3K", 20}, Case{"stl:bunny_3K", 32}),
                          [](const auto& info) {
                            std::string n = info.param.name + "_" + std::to_string(info.param.cells);
                            std::replace(n.begin(), n.end(), '-', '_');
+                           std::replace(n.begin(), n.end(), ':', '_');
                            return n;
                          });
 
