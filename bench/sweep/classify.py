@@ -1,0 +1,193 @@
+#!/usr/bin/env python3
+"""Where the worst hexes of a mesh are: which feature of the part's geometry they sit on.
+
+    python3 bench/sweep/classify.py PART.json MESH.vtk --cell H [--below 0.2] [--limit 40]
+
+Reads the spec (bench/sweep/csg.py evaluates it) and a legacy ASCII VTK written by
+`hexsmooth mesh -o X.vtk` (its `scaled_jacobian` cell array), takes the hexes below --below (at
+least the 5 worst), and names, for each, the feature at its centre, first match wins:
+
+  cone apex            a cone's apex on the boundary within 2.5 cells
+  thin wall            the material under it is less than 3 cells thick
+  small feature        a curved surface near it has a radius under 1.5 cells (a small hole, a
+                       thin torus tube)
+  near-tangent         two boundary surfaces meet within 1.5 cells at under 30 degrees (a fillet
+                       torus or cylinder meeting its faces, a dome on a post)
+  reflex X/Y edge      two surfaces meet at a concave edge (more than half of a small ball around
+                       the edge inside), X, Y curved or flat
+  corner               three or more surfaces
+  convex X/Y edge      two surfaces meet at a convex edge
+  curved|flat surface  one surface
+  interior             no surface within 1.5 cells
+
+Prints one JSON object: the count per class over the hexes looked at, and the worst hexes with
+their centre, Js, class and the primitive surfaces near them. Standard library only.
+"""
+
+import argparse
+import json
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import csg  # noqa: E402
+
+
+def read_vtk(path):
+    """Points, hex connectivity and the scaled_jacobian cell array of an ASCII legacy VTK."""
+    with open(path) as f:
+        tokens = f.read().split()
+    i = tokens.index("POINTS")
+    n = int(tokens[i + 1])
+    vals = tokens[i + 3:i + 3 + 3 * n]
+    pts = [(float(vals[3 * k]), float(vals[3 * k + 1]), float(vals[3 * k + 2])) for k in range(n)]
+    i = tokens.index("CELLS")
+    nc = int(tokens[i + 1])
+    j = i + 3
+    cells = []
+    for _ in range(nc):
+        m = int(tokens[j])
+        cells.append([int(x) for x in tokens[j + 1:j + 1 + m]])
+        j += 1 + m
+    i = tokens.index("scaled_jacobian")
+    js = [float(x) for x in tokens[i + 5:i + 5 + nc]]  # SCALARS scaled_jacobian double 1 LOOKUP_TABLE default
+    return pts, cells, js
+
+
+def unit(v):
+    n = math.sqrt(sum(x * x for x in v)) or 1.0
+    return [x / n for x in v]
+
+
+def dot(a, b):
+    return sum(x * y for x, y in zip(a, b))
+
+
+class Classifier:
+    def __init__(self, spec, h):
+        self.spec, self.h = spec, h
+
+    def project(self, prim, p):
+        q = list(p)
+        for _ in range(8):
+            d = prim.phi(q)[0]
+            if abs(d) < 1e-9 * self.h:
+                break
+            g = self.spec.grad(prim, q, 1e-4 * self.h)
+            q = [q[a] - d * g[a] for a in range(3)]
+        return q
+
+    def active(self, p, radius):
+        """Primitive surfaces within `radius` of p whose nearest point lies on the boundary."""
+        out = []
+        for prim in self.spec.prims:
+            d, face = prim.phi(p)
+            if abs(d) > radius:
+                continue
+            q = self.project(prim, p)
+            if abs(self.spec.phi(q)) < 0.2 * self.h:
+                out.append((abs(d), prim, face, q))
+        out.sort(key=lambda x: x[0])
+        return out
+
+    def edge_point(self, a, b, p):
+        """Alternating projection onto two surfaces: a point on their curve, or None."""
+        q = list(p)
+        for _ in range(40):
+            q = self.project(a, q)
+            q = self.project(b, q)
+        if abs(a.phi(q)[0]) < 0.05 * self.h and abs(b.phi(q)[0]) < 0.05 * self.h:
+            return q
+        return None
+
+    def thickness(self, p, inward):
+        """Distance through the material from p along `inward` to where it ends (cap 6 cells)."""
+        step = 0.1 * self.h
+        for k in range(1, 61):
+            q = [p[a] + k * step * inward[a] for a in range(3)]
+            if self.spec.phi(q) > 0:
+                return k * step
+        return math.inf
+
+    def classify(self, p):
+        h = self.h
+        near = self.active(p, 1.5 * h)
+        names = ["%s.%s" % (pr.name, face) for _, pr, face, _ in near]
+        for prim in self.spec.prims:
+            ap = prim.apex()
+            if ap and math.dist(ap, p) < 2.5 * h and abs(self.spec.phi(ap)) < 0.2 * h:
+                return "cone apex", names
+        if not near:
+            return "interior", names
+        # thin wall: through the material from the nearest surface point, inwards
+        _, prim, _, q = near[0]
+        g = self.spec.grad(prim, q, 1e-4 * h)
+        sgn = 1.0 if self.spec.phi([q[a] - 0.3 * h * g[a] for a in range(3)]) < 0 else -1.0
+        inward = [-sgn * x for x in g]
+        start = [q[a] + 0.05 * h * inward[a] for a in range(3)]
+        if self.thickness(start, inward) < 3 * h:
+            return "thin wall", names
+        for _, prim, _, _ in near:
+            if prim.radius() < 1.5 * h:
+                return "small feature", names
+        # distinct surfaces (a box's faces count one each)
+        surfs = []
+        for _, pr, face, qq in near:
+            if (pr, face) not in [(s[0], s[1]) for s in surfs]:
+                surfs.append((pr, face, qq))
+        if len(surfs) == 1:
+            pr, face, _ = surfs[0]
+            return ("curved surface" if pr.curved(face) else "flat surface"), names
+        (pa, fa, _), (pb, fb, _) = surfs[0], surfs[1]
+        e = self.edge_point(pa, pb, p) if pa is not pb else None
+        if e is None and pa is pb:  # two faces of one box or cylinder: its own edge
+            e = p
+        if e is not None:
+            na = self.spec.grad(pa, e, 1e-4 * h)
+            nb = self.spec.grad(pb, e, 1e-4 * h)
+            if abs(dot(na, nb)) > math.cos(math.radians(30)) and pa is not pb:
+                return "near-tangent", names
+        if len(surfs) >= 3:
+            return "corner", names
+        kind = "/".join(sorted("curved" if pr.curved(f) else "flat" for pr, f, _ in surfs[:2]))
+        where = e if e is not None else p
+        frac = self.spec.inside_fraction(where, 0.8 * h, 7)
+        return ("reflex %s edge" if frac > 0.55 else "convex %s edge") % kind, names
+
+
+def classify_mesh(spec_path, vtk_path, h, below=0.2, limit=40, worst=5):
+    with open(spec_path) as f:
+        spec = csg.Spec(json.load(f))
+    pts, cells, js = read_vtk(vtk_path)
+    order = sorted(range(len(js)), key=lambda k: js[k])
+    pick = [k for k in order if js[k] < below][:limit]
+    if len(pick) < worst:
+        pick = order[:worst]
+    c = Classifier(spec, h)
+    counts, hexes = {}, []
+    for k in pick:
+        cen = [sum(pts[n][a] for n in cells[k]) / len(cells[k]) for a in range(3)]
+        cls, names = c.classify(cen)
+        counts[cls] = counts.get(cls, 0) + 1
+        if len(hexes) < worst:
+            hexes.append({"index": k, "js": round(js[k], 4), "center": [round(x, 4) for x in cen],
+                          "class": cls, "surfaces": names})
+    top = max(counts, key=lambda k: counts[k]) if counts else None
+    return {"class": hexes[0]["class"] if hexes else None, "majority": top, "counts": counts,
+            "looked_at": len(pick), "worst": hexes}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("spec")
+    ap.add_argument("vtk")
+    ap.add_argument("--cell", type=float, required=True, help="the overlay grid's cell size h")
+    ap.add_argument("--below", type=float, default=0.2)
+    ap.add_argument("--limit", type=int, default=40)
+    a = ap.parse_args()
+    print(json.dumps(classify_mesh(a.spec, a.vtk, a.cell, a.below, a.limit)))
+
+
+if __name__ == "__main__":
+    main()
