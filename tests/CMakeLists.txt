@@ -49,6 +49,7 @@ if(MPI_CXX_FOUND)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS mpi/mpi_scenarios.sh)
 endif()
 add_subdirectory(fuzz)
+add_subdirectory(sweep)  # the fixed subset of the random-part sweep (label sweep)
 
 # Every example, real mesh, method, backend and rank count gives the checksums recorded before
 # the architecture work (tests/checksums/baseline.txt).
