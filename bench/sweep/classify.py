@@ -21,7 +21,9 @@ least the 5 worst), and names, for each, the feature at its centre, first match 
   interior             no surface within 1.5 cells
 
 Prints one JSON object: the count per class over the hexes looked at, and the worst hexes with
-their centre, Js, class and the primitive surfaces near them. Standard library only.
+their centre, Js, class, the primitive surfaces near them, the shortest edge in cells (under 0.1:
+"collapsed", two nodes almost on one point) and, given --pillow, whether it is a pillow hex.
+Standard library only.
 """
 
 import argparse
@@ -156,7 +158,12 @@ class Classifier:
         return ("reflex %s edge" if frac > 0.55 else "convex %s edge") % kind, names
 
 
-def classify_mesh(spec_path, vtk_path, h, below=0.2, limit=40, worst=5):
+EDGES = ((0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4), (0, 4), (1, 5), (2, 6),
+         (3, 7))
+
+
+def classify_mesh(spec_path, vtk_path, h, below=0.2, limit=40, worst=5, pillow=None):
+    """pillow: the number of pillow hexes (hexsmooth stores them last), to tag the hexes."""
     with open(spec_path) as f:
         spec = csg.Spec(json.load(f))
     pts, cells, js = read_vtk(vtk_path)
@@ -165,17 +172,24 @@ def classify_mesh(spec_path, vtk_path, h, below=0.2, limit=40, worst=5):
     if len(pick) < worst:
         pick = order[:worst]
     c = Classifier(spec, h)
-    counts, hexes = {}, []
+    counts, hexes, collapsed, in_pillow = {}, [], 0, 0
+    first_pillow = len(cells) - pillow if pillow is not None else None
     for k in pick:
         cen = [sum(pts[n][a] for n in cells[k]) / len(cells[k]) for a in range(3)]
         cls, names = c.classify(cen)
         counts[cls] = counts.get(cls, 0) + 1
+        shortest = min(math.dist(pts[cells[k][a]], pts[cells[k][b]]) for a, b in EDGES) / h
+        collapsed += shortest < 0.1
+        is_pillow = first_pillow is not None and k >= first_pillow
+        in_pillow += is_pillow
         if len(hexes) < worst:
             hexes.append({"index": k, "js": round(js[k], 4), "center": [round(x, 4) for x in cen],
-                          "class": cls, "surfaces": names})
+                          "class": cls, "surfaces": names, "shortest_edge_h": round(shortest, 4),
+                          "pillow": is_pillow if first_pillow is not None else None})
     top = max(counts, key=lambda k: counts[k]) if counts else None
     return {"class": hexes[0]["class"] if hexes else None, "majority": top, "counts": counts,
-            "looked_at": len(pick), "worst": hexes}
+            "looked_at": len(pick), "collapsed": collapsed,
+            "in_pillow": in_pillow if first_pillow is not None else None, "worst": hexes}
 
 
 def main():
@@ -185,8 +199,9 @@ def main():
     ap.add_argument("--cell", type=float, required=True, help="the overlay grid's cell size h")
     ap.add_argument("--below", type=float, default=0.2)
     ap.add_argument("--limit", type=int, default=40)
+    ap.add_argument("--pillow", type=int, help="pillow hexes in the mesh (hexsmooth's log)")
     a = ap.parse_args()
-    print(json.dumps(classify_mesh(a.spec, a.vtk, a.cell, a.below, a.limit)))
+    print(json.dumps(classify_mesh(a.spec, a.vtk, a.cell, a.below, a.limit, pillow=a.pillow)))
 
 
 if __name__ == "__main__":

@@ -126,9 +126,10 @@ def run_case(exe, part, cells, work, backend, timeout, use_json, classify, keep)
     if classify and not rec["ok"] and rec["exit"] == 0 and "cell" in rec:
         import classify as cl
         try:
-            c = cl.classify_mesh(part, out, rec["cell"])
-            rec["where"] = {"class": c["class"], "majority": c["majority"], "counts": c["counts"],
-                            "worst": c["worst"][:3]}
+            c = cl.classify_mesh(part, out, rec["cell"], pillow=rec.get("pillow_hexes"))
+            rec["where"] = {k: c[k] for k in ("class", "majority", "counts", "looked_at",
+                                               "collapsed", "in_pillow")}
+            rec["where"]["worst"] = c["worst"][:3]
         except Exception as e:  # a classification problem must not lose the case
             rec["where"] = {"error": repr(e)[:200]}
     if not keep and os.path.exists(out):
@@ -141,12 +142,16 @@ def cmd_run(a):
                    key=lambda p: [int(x) if x.isdigit() else x
                                   for x in re.split(r"(\d+)", os.path.basename(p))])
     cells = [int(c) for c in a.cells.split(",")]
+    cases = [(p, c) for c in cells for p in parts]
+    if a.failing_in:  # only the cases that failed in an earlier run (to look at them again)
+        failed = {(r["part"], r["cells"]) for r in load(a.failing_in) if not r.get("ok")}
+        cases = [(p, c) for p, c in cases
+                 if (os.path.splitext(os.path.basename(p))[0], c) in failed]
     os.makedirs(a.work, exist_ok=True)
     use_json = mesh_supports_json(a.exe)
-    print("sweep: %d parts x cells %s = %d cases, %d jobs, mesh --json %s" % (
-        len(parts), cells, len(parts) * len(cells), a.jobs, "yes" if use_json else "not offered"),
+    print("sweep: %d parts x cells %s: %d cases, %d jobs, mesh --json %s" % (
+        len(parts), cells, len(cases), a.jobs, "yes" if use_json else "not offered"),
         file=sys.stderr)
-    cases = [(p, c) for c in cells for p in parts]
     done = 0
     with open(a.results, "w") as out, cf.ThreadPoolExecutor(a.jobs) as pool:
         futs = [pool.submit(run_case, a.exe, p, c, a.work, a.backend, a.timeout, use_json,
@@ -245,6 +250,8 @@ def main():
     r.add_argument("--timeout", type=float, default=600)
     r.add_argument("--classify", action="store_true", help="classify the worst hexes of failures")
     r.add_argument("--keep", action="store_true", help="keep the meshes in --work")
+    r.add_argument("--failing-in", metavar="RESULTS",
+                   help="run only the cases that failed in these earlier results")
     s = sub.add_parser("summary")
     s.add_argument("results")
     a = ap.parse_args()
