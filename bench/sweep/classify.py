@@ -13,12 +13,16 @@ least the 5 worst), and names, for each, the feature at its centre, first match 
                        thin torus tube)
   near-tangent         two boundary surfaces meet within 1.5 cells at under 30 degrees (a fillet
                        torus or cylinder meeting its faces, a dome on a post)
-  reflex X/Y edge      two surfaces meet at a concave edge (more than half of a small ball around
-                       the edge inside), X, Y curved or flat
-  corner               three or more surfaces
+  reflex corner        three or more surfaces, concave (more than half of a small ball inside)
+  corner               three or more surfaces, convex
+  reflex X/Y edge      two surfaces meet at a concave edge, X, Y curved or flat
   convex X/Y edge      two surfaces meet at a convex edge
   curved|flat surface  one surface
   interior             no surface within 1.5 cells
+
+Surfaces are the primitives' faces, each on its own as hexsmooth numbers them; coincident ones
+(the coplanar faces of a union) count once and add the tag "coplanar faces". Every class that
+applies is listed under "also".
 
 Prints one JSON object: the count per class over the hexes looked at, and the worst hexes with
 their centre, Js, class, the primitive surfaces near them, the shortest edge in cells (under 0.1:
@@ -70,36 +74,54 @@ class Classifier:
     def __init__(self, spec, h):
         self.spec, self.h = spec, h
 
-    def project(self, prim, p):
+    def normal(self, prim, face, p):
+        eps = 1e-4 * self.h
+        g = []
+        for a in range(3):
+            q1, q2 = list(p), list(p)
+            q1[a] += eps
+            q2[a] -= eps
+            g.append((prim.face_fn(face, q1) - prim.face_fn(face, q2)) / (2 * eps))
+        return unit(g)
+
+    def project(self, prim, face, p):
+        """Newton onto the face function of one surface."""
         q = list(p)
         for _ in range(8):
-            d = prim.phi(q)[0]
+            d = prim.face_fn(face, q)
             if abs(d) < 1e-9 * self.h:
                 break
-            g = self.spec.grad(prim, q, 1e-4 * self.h)
+            g = self.normal(prim, face, q)
             q = [q[a] - d * g[a] for a in range(3)]
         return q
 
     def active(self, p, radius):
-        """Primitive surfaces within `radius` of p whose nearest point lies on the boundary."""
-        out = []
-        for prim in self.spec.prims:
-            d, face = prim.phi(p)
-            if abs(d) > radius:
+        """The surfaces of the boundary within about `radius` of p: p and 14 points around it
+        (axes and diagonals) projected onto the boundary (Newton on phi), each landing's active
+        surface (as hexsmooth classifies a face), nearest first."""
+        found = {}
+        dirs = [(1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1)]
+        dirs += [(x, y, z) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+        starts = [list(p)] + [[p[a] + radius * d[a] / math.sqrt(sum(c * c for c in d))
+                               for a in range(3)] for d in dirs]
+        for s in starts:
+            q = self.spec.project(s, self.h)
+            dist = math.dist(q, p)
+            if dist > 1.5 * radius or abs(self.spec.phi(q)) > 1e-3 * self.h:
                 continue
-            q = self.project(prim, p)
-            if abs(self.spec.phi(q)) < 0.2 * self.h:
-                out.append((abs(d), prim, face, q))
-        out.sort(key=lambda x: x[0])
-        return out
+            _, prim, face = self.spec.eval(q)
+            key = (prim.index, face)
+            if key not in found or found[key][0] > dist:
+                found[key] = (dist, prim, face, q)
+        return sorted(found.values(), key=lambda x: x[0])
 
-    def edge_point(self, a, b, p):
+    def edge_point(self, a, fa, b, fb, p):
         """Alternating projection onto two surfaces: a point on their curve, or None."""
         q = list(p)
         for _ in range(40):
-            q = self.project(a, q)
-            q = self.project(b, q)
-        if abs(a.phi(q)[0]) < 0.05 * self.h and abs(b.phi(q)[0]) < 0.05 * self.h:
+            q = self.project(a, fa, q)
+            q = self.project(b, fb, q)
+        if abs(a.face_fn(fa, q)) < 0.05 * self.h and abs(b.face_fn(fb, q)) < 0.05 * self.h:
             return q
         return None
 
@@ -112,50 +134,68 @@ class Classifier:
                 return k * step
         return math.inf
 
+    def coincident(self, a, fa, b, fb, q):
+        """Two surfaces on one plane or cylinder (a union's coplanar faces)."""
+        if abs(b.face_fn(fb, q)) > 0.01 * self.h:
+            return False
+        return abs(dot(self.normal(a, fa, q), self.normal(b, fb, q))) > 0.999
+
     def classify(self, p):
+        """(class, tags, the surfaces near p): the first of the classes that apply, and all."""
+        tags = []
+        names = self._classify(p, tags)
+        cls = next(t for t in tags if t != "coplanar faces")
+        return cls, [t for t in tags if t != cls], names
+
+    def _classify(self, p, tags):
         h = self.h
         near = self.active(p, 1.5 * h)
         names = ["%s.%s" % (pr.name, face) for _, pr, face, _ in near]
+        # one surface per coincident group: coplanar faces of a union are one face
+        merged = []
+        for item in near:
+            _, pr, face, q = item
+            if any(self.coincident(pr, face, m[1], m[2], q) for m in merged):
+                tags.append("coplanar faces")
+                continue
+            merged.append(item)
+        near = merged
         for prim in self.spec.prims:
             ap = prim.apex()
             if ap and math.dist(ap, p) < 2.5 * h and abs(self.spec.phi(ap)) < 0.2 * h:
-                return "cone apex", names
+                tags.append("cone apex")
         if not near:
-            return "interior", names
+            tags.append("interior")
+            return names
         # thin wall: through the material from the nearest surface point, inwards
-        _, prim, _, q = near[0]
-        g = self.spec.grad(prim, q, 1e-4 * h)
+        _, prim, face, q = near[0]
+        g = self.normal(prim, face, q)
         sgn = 1.0 if self.spec.phi([q[a] - 0.3 * h * g[a] for a in range(3)]) < 0 else -1.0
         inward = [-sgn * x for x in g]
         start = [q[a] + 0.05 * h * inward[a] for a in range(3)]
         if self.thickness(start, inward) < 3 * h:
-            return "thin wall", names
-        for _, prim, _, _ in near:
-            if prim.radius() < 1.5 * h:
-                return "small feature", names
-        # distinct surfaces (a box's faces count one each)
-        surfs = []
-        for _, pr, face, qq in near:
-            if (pr, face) not in [(s[0], s[1]) for s in surfs]:
-                surfs.append((pr, face, qq))
+            tags.append("thin wall")
+        if any(prim.radius() < 1.5 * h for _, prim, _, _ in near):
+            tags.append("small feature")
+        surfs = [(pr, face, qq) for _, pr, face, qq in near]
         if len(surfs) == 1:
             pr, face, _ = surfs[0]
-            return ("curved surface" if pr.curved(face) else "flat surface"), names
+            tags.append("curved surface" if pr.curved(face) else "flat surface")
+            return names
         (pa, fa, _), (pb, fb, _) = surfs[0], surfs[1]
-        e = self.edge_point(pa, pb, p) if pa is not pb else None
-        if e is None and pa is pb:  # two faces of one box or cylinder: its own edge
-            e = p
+        e = self.edge_point(pa, fa, pb, fb, p)
         if e is not None:
-            na = self.spec.grad(pa, e, 1e-4 * h)
-            nb = self.spec.grad(pb, e, 1e-4 * h)
-            if abs(dot(na, nb)) > math.cos(math.radians(30)) and pa is not pb:
-                return "near-tangent", names
-        if len(surfs) >= 3:
-            return "corner", names
+            na, nb = self.normal(pa, fa, e), self.normal(pb, fb, e)
+            if abs(dot(na, nb)) > math.cos(math.radians(30)):
+                tags.append("near-tangent")
         kind = "/".join(sorted("curved" if pr.curved(f) else "flat" for pr, f, _ in surfs[:2]))
         where = e if e is not None else p
         frac = self.spec.inside_fraction(where, 0.8 * h, 7)
-        return ("reflex %s edge" if frac > 0.55 else "convex %s edge") % kind, names
+        edge = ("reflex %s edge" if frac > 0.55 else "convex %s edge") % kind
+        if len(surfs) >= 3:
+            tags.append("reflex corner" if frac > 0.55 else "corner")
+        tags.append(edge)
+        return names
 
 
 EDGES = ((0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4), (0, 4), (1, 5), (2, 6),
@@ -172,22 +212,25 @@ def classify_mesh(spec_path, vtk_path, h, below=0.2, limit=40, worst=5, pillow=N
     if len(pick) < worst:
         pick = order[:worst]
     c = Classifier(spec, h)
-    counts, hexes, collapsed, in_pillow = {}, [], 0, 0
+    counts, tag_counts, hexes, collapsed, in_pillow = {}, {}, [], 0, 0
     first_pillow = len(cells) - pillow if pillow is not None else None
     for k in pick:
         cen = [sum(pts[n][a] for n in cells[k]) / len(cells[k]) for a in range(3)]
-        cls, names = c.classify(cen)
+        cls, tags, names = c.classify(cen)
         counts[cls] = counts.get(cls, 0) + 1
+        for t in tags:
+            tag_counts[t] = tag_counts.get(t, 0) + 1
         shortest = min(math.dist(pts[cells[k][a]], pts[cells[k][b]]) for a, b in EDGES) / h
         collapsed += shortest < 0.1
         is_pillow = first_pillow is not None and k >= first_pillow
         in_pillow += is_pillow
         if len(hexes) < worst:
             hexes.append({"index": k, "js": round(js[k], 4), "center": [round(x, 4) for x in cen],
-                          "class": cls, "surfaces": names, "shortest_edge_h": round(shortest, 4),
+                          "class": cls, "also": tags, "surfaces": names, "shortest_edge_h": round(shortest, 4),
                           "pillow": is_pillow if first_pillow is not None else None})
     top = max(counts, key=lambda k: counts[k]) if counts else None
     return {"class": hexes[0]["class"] if hexes else None, "majority": top, "counts": counts,
+            "also": tag_counts,
             "looked_at": len(pick), "collapsed": collapsed,
             "in_pillow": in_pillow if first_pillow is not None else None, "worst": hexes}
 

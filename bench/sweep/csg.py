@@ -113,6 +113,32 @@ class Prim:
         d, face = self.local_phi(self.world.to_local(p))
         return d * self.world.s, face
 
+    def faces(self):
+        """The names of its surfaces, as hexsmooth numbers them (box: -x +x -y +y -z +z)."""
+        return {"box": ["-x", "+x", "-y", "+y", "-z", "+z"], "cylinder": ["side", "bottom", "top"],
+                "cone": ["side", "base"]}.get(self.kind, [self.local_phi([1, 0, 0])[1]])
+
+    def face_fn(self, face, p):
+        """The smooth function whose zero set holds `face` (hs_prim_face), world units."""
+        q = self.world.to_local(p)
+        k, par = self.kind, self.par
+        if k == "box":
+            a, sgn = "xyz".index(face[1]), 1.0 if face[0] == "+" else -1.0
+            d = sgn * q[a] - par[a]
+        elif k == "cylinder" and face != "side":
+            d = (q[2] if face == "top" else -q[2]) - par[1]
+        elif k == "cylinder":
+            d = math.hypot(q[0], q[1]) - par[0]
+        elif k == "cone" and face == "base":
+            d = -q[2] - par[1]
+        elif k == "cone":
+            r, h = par
+            c = 2 * h / math.sqrt(4 * h * h + r * r)
+            d = (math.hypot(q[0], q[1]) - r * (h - q[2]) / (2 * h)) * c
+        else:
+            d = self.local_phi(q)[0]
+        return d * self.world.s
+
     def curved(self, face):
         return self.kind in ("sphere", "torus") or face == "side"
 
@@ -211,6 +237,41 @@ class Spec:
         for b in vals[1:]:
             v = max(v, -b)
         return v
+
+    def eval(self, p, node=None):
+        """(phi, primitive, face) with the surface active at p, as hs_geom_eval picks it."""
+        node = node or self.tree
+        if node[0] == "prim":
+            d, face = node[1].phi(p)
+            return d, node[1], face
+        vals = [self.eval(p, k) for k in node[1]]
+        if node[0] == "union":
+            return min(vals, key=lambda v: v[0])
+        if node[0] == "intersection":
+            return max(vals, key=lambda v: v[0])
+        v = vals[0]
+        for b in vals[1:]:
+            if -b[0] > v[0]:
+                v = (-b[0], b[1], b[2])
+        return v
+
+    def project(self, p, h, steps=12):
+        """Newton on phi (finite-difference gradient): a point of the boundary near p."""
+        q = list(p)
+        for _ in range(steps):
+            d = self.phi(q)
+            if abs(d) < 1e-9 * h:
+                break
+            eps = 1e-4 * h
+            g = []
+            for a in range(3):
+                q1, q2 = list(q), list(q)
+                q1[a] += eps
+                q2[a] -= eps
+                g.append((self.phi(q1) - self.phi(q2)) / (2 * eps))
+            n2 = sum(x * x for x in g) or 1.0
+            q = [q[a] - d * g[a] / n2 for a in range(3)]
+        return q
 
     def inside_fraction(self, p, radius, n=5):
         """Share of an n^3 lattice in the ball of `radius` around p that lies inside."""

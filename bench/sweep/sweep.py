@@ -127,7 +127,7 @@ def run_case(exe, part, cells, work, backend, timeout, use_json, classify, keep)
         import classify as cl
         try:
             c = cl.classify_mesh(part, out, rec["cell"], pillow=rec.get("pillow_hexes"))
-            rec["where"] = {k: c[k] for k in ("class", "majority", "counts", "looked_at",
+            rec["where"] = {k: c[k] for k in ("class", "majority", "counts", "also", "looked_at",
                                                "collapsed", "in_pillow")}
             rec["where"]["worst"] = c["worst"][:3]
         except Exception as e:  # a classification problem must not lose the case
