@@ -26,7 +26,10 @@ applies is listed under "also".
 
 Prints one JSON object: the count per class over the hexes looked at, and the worst hexes with
 their centre, Js, class, the primitive surfaces near them, the shortest edge in cells (under 0.1:
-"collapsed", two nodes almost on one point) and, given --pillow, whether it is a pillow hex.
+"collapsed", two nodes almost on one point) and, given --pillow, whether it is a pillow hex and
+whether its outer (boundary) face is "folded": its normal against grad phi at its centre, the
+boundary itself tangled there; whether its worst corner is at a boundary node (4-7) and whether its
+boundary quad has nodes on two or more surfaces (it spans an edge of the geometry).
 Standard library only.
 """
 
@@ -198,6 +201,31 @@ class Classifier:
         return names
 
 
+def spec_grad(spec, p, h):
+    eps = 1e-3 * h
+    g = []
+    for a in range(3):
+        q1, q2 = list(p), list(p)
+        q1[a] += eps
+        q2[a] -= eps
+        g.append((spec.phi(q1) - spec.phi(q2)) / (2 * eps))
+    return unit(g)
+
+
+# Each VTK hex corner's three edge neighbours, right-handed (kernels/common/hex_topology.h).
+CORNER_NEIGHBOURS = ((1, 3, 4), (2, 0, 5), (3, 1, 6), (0, 2, 7), (7, 5, 0), (4, 6, 1), (5, 7, 2),
+                     (6, 4, 3))
+
+
+def corner_js(p, k):
+    e = [[p[n][i] - p[k][i] for i in range(3)] for n in CORNER_NEIGHBOURS[k]]
+    ln = [math.sqrt(sum(x * x for x in v)) or 1e-300 for v in e]
+    det = (e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+           e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+           e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]))
+    return det / (ln[0] * ln[1] * ln[2])
+
+
 EDGES = ((0, 1), (1, 2), (2, 3), (3, 0), (4, 5), (5, 6), (6, 7), (7, 4), (0, 4), (1, 5), (2, 6),
          (3, 7))
 
@@ -212,7 +240,8 @@ def classify_mesh(spec_path, vtk_path, h, below=0.2, limit=40, worst=5, pillow=N
     if len(pick) < worst:
         pick = order[:worst]
     c = Classifier(spec, h)
-    counts, tag_counts, hexes, collapsed, in_pillow = {}, {}, [], 0, 0
+    counts, tag_counts, hexes, collapsed, in_pillow, n_folded = {}, {}, [], 0, 0, 0
+    n_outer = n_straddle = 0
     first_pillow = len(cells) - pillow if pillow is not None else None
     for k in pick:
         cen = [sum(pts[n][a] for n in cells[k]) / len(cells[k]) for a in range(3)]
@@ -224,14 +253,37 @@ def classify_mesh(spec_path, vtk_path, h, below=0.2, limit=40, worst=5, pillow=N
         collapsed += shortest < 0.1
         is_pillow = first_pillow is not None and k >= first_pillow
         in_pillow += is_pillow
+        folded = at_outer = straddles = None
+        if is_pillow:  # its outer face (corners 4-7, outward like 0-3) against grad phi there
+            q = [pts[cells[k][a]] for a in (4, 5, 6, 7)]
+            d1 = [q[2][a] - q[0][a] for a in range(3)]
+            d2 = [q[3][a] - q[1][a] for a in range(3)]
+            n = [d1[1] * d2[2] - d1[2] * d2[1], d1[2] * d2[0] - d1[0] * d2[2],
+                 d1[0] * d2[1] - d1[1] * d2[0]]
+            fc = [sum(x[a] for x in q) / 4 for a in range(3)]
+            g = spec_grad(spec, fc, h)
+            folded = dot(unit(n), g) < 0
+            n_folded += folded
+            # which corners are the bad ones: at the boundary nodes (4-7) or the grid side (0-3);
+            # and whether the boundary quad spans two surfaces (its nodes' active surfaces)
+            cj = [corner_js([pts[m] for m in cells[k]], a) for a in range(8)]
+            worst_corner = min(range(8), key=lambda a: cj[a])
+            at_outer = worst_corner >= 4
+            n_outer += at_outer
+            on = {(spec.eval(pts[cells[k][a]])[1].index, spec.eval(pts[cells[k][a]])[2])
+                  for a in (4, 5, 6, 7)}
+            straddles = len(on) > 1
+            n_straddle += straddles
         if len(hexes) < worst:
             hexes.append({"index": k, "js": round(js[k], 4), "center": [round(x, 4) for x in cen],
-                          "class": cls, "also": tags, "surfaces": names, "shortest_edge_h": round(shortest, 4),
+                          "class": cls, "also": tags, "surfaces": names, "shortest_edge_h": round(shortest, 4), "folded": folded,
+                          "worst_corner_on_boundary": at_outer, "quad_on_two_surfaces": straddles,
                           "pillow": is_pillow if first_pillow is not None else None})
     top = max(counts, key=lambda k: counts[k]) if counts else None
     return {"class": hexes[0]["class"] if hexes else None, "majority": top, "counts": counts,
             "also": tag_counts,
-            "looked_at": len(pick), "collapsed": collapsed,
+            "looked_at": len(pick), "collapsed": collapsed, "folded": n_folded,
+            "worst_corner_on_boundary": n_outer, "quad_on_two_surfaces": n_straddle,
             "in_pillow": in_pillow if first_pillow is not None else None, "worst": hexes}
 
 

@@ -128,7 +128,9 @@ def run_case(exe, part, cells, work, backend, timeout, use_json, classify, keep)
         try:
             c = cl.classify_mesh(part, out, rec["cell"], pillow=rec.get("pillow_hexes"))
             rec["where"] = {k: c[k] for k in ("class", "majority", "counts", "also", "looked_at",
-                                               "collapsed", "in_pillow")}
+                                               "collapsed", "folded", "in_pillow",
+                                               "worst_corner_on_boundary",
+                                               "quad_on_two_surfaces")}
             rec["where"]["worst"] = c["worst"][:3]
         except Exception as e:  # a classification problem must not lose the case
             rec["where"] = {"error": repr(e)[:200]}
@@ -211,7 +213,8 @@ def summarize(recs):
                 t[len(t) // 2]))
         return rows
 
-    lines += [""] + table("cells", "cells") + [""] + table("recipe", "recipe")
+    lines += [""] + table("cells", "cells") + [""] + table("orientation", "orientation")
+    lines += [""] + table("recipe", "recipe")
     fails = sorted((r for r in recs if not (r.get("exit") == 0 and r.get("inverted") == 0 and
                                             r.get("min_js", -1) >= 0.2)), key=badness)
     classes = {}
@@ -224,6 +227,28 @@ def summarize(recs):
     for c in sorted(classes, key=lambda c: -len(classes[c])):
         by = [sum(r["cells"] == k for r in classes[c]) for k in (12, 20, 32, 48)]
         lines.append("| %s | %d | %s |" % (c, len(classes[c]), " / ".join(map(str, by))))
+    tags = {}
+    for r in fails:
+        w = r.get("where") or {}
+        seen = set(w.get("counts", {})) | set(w.get("also", {}))
+        if w.get("collapsed"):
+            seen.add("a collapsed hex (shortest edge < 0.1 cell)")
+        if w.get("folded"):
+            seen.add("a folded boundary quad (outer face against grad phi)")
+        if w.get("in_pillow"):
+            seen.add("a pillow hex")
+        if w.get("quad_on_two_surfaces"):
+            seen.add("a pillow hex whose boundary quad spans two surfaces")
+        if w.get("worst_corner_on_boundary"):
+            seen.add("a pillow hex whose worst corner is a boundary node")
+        for t in seen:
+            tags.setdefault(t, []).append(r)
+    lines += ["", "failing cases with the feature anywhere among their worst hexes (up to 40 "
+              "below 0.2 looked at):", "", "| feature | cases | at 12 / 20 / 32 / 48 cells |",
+              "|---|---|---|"]
+    for t in sorted(tags, key=lambda t: -len(tags[t])):
+        by = [sum(r["cells"] == k for r in tags[t]) for k in (12, 20, 32, 48)]
+        lines.append("| %s | %d | %s |" % (t, len(tags[t]), " / ".join(map(str, by))))
     lines += ["", "failing cases, worst first (%d):" % len(fails), ""]
     lines.append("| part | recipe | cells | exit | hexes | min Js | inverted | < 0.2 | worst hex at |")
     lines.append("|---|---|---|---|---|---|---|---|---|")
