@@ -254,10 +254,14 @@ def summarize(recs):
     lines.append("|---|---|---|---|---|---|---|---|---|")
     for r in fails:
         w = r.get("where") or {}
+        at = w.get("class", r.get("error", "-"))
+        surfaces = w.get("worst_surfaces") or (w.get("worst") or [{}])[0].get("surfaces")
+        if surfaces:
+            at += " (%s)" % ", ".join(surfaces[:3])
         lines.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
             r["part"], r.get("recipe", "-"), r["cells"], r.get("exit"), r.get("hexes", "-"),
             "%.3f" % r["min_js"] if "min_js" in r else "-", r.get("inverted", "-"),
-            r.get("below_0_2", "-"), w.get("class", r.get("error", "-"))))
+            r.get("below_0_2", "-"), at))
     return "\n".join(lines)
 
 
