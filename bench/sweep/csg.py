@@ -3,8 +3,9 @@
 Mirrors host/geometry/geometry.cpp (transforms: scale, then rotate, then translate; a primitive's
 `axis` turns local +z; its `center` places it) and the distance functions of
 kernels/common/geometry.h closely enough to say which primitive surfaces lie near a point and on
-which side the volume is. Used by random_parts.py (bounding box, so thin walls can be sized
-against the cell) and classify.py (where the worst hexes are). Standard library only.
+which side the volume is: the surface active at a point (as hs_geom_eval picks it), each
+surface's face function, Newton onto the boundary, the share of a small ball inside. Used by
+classify.py (where the worst hexes are). Standard library only.
 """
 
 import math
@@ -285,13 +286,3 @@ class Spec:
                     total += 1
                     inside += self.phi([p[a] + radius * o[a] for a in range(3)]) < 0
         return inside / max(total, 1)
-
-    def grad(self, prim, p, eps):
-        g = []
-        for a in range(3):
-            q1, q2 = list(p), list(p)
-            q1[a] += eps
-            q2[a] -= eps
-            g.append((prim.phi(q1)[0] - prim.phi(q2)[0]) / (2 * eps))
-        n = math.sqrt(sum(x * x for x in g)) or 1.0
-        return [x / n for x in g]

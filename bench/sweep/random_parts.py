@@ -21,10 +21,6 @@ import json
 import math
 import os
 import random
-import sys
-
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-import csg  # noqa: E402
 
 
 # --- spec builders --------------------------------------------------------------------------------
