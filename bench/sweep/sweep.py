@@ -110,9 +110,9 @@ def run_case(exe, part, cells, work, backend, timeout, use_json, classify, keep)
         for k in COPY_KEYS:
             if k in objs[-1] and k not in ("hexes", "min_js", "mean_js", "inverted"):
                 rec[k] = objs[-1][k]
-    if rec["exit"] != 0:
+    if not measured(rec):
         rec["error"] = (stderr.strip().splitlines() or [""])[-1][:300]
-    if rec["exit"] == 0 and os.path.exists(out):
+    if measured(rec) and os.path.exists(out):
         q = subprocess.run([exe, "quality", out, "--json", "--threshold", "0.2"],
                            capture_output=True, text=True, timeout=timeout)
         if q.returncode == 0:
@@ -122,8 +122,8 @@ def run_case(exe, part, cells, work, backend, timeout, use_json, classify, keep)
                        below_0_2=s["below_threshold"])
         else:
             rec["error"] = "quality: " + q.stderr.strip()[:200]
-    rec["ok"] = (rec["exit"] == 0 and rec.get("inverted") == 0 and rec.get("min_js", -1) >= 0.2)
-    if classify and not rec["ok"] and rec["exit"] == 0 and "cell" in rec:
+    rec["ok"] = (measured(rec) and rec.get("inverted") == 0 and rec.get("min_js", -1) >= 0.2)
+    if classify and not rec["ok"] and measured(rec) and "cell" in rec:
         import classify as cl
         try:
             c = cl.classify_mesh(part, out, rec["cell"], pillow=rec.get("pillow_hexes"))
@@ -177,9 +177,14 @@ def pct(n, d):
     return "%5.1f%%" % (100.0 * n / d) if d else "  -  "
 
 
+def measured(r):
+    """The run wrote its mesh: exit 0, or 3 (hexsmooth mesh: written, but below the quality bar)."""
+    return r.get("exit") in (0, 3)
+
+
 def badness(r):
     """Sort key, worst first: failed runs, then by min Js, then by inverted count."""
-    if r.get("exit") != 0:
+    if not measured(r):
         return (0, 0.0, 0)
     return (1, r.get("min_js", -2), -r.get("inverted", 0))
 
@@ -187,7 +192,7 @@ def badness(r):
 def summarize(recs):
     lines = []
     n = len(recs)
-    ok_exit = [r for r in recs if r.get("exit") == 0]
+    ok_exit = [r for r in recs if measured(r)]
     zero_inv = [r for r in ok_exit if r.get("inverted") == 0]
     ge2 = [r for r in ok_exit if r.get("inverted") == 0 and r.get("min_js", -1) >= 0.2]
     ge3 = [r for r in ok_exit if r.get("inverted") == 0 and r.get("min_js", -1) >= 0.3]
@@ -204,23 +209,23 @@ def summarize(recs):
             rs = groups[g]
             t = sorted(r.get("time_s", 0) for r in rs)
             rows.append("| %s | %d | %s | %s | %s | %.2f s |" % (
-                g, len(rs), pct(sum(r.get("inverted") == 0 and r.get("exit") == 0 for r in rs),
+                g, len(rs), pct(sum(r.get("inverted") == 0 and measured(r) for r in rs),
                                 len(rs)),
-                pct(sum(r.get("exit") == 0 and r.get("inverted") == 0 and
+                pct(sum(measured(r) and r.get("inverted") == 0 and
                         r.get("min_js", -1) >= 0.2 for r in rs), len(rs)),
-                pct(sum(r.get("exit") == 0 and r.get("inverted") == 0 and
+                pct(sum(measured(r) and r.get("inverted") == 0 and
                         r.get("min_js", -1) >= 0.3 for r in rs), len(rs)),
                 t[len(t) // 2]))
         return rows
 
     lines += [""] + table("cells", "cells") + [""] + table("orientation", "orientation")
     lines += [""] + table("recipe", "recipe")
-    fails = sorted((r for r in recs if not (r.get("exit") == 0 and r.get("inverted") == 0 and
+    fails = sorted((r for r in recs if not (measured(r) and r.get("inverted") == 0 and
                                             r.get("min_js", -1) >= 0.2)), key=badness)
     classes = {}
     for r in fails:
         c = (r.get("where") or {}).get("class") or ("exit %s" % r.get("exit")
-                                                    if r.get("exit") != 0 else "unclassified")
+                                                    if not measured(r) else "unclassified")
         classes.setdefault(c, []).append(r)
     lines += ["", "failing cases by the class of their worst hex:", "",
               "| class | cases | at 12 / 20 / 32 / 48 cells |", "|---|---|---|"]

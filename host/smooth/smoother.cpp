@@ -193,38 +193,67 @@ PhaseReport optimize_phase(SmoothBackend& backend, const SmoothPlan& plan, bool 
   return opt;
 }
 
-// Constraint release after the optimization: while hexes stay inverted, release the constraints
-// of their nodes one level more (constraint_release.hpp) and optimize again from where the mesh
-// is, on a backend built for the new node kinds.
-void release_and_optimize(HexMesh& mesh, const MeshAdjacency& adj, const SmoothPlan& plan,
-                          const ParallelSetup* par,
-                          const std::vector<std::vector<int32_t>>& colours,
-                          const BackendChoice& choice, const Global& global,
-                          const ProgressFn& progress, BoundaryModel& model,
-                          std::unique_ptr<SmoothBackend>& backend, SmoothReport& rep) {
+// The rebuilding of a backend on the mesh as it is now (for other node kinds or another plan).
+struct Rebuild {
+  HexMesh& mesh;
+  const MeshAdjacency& adj;
+  const ParallelSetup* par;
+  const std::vector<std::vector<int32_t>>& colours;
+  const BackendChoice& choice;
+  std::unique_ptr<SmoothBackend>& backend;
+  void operator()(const SmoothPlan& plan, const BoundaryModel& model) {
+    backend->download(mesh);
+    backend = make_backend(choice, backend_input(mesh, adj, plan, &model, par, colours), nullptr);
+  }
+};
+
+// Where hexes stay inverted: the untangling objective (HS_OBJECTIVE_UNTANGLE) on the nodes
+// around them, then the usual optimization from there.
+void untangle_then_optimize(Rebuild& rebuild, const SmoothPlan& plan, const BoundaryModel& model,
+                            const Global& global, const ProgressFn& progress, PhaseReport& phase) {
+  SmoothPlan untangle = plan;
+  untangle.objective_mode = HS_OBJECTIVE_UNTANGLE;
+  untangle.threshold = HS_UNTANGLE_MARGIN;  // the hexes short of it and one layer
+  const bool boundary = has_boundary_nodes(model);
+  const SmoothPlan* stages[] = {&untangle, &plan};
+  for (const SmoothPlan* p : stages) {
+    rebuild(*p, model);
+    const PhaseReport opt = optimize_phase(*rebuild.backend, *p, boundary, global, progress);
+    phase.passes += opt.passes, phase.moves += opt.moves, phase.seconds += opt.seconds;
+  }
+}
+
+// After the optimization, while hexes stay inverted: untangle, and where the model lets go
+// (releasable), release the constraints of their nodes one level more each round
+// (constraint_release.hpp) before untangling again, on a backend built for the new node kinds.
+void untangle_and_release(Rebuild& rebuild, const SmoothPlan& plan, const ParallelSetup* par,
+                          const Global& global, const ProgressFn& progress, BoundaryModel& model,
+                          SmoothReport& rep) {
+  HexMesh& mesh = rebuild.mesh;
+  std::unique_ptr<SmoothBackend>& backend = rebuild.backend;
   const BoundaryModel original = model;
   const std::vector<uint8_t> owned = par ? par->owned_node : std::vector<uint8_t>{};
   std::vector<uint8_t> level(size_t(mesh.num_nodes()), kNotReleased);
-  PhaseReport phase{"release"};
-  int rounds = 0;
-  for (int round = 0; round < kReleaseRounds; ++round) {
+  PhaseReport phase{"untangle"};
+  const int rounds = model.releasable ? kReleaseRounds + 1 : 1;
+  for (int round = 0; round < rounds; ++round) {
     if (global.quality(backend->quality_stats()).inverted == 0) break;
-    ++rounds;
-    std::vector<uint8_t> flags = nodes_to_release(mesh, adj, backend->hex_quality(), round);
-    if (par) par->exchange->exchange(flags);  // ghosts take their owners' decision: an owned
-                                              // node sees every hex around it
-    const int64_t changed = global.count(apply_release(flags, round, mesh, model, level, owned));
-    if (progress)
-      progress("release round " + std::to_string(round + 1) + ": " + std::to_string(changed) +
-               " nodes leave their entity");
-    if (changed == 0) continue;  // the next round releases more
-    backend->download(mesh);
-    backend = make_backend(choice, backend_input(mesh, adj, plan, &model, par, colours), nullptr);
-    const PhaseReport opt =
-        optimize_phase(*backend, plan, has_boundary_nodes(model), global, progress);
-    phase.passes += opt.passes, phase.moves += opt.moves, phase.seconds += opt.seconds;
+    if (round > 0) {
+      std::vector<uint8_t> flags =
+          nodes_to_release(mesh, rebuild.adj, backend->hex_quality(), round - 1);
+      if (par)
+        par->exchange->exchange(flags);  // ghosts take their owners' decision: an owned
+                                         // node sees every hex around it
+      const int64_t changed =
+          global.count(apply_release(flags, round - 1, mesh, model, level, owned));
+      if (progress)
+        progress("release round " + std::to_string(round) + ": " + std::to_string(changed) +
+                 " nodes leave their entity");
+      if (changed == 0) continue;  // the next round releases more
+    }
+    untangle_then_optimize(rebuild, plan, model, global, progress, phase);
   }
-  if (rounds > 0) rep.phases.push_back(phase);
+  if (phase.passes > 0) rep.phases.push_back(phase);
   int64_t released = 0;
   for (size_t n = 0; n < level.size(); ++n) released += level[n] && (owned.empty() || owned[n]);
   rep.released_nodes = global.count(released);
@@ -260,9 +289,8 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothPlan& plan, const ProgressFn
   rep.phases.push_back(lap.plain);
   if (plan.guarded_laplace) rep.phases.push_back(lap.smart);
   rep.phases.push_back(optimize_phase(*backend, plan, boundary_nodes, global, progress));
-  if (working.releasable)
-    release_and_optimize(mesh, adj, plan, par, colours, choice, global, progress, working, backend,
-                         rep);
+  Rebuild rebuild{mesh, adj, par, colours, choice, backend};
+  untangle_and_release(rebuild, plan, par, global, progress, working, rep);
 
   backend->download(mesh);
   rep.guards_intact = backend->guards_intact();

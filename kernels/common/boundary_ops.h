@@ -138,7 +138,8 @@ HS_INLINE int hs_entity_gradient(HS_NODE_MESH_PARAMS, const hs_geometry *geom, i
 /* Line-search half: trial points x0 + alpha * d for alpha = alpha_max, alpha_max/2, ... (steps of
  * them, a binary chop; d is a unit vector, so alpha is a length), each relaxed onto the entity;
  * the best trial that raises the objective above f0 without raising the count of negative corners
- * above neg0 wins. Returns 1 and writes p when the node moves; p is untouched otherwise. */
+ * above neg0 wins (untangling: without that guard). Returns 1 and writes p when the node moves;
+ * p is untouched otherwise. */
 HS_INLINE int hs_entity_line_search(HS_NODE_MESH_PARAMS, const hs_geometry *geom, int kind, int sa,
                                     int sb, int node, double s_t, double alpha_max, int steps,
                                     int mode, double f0, int neg0, const double d[3], double p[3]) {
@@ -151,7 +152,7 @@ HS_INLINE int hs_entity_line_search(HS_NODE_MESH_PARAMS, const hs_geometry *geom
     hs_relax(geom, kind, sa, sb, alpha_max, q);
     int neg;
     const double f = hs_node_objective(HS_NODE_MESH_ARGS, node, q[0], q[1], q[2], s_t, mode, &neg);
-    if (neg <= neg0 && f > best) {
+    if ((neg <= neg0 || mode == HS_OBJECTIVE_UNTANGLE) && f > best) {
       best = f;
       p[0] = q[0], p[1] = q[1], p[2] = q[2];
       moved = 1;

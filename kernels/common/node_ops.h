@@ -23,13 +23,19 @@
 /* Which corners form a node's objective. */
 #define HS_OBJECTIVE_NODE_CORNERS 0     /* paper eq. 3: the corner at the node in each hex */
 #define HS_OBJECTIVE_AFFECTED_CORNERS 1 /* also the 3 corners whose edges end at the node */
+/* Untangling: the affected corners' shortfall below HS_UNTANGLE_MARGIN, summed (in the canonical
+ * order of the node's hexes) and negated. Where the minimum has ties a move that lifts one
+ * corner and lowers another changes nothing, so the minimum stalls on a tangle; the sum sees
+ * both. Moves may trade one corner's negativity for another's (no negative-count guard). */
+#define HS_OBJECTIVE_UNTANGLE 2
+#define HS_UNTANGLE_MARGIN 0.1
 
 /* Nodal objective at trial position p: the minimum corner objective (S_f * det, eq. 4) over the
  * chosen corners of every hex around the node, with the node moved to p and all others at their old
  * positions. Counts the negative corners among them into *negatives. */
 HS_INLINE double hs_node_objective(HS_NODE_MESH_PARAMS, int node, double px, double py, double pz,
                                    double s_t, int mode, int *negatives) {
-  double worst = 2.0;
+  double worst = 2.0, shortfall = 0.0;
   int neg = 0;
   for (int i = nh_offsets[node]; i < nh_offsets[node + 1]; ++i) {
     const int h = nh_hexes[i];
@@ -44,16 +50,17 @@ HS_INLINE double hs_node_objective(HS_NODE_MESH_PARAMS, int node, double px, dou
     c[3 * k + 0] = px;
     c[3 * k + 1] = py;
     c[3 * k + 2] = pz;
-    const int count = mode == HS_OBJECTIVE_AFFECTED_CORNERS ? 4 : 1;
+    const int count = mode == HS_OBJECTIVE_NODE_CORNERS ? 1 : 4;
     for (int j = 0; j < count; ++j) {
       const int corner = j == 0 ? k : hs_hex_corner_edges[k][j - 1];
       const double q = hs_corner_objective(c, corner, s_t);
       if (q < 0.0) ++neg;
       if (q < worst) worst = q;
+      if (q < HS_UNTANGLE_MARGIN) shortfall += HS_UNTANGLE_MARGIN - q;
     }
   }
   *negatives = neg;
-  return worst;
+  return mode == HS_OBJECTIVE_UNTANGLE ? -shortfall : worst;
 }
 
 /* Mean length of the edges at a node, summed in canonical neighbour order: alpha_max of the line
