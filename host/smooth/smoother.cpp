@@ -223,7 +223,8 @@ void untangle_then_optimize(Rebuild& rebuild, const SmoothPlan& plan, const Boun
   }
 }
 
-// After the optimization, while hexes stay inverted: untangle, and where the model lets go
+// After the optimization, while hexes stay inverted (a generated mesh: or below the untangling
+// margin): untangle, and where the model lets go
 // (releasable), release the constraints of their nodes one level more each round
 // (constraint_release.hpp) before untangling again, on a backend built for the new node kinds.
 void untangle_and_release(Rebuild& rebuild, const SmoothPlan& plan, const ParallelSetup* par,
@@ -237,7 +238,11 @@ void untangle_and_release(Rebuild& rebuild, const SmoothPlan& plan, const Parall
   PhaseReport phase{"untangle"};
   const int rounds = model.releasable ? kReleaseRounds + 1 : 1;
   for (int round = 0; round < rounds; ++round) {
-    if (global.quality(backend->quality_stats()).inverted == 0) break;
+    const QualityStats q = global.quality(backend->quality_stats());
+    // A generated mesh is untangled also where a hex is merely crushed (two outer nodes almost
+    // on one point at a convex corner); constraints are released only where one is inverted.
+    const bool crushed = model.releasable && q.min_js < HS_UNTANGLE_MARGIN;
+    if (q.inverted == 0 && !(round == 0 && crushed)) break;
     if (round > 0) {
       std::vector<uint8_t> flags =
           nodes_to_release(mesh, rebuild.adj, backend->hex_quality(), round - 1);
