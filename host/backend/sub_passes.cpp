@@ -21,8 +21,8 @@ SubPassPlan SubPassPlan::by_kind(const std::vector<std::vector<int32_t>>& colour
     std::vector<int32_t> all;
     for (const auto& colour : colours) {
       std::vector<int32_t> part;
-      for (int32_t n : colour)
-        if (kind[n] == k) part.push_back(n);
+      for (int32_t n : colour)  // freed boundary nodes move with the volume nodes
+        if (kind[n] == k || (k == HS_KIND_VOLUME && kind[n] == HS_KIND_FREED)) part.push_back(n);
       all.insert(all.end(), part.begin(), part.end());
       if (!part.empty() || keep_empty) coloured.push_back(std::move(part));
     }

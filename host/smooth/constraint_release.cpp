@@ -13,7 +13,7 @@ std::vector<uint8_t> nodes_to_release(const HexMesh& mesh, const MeshAdjacency& 
                                       const std::vector<double>& hex_js, int round) {
   const int32_t nh = mesh.num_hexes();
   std::vector<uint8_t> bad_hex(size_t(nh), 0), flags(size_t(mesh.num_nodes()), 0);
-  for (int32_t h = 0; h < nh; ++h) bad_hex[h] = hex_js[h] <= 0.0;
+  for (int32_t h = 0; h < nh; ++h) bad_hex[h] = hex_js[h] < HS_UNTANGLE_MARGIN;
   for (int layer = 1; layer < round; ++layer) {  // round r: r - 1 layers of hexes around them
     std::vector<uint8_t> near(size_t(mesh.num_nodes()), 0);
     for (int32_t h = 0; h < nh; ++h)
@@ -40,11 +40,8 @@ int64_t apply_release(const std::vector<uint8_t>& flags, int round, const HexMes
     if (!flags[n] || mesh.fixed[n] || (k != HS_KIND_SURFACE && k != HS_KIND_CURVE)) continue;
     const bool to_volume = round > 0;
     if (!to_volume && k == HS_KIND_SURFACE) continue;
-    model.kind[n] = to_volume ? HS_KIND_VOLUME : HS_KIND_SURFACE;
-    if (to_volume)
-      model.sa[n] = model.sb[n] = -1;
-    else
-      model.sb[n] = -1;  // sa: the surface it keeps
+    model.kind[n] = to_volume ? HS_KIND_FREED : HS_KIND_SURFACE;
+    model.sb[n] = -1;  // sa: the surface it keeps, or stays near
     level[n] = std::max<uint8_t>(level[n], to_volume ? kToVolume : kToSurface);
     changed += count.empty() || count[n];
   }

@@ -16,20 +16,22 @@ namespace hexsmooth {
 enum ReleaseLevel : uint8_t {
   kNotReleased = 0,
   kToSurface = 1,  // a curve node became a surface node
-  kToVolume = 2,   // a boundary node became a volume node
+  kToVolume = 2,   // a boundary node moves as a volume node, within half a cell of its surface
 };
 
 // Rounds after the first optimization; each releases more than the one before.
 constexpr int kReleaseRounds = 3;
 
-// The nodes whose constraint round `round` releases (1 per node): the nodes of the hexes with
-// Js <= 0, and from round 2 on those of round - 1 layers of hexes around them too. A distributed run
+// The nodes whose constraint round `round` releases (1 per node): the nodes of the hexes below
+// the untangling margin (inverted or crushed), and from round 2 on those of round - 1 layers of
+// hexes around them too. A distributed run
 // gives ghosts their owners' flags before applying them.
 std::vector<uint8_t> nodes_to_release(const HexMesh& mesh, const MeshAdjacency& adj,
                                       const std::vector<double>& hex_js, int round);
 
 // Applies a round to the flagged nodes in `model`: round 0 turns curve nodes into surface nodes,
-// later rounds turn surface and curve nodes into volume nodes. Only where the model lets go
+// later rounds free surface and curve nodes (HS_KIND_FREED: they move as volume nodes, within
+// HS_FREED_BOUND of their length scale from their surface). Only where the model lets go
 // (model.releasable) and never a fixed node: vertices stay (the colour sets hold free nodes
 // only). `level` (per node) records the highest release. Returns how many nodes changed among those counted (count: 1 per
 // node; empty: all).

@@ -240,9 +240,9 @@ void untangle_and_release(Rebuild& rebuild, const SmoothPlan& plan, const Parall
   for (int round = 0; round < rounds; ++round) {
     const QualityStats q = global.quality(backend->quality_stats());
     // A generated mesh is untangled also where a hex is merely crushed (two outer nodes almost
-    // on one point at a convex corner); constraints are released only where one is inverted.
+    // on one point at a convex corner).
     const bool crushed = model.releasable && q.min_js < HS_UNTANGLE_MARGIN;
-    if (q.inverted == 0 && !(round == 0 && crushed)) break;
+    if (q.inverted == 0 && !crushed) break;
     if (round > 0) {
       std::vector<uint8_t> flags =
           nodes_to_release(mesh, rebuild.adj, backend->hex_quality(), round - 1);

@@ -4,6 +4,9 @@
  * and up to two surface ids:
  *   HS_KIND_VOLUME   moves freely            HS_KIND_SURFACE  on surface a
  *   HS_KIND_CURVE    on surfaces a and b     HS_KIND_VERTEX   never moves
+ *   HS_KIND_FREED    a boundary node whose constraint was released (host/smooth/
+ *                    constraint_release.cpp): moves as a volume node, but within
+ *                    HS_FREED_BOUND of its length scale from surface a
  * A volume node's entity is the whole space: its tangents are x, y, z and its relax is the
  * identity, so the one gradient and line search below serve every kind. "Relaxing" a point puts it
  * back on its entity (hs_geometry_relax_surface, hs_geometry_project onto the curve) with a fixed
@@ -19,6 +22,8 @@
 #define HS_KIND_SURFACE 1
 #define HS_KIND_CURVE 2
 #define HS_KIND_VERTEX 3
+#define HS_KIND_FREED 4
+#define HS_FREED_BOUND 0.5
 
 /* The smoother's rule: 40 steps, a tolerance of 1e-13 of the node's length scale, stopping only
  * where J J^T is not positive, the step as one sum. */
@@ -35,10 +40,24 @@ HS_INLINE hs_projection_rule hs_relax_rule(double scale) {
 
 /* Puts p back on a surface node's surface or a curve node's curve; other kinds stay where they
  * are. */
+/* Pulls p back to within HS_FREED_BOUND * scale of surface sa (a freed node). */
+HS_INLINE void hs_bound_to_surface(const hs_geometry *geom, int sa, hs_projection_rule rule,
+                                   double scale, double p[3]) {
+  double q[3] = {p[0], p[1], p[2]};
+  if (!hs_geometry_relax_surface(geom, sa, rule, q)) return;
+  const double d[3] = {p[0] - q[0], p[1] - q[1], p[2] - q[2]};
+  const double len = hs_sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), bound = HS_FREED_BOUND * scale;
+  if (!(len > bound)) return;
+  const double t = bound / len;
+  p[0] = q[0] + t * d[0], p[1] = q[1] + t * d[1], p[2] = q[2] + t * d[2];
+}
+
 HS_INLINE void hs_relax(const hs_geometry *geom, int kind, int sa, int sb, double scale,
                         double p[3]) {
   const hs_projection_rule rule = hs_relax_rule(scale);
-  if (kind == HS_KIND_SURFACE) {
+  if (kind == HS_KIND_FREED) {
+    hs_bound_to_surface(geom, sa, rule, scale, p);
+  } else if (kind == HS_KIND_SURFACE) {
     hs_geometry_relax_surface(geom, sa, rule, p);
   } else if (kind == HS_KIND_CURVE) {
     const int ids[2] = {sa, sb};
@@ -60,7 +79,10 @@ HS_INLINE void hs_entity_laplace_target(HS_GLOBAL const double *x, HS_GLOBAL con
     hs_laplace_target(x, y, z, nn_offsets, nn_nodes, node, p);
     return;
   }
-  hs_laplace_target(x, y, z, gn_offsets, gn_nodes, node, p);
+  if (kind == HS_KIND_FREED)
+    hs_laplace_target(x, y, z, nn_offsets, nn_nodes, node, p);
+  else
+    hs_laplace_target(x, y, z, gn_offsets, gn_nodes, node, p);
   hs_relax(geom, kind, sa, sb, hs_sqrt(edge2), p);
 }
 
@@ -70,7 +92,7 @@ HS_INLINE void hs_entity_laplace_target(HS_GLOBAL const double *x, HS_GLOBAL con
 HS_INLINE int hs_tangents(const hs_geometry *geom, int kind, int sa, int sb, const double p[3],
                           double t[3][3]) {
   double n[3];
-  if (kind == HS_KIND_VOLUME) {
+  if (kind == HS_KIND_VOLUME || kind == HS_KIND_FREED) {
     for (int k = 0; k < 3; ++k) t[k][0] = t[k][1] = t[k][2] = 0.0, t[k][k] = 1.0;
     return 3;
   }
@@ -164,7 +186,8 @@ HS_INLINE int hs_entity_line_search(HS_NODE_MESH_PARAMS, const hs_geometry *geom
 
 /* Whether the optimization may move a node of this kind. */
 HS_INLINE int hs_may_optimize(int kind, int surface_opt) {
-  return kind == HS_KIND_VOLUME || (surface_opt && kind != HS_KIND_VERTEX);
+  return kind == HS_KIND_VOLUME || kind == HS_KIND_FREED ||
+         (surface_opt && kind != HS_KIND_VERTEX);
 }
 
 #endif
