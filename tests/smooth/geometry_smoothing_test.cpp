@@ -59,6 +59,10 @@ struct Case {
   std::string name;
   int cells;
   double volume_tol = 0.01;  // relative, where the geometry has an analytic volume
+  // > 0: the tolerance is instead the faceting bound of a surface of this smallest radius of
+  // curvature, (h / r)^2 / 6 (the area a circle of radius r loses to chords of length h), plus
+  // a margin of 0.2%.
+  double facet_radius = 0;
 };
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name << " " << c.cells; }
 
@@ -96,15 +100,18 @@ TEST_P(GeometrySmoothing, StaysOnTheGeometryAndBackendsAgree) {
               test::same_bits(m.z, dev.after.mesh.z))
       << "opencl and reference differ";
   if (ref.g.volume > 0) {
-    EXPECT_NEAR(meshed_volume(ref.after) / ref.g.volume, 1.0, c.volume_tol);
+    const double h = ref.after.grid.h, r = c.facet_radius;
+    const double tol = r > 0 ? (h / r) * (h / r) / 6 + 0.002 : c.volume_tol;
+    EXPECT_NEAR(meshed_volume(ref.after) / ref.g.volume, 1.0, tol);
   }
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, GeometrySmoothing,
                          // The torus at 16 cells has two cells across its tube: its faceted
-                         // surface holds 3.3% less volume (measured); 0.8% at 32 cells.
+                         // surface holds 3.3% less volume (measured; the faceting bound for
+                         // its tube radius 0.35 at h = 0.169 is 3.9%); 0.8% at 32 cells.
                          ::testing::Values(Case{"sphere", 16}, Case{"tube", 16},
-                                           Case{"torus", 16, 0.035}, Case{"bracket", 16},
+                                           Case{"torus", 16, 0, 0.35}, Case{"bracket", 16},
                                            Case{"rimmed-hole", 16}, Case{"sphere", 32},
                                            Case{"tube", 32}, Case{"torus", 32}, Case{"bracket", 32},
                                            Case{"rimmed-hole", 32},
