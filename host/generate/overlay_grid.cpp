@@ -52,16 +52,11 @@ double share_that_may_be_kept(const Geometry& g, const double n[3], double h,
     r2 += 0.25 * size[a] * size[a];
   }
   const double r = std::sqrt(r2);
+  GridAxes centres;
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < b[a]; ++i) centres[a].push_back(origin[a] + (i + 0.5) * size[a]);
   int64_t near = 0;
-  double grad[3];
-  int surface;
-  for (int k = 0; k < b[2]; ++k)
-    for (int j = 0; j < b[1]; ++j)
-      for (int i = 0; i < b[0]; ++i) {
-        const double c[3] = {origin[0] + (i + 0.5) * size[0], origin[1] + (j + 0.5) * size[1],
-                             origin[2] + (k + 0.5) * size[2]};
-        near += g.phi(c, grad, &surface) < r;
-      }
+  for (double phi : g.phi_on_grid(centres, r)) near += phi < r;
   return double(near) / (double(b[0]) * b[1] * b[2]);
 }
 
@@ -125,29 +120,35 @@ namespace {
 constexpr int kSub = 4;  // sub-samples per axis
 constexpr uint8_t kAll = kSub * kSub * kSub;
 
-// Sub-samples inside per cell (for the cells [begin, end) in index order; the others stay 0).
-void classify_cells(const Geometry& g, OverlayGrid& grid, int64_t begin, int64_t end) {
+// Sub-samples inside per cell, for the layers of cells k0 <= k < k1 (the others stay 0). Each
+// layer's cell centres are one lattice, each cell's sub-samples another, so what a cell gets does
+// not depend on how the layers are shared among ranks.
+void classify_layers(const Geometry& g, OverlayGrid& grid, int k0, int k1) {
   const GridSize& s = grid.size;
   grid.inside.assign(s.cells(), 0);
-  for (int64_t id = begin; id < end; ++id) {
-    const int i = int(id % s.nx), j = int(id / s.nx % s.ny), k = int(id / (int64_t(s.nx) * s.ny));
-    const double c[3] = {s.origin[0] + (i + 0.5) * s.h, s.origin[1] + (j + 0.5) * s.h,
-                         s.origin[2] + (k + 0.5) * s.h};
-    double grad[3];
-    int surface;
-    const double phi = g.phi(c, grad, &surface);
-    uint8_t inside = 0;
-    if (std::fabs(phi) > s.h) {  // phi is a distance bound: the whole cell is on one side
-      inside = phi < 0 ? kAll : 0;
-    } else {
-      for (int c3 = 0; c3 < kAll; ++c3) {
-        const double p[3] = {s.origin[0] + (i + (c3 % kSub + 0.5) / kSub) * s.h,
-                             s.origin[1] + (j + (c3 / kSub % kSub + 0.5) / kSub) * s.h,
-                             s.origin[2] + (k + (c3 / (kSub * kSub) + 0.5) / kSub) * s.h};
-        inside += g.phi(p, grad, &surface) < 0;
+  GridAxes centres;
+  for (int a = 0; a < 2; ++a)
+    for (int i = 0; i < (a == 0 ? s.nx : s.ny); ++i)
+      centres[a].push_back(s.origin[a] + (i + 0.5) * s.h);
+  for (int k = k0; k < k1; ++k) {
+    centres[2] = {s.origin[2] + (k + 0.5) * s.h};
+    const std::vector<double> phi = g.phi_on_grid(centres, s.h);
+    for (int j = 0; j < s.ny; ++j)
+      for (int i = 0; i < s.nx; ++i) {
+        const double p = phi[i + size_t(s.nx) * j];
+        uint8_t inside = 0;
+        if (std::fabs(p) > s.h) {  // phi is a distance bound: the whole cell is on one side
+          inside = p < 0 ? kAll : 0;
+        } else {
+          GridAxes sub;
+          const int cell[3] = {i, j, k};
+          for (int a = 0; a < 3; ++a)
+            for (int m = 0; m < kSub; ++m)
+              sub[a].push_back(s.origin[a] + (cell[a] + (m + 0.5) / kSub) * s.h);
+          for (double q : g.phi_on_grid(sub, 0.0)) inside += q < 0;
+        }
+        grid.inside[s.cell(i, j, k)] = inside;
       }
-    }
-    grid.inside[id] = inside;
   }
 }
 
@@ -158,7 +159,8 @@ OverlayGrid kept_cells(const Geometry& g, const GridSize& size, Communicator& co
   grid.size = size;
   const int64_t n = size.cells();
   const int rank = comm.rank(), ranks = comm.ranks();
-  classify_cells(g, grid, n * rank / ranks, n * (rank + 1) / ranks);
+  classify_layers(g, grid, int(int64_t(size.nz) * rank / ranks),
+                  int(int64_t(size.nz) * (rank + 1) / ranks));
   comm.max_bytes(grid.inside);
   grid.keep.resize(n);
   for (int64_t c = 0; c < n; ++c) grid.keep[c] = grid.inside[c] >= kAll / 2;

@@ -18,6 +18,34 @@ double Geometry::phi(const double p[3], double grad[3], int* surface) const {
   return hs_geometry_phi(&g, p, grad, surface);
 }
 
+namespace {
+
+template <typename Phi>
+std::vector<double> point_by_point(const GridAxes& axes, Phi&& phi) {
+  std::vector<double> out;
+  out.reserve(axes[0].size() * axes[1].size() * axes[2].size());
+  for (double z : axes[2])
+    for (double y : axes[1])
+      for (double x : axes[0]) {
+        const double p[3] = {x, y, z};
+        double grad[3];
+        int surface;
+        out.push_back(phi(p, grad, &surface));
+      }
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> HostPhi::phi_on_grid(const GridAxes& axes, double) const {
+  return point_by_point(axes, [this](const double* p, double* g, int* s) { return phi(p, g, s); });
+}
+
+std::vector<double> Geometry::phi_on_grid(const GridAxes& axes, double band) const {
+  if (host_phi) return host_phi->phi_on_grid(axes, band);
+  return point_by_point(axes, [this](const double* p, double* g, int* s) { return phi(p, g, s); });
+}
+
 double Geometry::surface_distance(int surface, const double p[3], double grad[3]) const {
   const hs_geometry g = buffers.view();
   return hs_geometry_surface_distance(&g, surface, p, grad);

@@ -13,11 +13,18 @@
 
 namespace hexsmooth {
 
+// The points (x[i], y[j], z[k]) of a lattice, each axis's coordinates increasing; i fastest.
+using GridAxes = std::array<std::vector<double>, 3>;
+
 // Inside/outside where a kind's device buffers cannot tell it (say, winding numbers over a
 // triangle surface that only the host builds): the kind's phi replaces the buffers' one.
 struct HostPhi {
   virtual ~HostPhi() = default;
   virtual double phi(const double p[3], double grad[3], int* surface) const = 0;
+  // phi at every point of a lattice (i fastest): the sign phi's, |phi| phi's own where it is at
+  // most `band`, else a lower bound above band. A kind whose phi is costly (a winding number per
+  // point) answers a whole lattice at once; by default, point by point.
+  virtual std::vector<double> phi_on_grid(const GridAxes& axes, double band) const;
 };
 
 // A part: what it is on a device (buffers), what its surfaces are called, where it lies. Every
@@ -37,6 +44,10 @@ struct Geometry {
   // phi (< 0 inside; near the boundary |phi| bounds the distance to it), its gradient and the
   // surface active at p.
   double phi(const double p[3], double grad[3], int* surface) const;
+  // phi on a lattice as HostPhi::phi_on_grid says: generation's cell-centre and sub-sample
+  // lattices, the memory guard's block centres. Point by point (the same bits as phi) where the
+  // kind has no faster way.
+  std::vector<double> phi_on_grid(const GridAxes& axes, double band) const;
   // The signed distance-like function of one surface alone, with its gradient.
   double surface_distance(int surface, const double p[3], double grad[3]) const;
   // Onto phi = 0, or onto the entity of m = 1..3 surfaces (a surface, the curve where two meet,

@@ -14,6 +14,9 @@ class WindingPhi final : public HostPhi {
   double phi(const double p[3], double grad[3], int* surface) const override {
     return s_->phi(p, grad, surface);
   }
+  std::vector<double> phi_on_grid(const GridAxes& axes, double band) const override {
+    return s_->phi_on_grid(axes, band);
+  }
 
  private:
   std::shared_ptr<const TriangleSurface> s_;

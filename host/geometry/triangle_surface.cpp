@@ -117,10 +117,19 @@ double TriangleSurface::phi(const double p[3], double grad[3], int* patch) const
 std::vector<double> TriangleSurface::phi_on_grid(const std::array<double, 3>& origin, double h,
                                                  const std::array<int, 3>& dims,
                                                  double band) const {
+  std::array<std::vector<double>, 3> axes;
+  for (int a = 0; a < 3; ++a)
+    for (int i = 0; i < dims[a]; ++i) axes[a].push_back(origin[a] + h * i);
+  return phi_on_grid(axes, band);
+}
+
+std::vector<double> TriangleSurface::phi_on_grid(const std::array<std::vector<double>, 3>& axes,
+                                                 double band) const {
   struct Block {
     int lo[3], hi[3];  // point index ranges [lo, hi)
     double sign;       // -1 inside, +1 outside, 0 not known yet
   };
+  const int dims[3] = {int(axes[0].size()), int(axes[1].size()), int(axes[2].size())};
   const size_t nx = dims[0], ny = dims[1];
   std::vector<double> phi(nx * ny * static_cast<size_t>(dims[2]), 0.0);
   auto at = [&](int i, int j, int k) -> double& { return phi[i + nx * (j + ny * k)]; };
@@ -130,16 +139,17 @@ std::vector<double> TriangleSurface::phi_on_grid(const std::array<double, 3>& or
   while (!todo.empty()) {
     Block b = todo.back();
     todo.pop_back();
-    double c[3], r2 = 0.0;
-    int axis = 0;
+    double c[3], r2 = 0.0, longest = 0.0;
+    int axis = -1;
     for (int a = 0; a < 3; ++a) {
-      const int span = b.hi[a] - b.lo[a];
-      c[a] = origin[a] + h * (0.5 * (b.lo[a] + b.hi[a] - 1));
-      r2 += 0.25 * h * h * (span - 1) * (span - 1);
-      if (span > b.hi[axis] - b.lo[axis]) axis = a;
+      const double first = axes[a][b.lo[a]], last = axes[a][b.hi[a] - 1];
+      c[a] = b.hi[a] - b.lo[a] == 1 ? first : 0.5 * (first + last);
+      r2 += 0.25 * (last - first) * (last - first);
+      if (b.hi[a] - b.lo[a] > 1 && (axis < 0 || last - first > longest))
+        axis = a, longest = last - first;
     }
     const double r = std::sqrt(r2);
-    if (b.hi[axis] - b.lo[axis] == 1) {  // one point: its distance, and its sign if not known
+    if (axis < 0) {  // one point: its distance, and its sign if not known
       double g[3];
       int patch;
       at(b.lo[0], b.lo[1], b.lo[2]) =

@@ -102,6 +102,10 @@ class TriangleSurface {
   // the surface, not with all the points times the triangles.
   std::vector<double> phi_on_grid(const std::array<double, 3>& origin, double h,
                                   const std::array<int, 3>& dims, double band) const;
+  // The same on any lattice (x[i], y[j], z[k]), each axis increasing: generation's lattices,
+  // whose coordinates are computed the way the point-by-point path computes them.
+  std::vector<double> phi_on_grid(const std::array<std::vector<double>, 3>& axes,
+                                  double band) const;
 
   struct Impl;  // the soup, features, hierarchy and winding caps (triangle_parts.hpp)
 

@@ -196,7 +196,11 @@ double winding_number(const Soup& s, const Bvh& bvh, const WindingTree& w, const
     const Far& f = w.far[node];
     const double d2 = (p[0] - f[3]) * (p[0] - f[3]) + (p[1] - f[4]) * (p[1] - f[4]) +
                       (p[2] - f[5]) * (p[2] - f[5]);
-    if (w.cap_first[node] >= 0 && outside(bvh.boxes[node], p)) {
+    if (w.cap_size[node] == 0 && w.cap_first[node] >= 0 && outside(bvh.boxes[node], p)) {
+      continue;  // a closed piece: no solid angle from outside its box
+    } else if (d2 > kFar * kFar * f[15] * f[15]) {
+      angle += far_solid_angle(f, p);
+    } else if (w.cap_first[node] >= 0 && outside(bvh.boxes[node], p)) {
       const std::array<int, 2>* cap = w.cap_edges.data() + w.cap_first[node];
       for (int i = 0; i < w.cap_size[node]; ++i)
         angle += solid_angle(p, s.v(cap[0][0]), s.v(cap[i][0]), s.v(cap[i][1]));
@@ -205,8 +209,6 @@ double winding_number(const Soup& s, const Bvh& bvh, const WindingTree& w, const
         const Tri& t = s.tris[bvh.items[i]];
         angle += solid_angle(p, s.v(t[0]), s.v(t[1]), s.v(t[2]));
       }
-    } else if (d2 > kFar * kFar * f[15] * f[15]) {
-      angle += far_solid_angle(f, p);
     } else {
       stack.push_back(n[1]);
       stack.push_back(n[0]);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <set>
 
 #include "generate/hex_generator.hpp"
@@ -28,6 +29,27 @@ TEST(OverlayGrid, SphereKeptVolumeWithinTwoPercent) {
   const OverlayGrid grid = build_overlay_grid(g, size);
   const double kept = std::count(grid.keep.begin(), grid.keep.end(), 1) * std::pow(size.h, 3);
   EXPECT_NEAR(kept / (4.0 / 3.0 * M_PI), 1.0, 0.02);
+}
+
+// A HostPhi with no lattice evaluation of its own: the point-by-point default.
+struct PointByPoint final : HostPhi {
+  explicit PointByPoint(std::shared_ptr<const HostPhi> p) : inner(std::move(p)) {}
+  double phi(const double p[3], double grad[3], int* surface) const override {
+    return inner->phi(p, grad, surface);
+  }
+  std::shared_ptr<const HostPhi> inner;
+};
+
+// The STL kind answers the centre and sub-sample lattices block by block; a cell gets what the
+// winding number at each sample gives it, on one rank or four.
+TEST(OverlayGrid, StlLatticeClassificationIsThePointByPointOne) {
+  Geometry g = load_geometry(std::string(HEXSMOOTH_SOURCE_DIR) + "/tests/data/stl/bunny_3K.stl");
+  const GridSize size = size_grid(g, 0, 20);
+  const OverlayGrid fast = kept_cells(g, size);
+  g.host_phi = std::make_shared<PointByPoint>(g.host_phi);
+  const OverlayGrid slow = kept_cells(g, size);
+  EXPECT_EQ(fast.inside, slow.inside);
+  EXPECT_GT(std::count(fast.inside.begin(), fast.inside.end(), 64), 0);
 }
 
 TEST(OverlayGrid, SizingAndRefusals) {

@@ -163,6 +163,29 @@ TEST(TriangleSurface, PhiOnAGridIsExactNearTheSurfaceAndSignedEverywhere) {
       }
 }
 
+TEST(TriangleSurface, PhiOnAnUnevenLatticeIsExactNearTheSurface) {
+  const TriangleSurface s = surface_of(test::sphere_facets(1.0, 12, 20));
+  std::array<std::vector<double>, 3> axes = {std::vector<double>{-1.3, -0.9, -0.2, 0.05, 0.99},
+                                             std::vector<double>{-1.1, 0.0, 0.3},
+                                             std::vector<double>{0.7}};
+  for (int i = 0; i < 40; ++i) axes[1].push_back(0.31 + 0.02 * i);
+  const double band = 0.05;
+  const std::vector<double> phi = s.phi_on_grid(axes, band);
+  ASSERT_EQ(phi.size(), axes[0].size() * axes[1].size());
+  size_t n = 0;
+  for (double y : axes[1])
+    for (double x : axes[0]) {
+      const double p[3] = {x, y, axes[2][0]};
+      double g[3];
+      int patch;
+      const double exact = s.phi(p, g, &patch), got = phi[n++];
+      if (std::fabs(got) <= band)
+        EXPECT_EQ(got, exact);
+      else
+        EXPECT_TRUE(got * exact > 0 && std::fabs(got) <= std::fabs(exact) + 1e-12);
+    }
+}
+
 TEST(TriangleSurface, NoTriangleOfPositiveArea) {
   EXPECT_THROW_MSG(surface_of({{0, 0, 0, 1, 0, 0, 2, 0, 0}}), InputError,
                    "test.stl: no triangle of positive area (1 given)");
