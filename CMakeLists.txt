@@ -61,6 +61,7 @@ add_library(hexsmooth_core STATIC
   host/geometry/geometry.cpp
   host/geometry/triangle_surface.cpp
   host/geometry/stl_geometry.cpp
+  host/geometry/tessellate.cpp
   host/geometry/triangle_topology.cpp
   host/geometry/triangle_features.cpp
   host/geometry/triangle_bvh.cpp

@@ -24,7 +24,8 @@ hexsmooth_add_test(test_io io/vtk_reader_test.cpp io/writer_test.cpp io/netcdf_h
                    io/vtu_reader_test.cpp)
 hexsmooth_add_test(test_smooth smooth/smooth_test.cpp smooth/colouring_test.cpp
                    smooth/smooth_plan_test.cpp)
-hexsmooth_add_test(test_cli cli/cli_test.cpp cli/devices_test.cpp cli/mesh_cli_test.cpp)
+hexsmooth_add_test(test_cli cli/cli_test.cpp cli/devices_test.cpp cli/mesh_cli_test.cpp
+                   cli/tessellate_test.cpp)
 hexsmooth_add_test(test_malformed cli/malformed_inputs_test.cpp cli/signal_test.cpp)
 hexsmooth_add_test(test_backend backend/opencl_test.cpp backend/sub_passes_test.cpp
                    backend/cl_errors_test.cpp)

@@ -24,6 +24,11 @@ struct MergeArgs {
   bool checksum = false;
 };
 
+struct TessellateArgs {
+  std::string geometry, output;  // a spec (.json) -> a binary STL
+  int cells = 64;                // grid cells along the longest side
+};
+
 struct DevicesArgs {
   bool json = false;
 };
@@ -87,5 +92,6 @@ int run_smooth(SmoothArgs args, Communicator& comm);
 int run_devices(const DevicesArgs& args);
 int run_mesh(MeshArgs args, Communicator& comm);
 int run_merge(const MergeArgs& args);
+int run_tessellate(const TessellateArgs& args);
 
 }  // namespace hexsmooth

@@ -33,6 +33,7 @@ const char* kExamples =
     "  hexsmooth devices\n"
     "  mpirun -np 4 hexsmooth mesh examples/torus.json -o torus.exo --per-rank\n"
     "  hexsmooth merge torus.exo -o torus-merged.exo\n"
+    "  hexsmooth tessellate examples/bracket.json -o bracket.stl --cells 96\n"
     "Exit codes: 0 success, 2 bad input (file, value or option), 3 mesh written but below the\n"
     "quality bar (mesh --min-quality, default 0.2, or an inverted hex), 1 failure.\n";
 
@@ -98,6 +99,16 @@ void add_merge(CLI::App& app, MergeArgs& a) {
       ->required();
   cmd->add_option("-o,--output", a.output, "Merged mesh (.exo, .e, .vtu or .vtk)")->required();
   cmd->add_flag("--checksum", a.checksum, "Print a hash of the coordinates (global-id order)");
+}
+
+void add_tessellate(CLI::App& app, TessellateArgs& a) {
+  auto* cmd = app.add_subcommand(
+      "tessellate", "Write a closed triangle surface (binary STL) of a spec's boundary");
+  cmd->add_option("geometry", a.geometry, "Geometry spec (.json)")->required();
+  cmd->add_option("-o,--output", a.output, "STL file to write")->required();
+  cmd->add_option("--cells", a.cells, "Grid cells along the longest side (dual contouring)")
+      ->capture_default_str()
+      ->check(CLI::Range(4, 2000));
 }
 
 void add_devices(CLI::App& app, DevicesArgs& a) {
@@ -197,8 +208,10 @@ int main(int argc, char** argv) {
   DevicesArgs da;
   MeshArgs ma;
   MergeArgs ga;
+  TessellateArgs ta;
   add_quality(app, qa);
   add_merge(app, ga);
+  add_tessellate(app, ta);
   add_mesh(app, ma);
   add_smooth(app, sa);
   add_devices(app, da);
@@ -224,6 +237,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("devices")) return run_devices(da);
     if (app.got_subcommand("mesh")) return run_mesh(ma, one);
     if (app.got_subcommand("merge")) return run_merge(ga);
+    if (app.got_subcommand("tessellate")) return run_tessellate(ta);
     return run_smooth(sa, one);
   } catch (const InputError& e) {
     std::fprintf(stderr, "hexsmooth: %s\n", e.what());
