@@ -34,8 +34,7 @@ int run_tessellate(const TessellateArgs& a) {
   const Tessellation t = tessellate(g, a.cells);
   write_binary_stl(a.output, t, g.name);
   std::printf("%s: %zu triangles, %zu vertices (dual contouring, %d cells) -> %s\n",
-              a.geometry.c_str(), t.triangles.size(), t.xyz.size() / 3, a.cells,
-              a.output.c_str());
+              a.geometry.c_str(), t.triangles.size(), t.xyz.size() / 3, a.cells, a.output.c_str());
   return 0;
 }
 

@@ -45,7 +45,8 @@ void jacobi3(double a[3][3], double v[3][3]) {
       for (int q = p + 1; q < 3; ++q) {
         if (a[p][q] == 0.0) continue;
         const double theta = (a[q][q] - a[p][p]) / (2.0 * a[p][q]);
-        const double t = (theta >= 0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1));
+        const double t =
+            (theta >= 0 ? 1.0 : -1.0) / (std::fabs(theta) + std::sqrt(theta * theta + 1));
         const double c = 1.0 / std::sqrt(t * t + 1), s = t * c;
         for (int k = 0; k < 3; ++k) {  // a = J^T a J
           const double akp = a[k][p], akq = a[k][q];
@@ -145,8 +146,7 @@ Vec cell_vertex(const Geometry& g, const Lattice& l, const int c[3],
     rule.det_rel = 1e-14;
     rule.summed = 0;
     Vec p = qef;
-    if (g.project(ids, m, rule, p.data()) && near_cell(p) &&
-        std::fabs(phi_at(g, p)) <= 1e-9 * l.h)
+    if (g.project(ids, m, rule, p.data()) && near_cell(p) && std::fabs(phi_at(g, p)) <= 1e-9 * l.h)
       return p;
   }
   if (near_cell(qef)) return qef;

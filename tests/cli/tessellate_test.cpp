@@ -45,12 +45,13 @@ TEST(Tessellate, SphereIsClosedAndMeshesAsItsSpec) {
   EXPECT_EQ(s.report().flipped, 0);
   EXPECT_NEAR(s.report().volume / (4.0 / 3.0 * M_PI), 1.0, 1e-3);
   const std::string d = test::fresh_dir("tessellate_sphere_mesh");
-  const auto from_stl =
-      json_line(run_cli("mesh " + stl + " --cells 24 --json --backend reference -o " + d +
-                        "/stl.vtk").output);
+  const auto from_stl = json_line(
+      run_cli("mesh " + stl + " --cells 24 --json --backend reference -o " + d + "/stl.vtk")
+          .output);
   const auto from_spec =
       json_line(run_cli("mesh " + example("sphere") + " --cells 24 --json --backend reference -o " +
-                        d + "/spec.vtk").output);
+                        d + "/spec.vtk")
+                    .output);
   EXPECT_EQ(from_stl["inverted"].get<int>(), 0);
   EXPECT_NEAR(from_stl["min_js"].get<double>(), from_spec["min_js"].get<double>(), 0.05);
 }
