@@ -44,6 +44,7 @@ add_custom_command(
 add_library(hexsmooth_core STATIC
   host/util/input_file.cpp
   host/util/temp_files.cpp
+  host/util/worker_pool.cpp
   host/mesh/hex_mesh.cpp
   host/mesh/checksum.cpp
   host/mesh/structured_grid.cpp
@@ -94,6 +95,8 @@ add_library(hexsmooth_core STATIC
   host/backend/opencl/kernels.cpp
   ${HEXSMOOTH_KERNEL_CPP})
 target_include_directories(hexsmooth_core PUBLIC host kernels)
+find_package(Threads REQUIRED)
+target_link_libraries(hexsmooth_core PUBLIC Threads::Threads)
 target_include_directories(hexsmooth_core PRIVATE ${EXODUS_INCLUDE_DIR})
 target_link_libraries(hexsmooth_core PUBLIC OpenCL::OpenCL nlohmann_json::nlohmann_json
                       ${EXODUS_LIBRARY} ${NETCDF_LIBRARY} ${METIS_LIBRARY} pugixml::pugixml ZLIB::ZLIB)

@@ -17,6 +17,7 @@ namespace hexsmooth {
 struct PassResult {
   int64_t moved = 0;
   double max_rel_move2 = 0;  // largest squared move over the node's mean squared edge length
+  int64_t visited = 0;       // nodes evaluated (the others' inputs had not changed: active sets)
 };
 
 // Mesh-wide quality from the device: a minimum and a count, safe to reduce in any order.

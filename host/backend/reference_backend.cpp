@@ -1,11 +1,17 @@
 // The reference backend: plain C++ loops over the per-node steps of kernels/common/node_steps.h,
-// the same code the OpenCL kernels run, one sub-pass of the SubPassPlan after another.
+// the same code the OpenCL kernels run, one sub-pass of the SubPassPlan after another. Each loop
+// is cut into fixed chunks over the worker threads (util/worker_pool.hpp); a sub-pass evaluates
+// only the nodes whose inputs changed (kernels/common/active_set.h) and commits only the moves
+// that change bits.
 #include <algorithm>
 #include <cmath>
 
+#include "backend/active_clock.hpp"
 #include "backend/backend.hpp"
+#include "util/worker_pool.hpp"
 
 extern "C" {
+#include "common/active_set.h"
 #include "common/node_steps.h"
 }
 
@@ -32,123 +38,210 @@ class ReferenceBackend final : public SmoothBackend {
         target_(mesh_.num_nodes(), 0.0),
         edge2_(mean_edge2(mesh_, adj_)),
         marked_(mesh_.num_nodes(), 0),
-        geom_(in_.model.geometry.view()) {}
+        changed_(mesh_.num_nodes(), 0),
+        seen_(mesh_.num_nodes(), 0),
+        last_moved_(mesh_.num_nodes(), 0),
+        clock_(plan_.active_sets),
+        geom_(in_.model.geometry.view()),
+        pool_(WorkerPool::default_workers()),
+        parts_(size_t(pool_.workers())) {}
 
   const char* name() const override { return "reference"; }
 
   PassResult laplace_pass(bool smart) override {
+    clock_.enter(smart ? Pass::kSmart : Pass::kPlain);
     PassResult r;
-    using Pass = SubPassPlan::Pass;
-    for (int id : in_.sub_passes.ids(smart ? Pass::kColoured : Pass::kPlain)) {
+    using Sets = SubPassPlan::Pass;
+    for (int id : in_.sub_passes.ids(smart ? Sets::kColoured : Sets::kPlain)) {
       if (smart)
-        laplace_sub_pass<true>(in_.sub_passes.nodes(id), r);
+        laplace_sub_pass<true>(in_.sub_passes.nodes(id));
       else
-        laplace_sub_pass<false>(in_.sub_passes.nodes(id), r);
-      commit(id);
+        laplace_sub_pass<false>(in_.sub_passes.nodes(id));
+      end_sub_pass(id, r);
     }
     return r;
   }
 
   void begin_optimization() override {
-    for (int32_t n = 0; n < mesh_.num_nodes(); ++n)
+    clock_.enter(Pass::kOptimize);
+    clock_.invalidate();  // new scales: every target is evaluated once more
+    for_each(size_t(mesh_.num_nodes()), [&](int, size_t n) {
       hs_optimization_scales(x_.data(), y_.data(), z_.data(), adj_.nn_offsets.data(),
-                             adj_.nn_nodes.data(), n, plan_.size_factor, plan_.target_size,
+                             adj_.nn_nodes.data(), int(n), plan_.size_factor, plan_.target_size,
                              &alpha_[n], &target_[n]);
+    });
   }
 
   int64_t mark_targets(double threshold, bool boundary_nodes) override {
     const std::vector<double> js = hex_quality();
     std::vector<uint8_t> touches_bad(mesh_.num_nodes());
-    for (int32_t n = 0; n < mesh_.num_nodes(); ++n)
+    for_each(size_t(mesh_.num_nodes()), [&](int, size_t n) {
       touches_bad[n] = static_cast<uint8_t>(hs_node_touches_bad_hex(
-          adj_.nh_offsets.data(), adj_.nh_hexes.data(), js.data(), threshold, n));
-    int64_t count = 0;
-    for (int32_t n = 0; n < mesh_.num_nodes(); ++n) {
+          adj_.nh_offsets.data(), adj_.nh_hexes.data(), js.data(), threshold, int(n)));
+    });
+    std::vector<int64_t> counts(parts_.size(), 0);
+    for_each(size_t(mesh_.num_nodes()), [&](int w, size_t n) {
       marked_[n] = hs_node_is_target(mesh_.fixed.data(), in_.model.kind.data(), boundary_nodes,
                                      mesh_.hex_nodes.data(), adj_.nh_offsets.data(),
-                                     adj_.nh_hexes.data(), touches_bad.data(), n);
-      count += marked_[n] && (in_.owned_node.empty() || in_.owned_node[n]);
-    }
+                                     adj_.nh_hexes.data(), touches_bad.data(), int(n));
+      counts[w] += marked_[n] && (in_.owned_node.empty() || in_.owned_node[n]);
+    });
+    int64_t count = 0;
+    for (int64_t c : counts) count += c;
     return count;
   }
 
   PassResult optimize_pass() override {
+    clock_.enter(Pass::kOptimize);
     PassResult r;
     for (int id : in_.sub_passes.ids(SubPassPlan::Pass::kColoured)) {
-      moves_.clear();
-      for (int32_t n : in_.sub_passes.nodes(id)) {
-        if (!marked_[n]) continue;
-        double p[3] = {0, 0, 0};
-        if (hs_optimize_step(ARGS, KIND_ARGS, n, target_[n], alpha_[n], plan_.eps_rel,
-                             plan_.line_search_steps, plan_.objective_mode, p))
-          record(n, p, 0.0, r);
-      }
-      commit(id);
+      optimize_sub_pass(in_.sub_passes.nodes(id));
+      end_sub_pass(id, r);
     }
     return r;
   }
 
   std::vector<double> hex_quality() override {
     std::vector<double> js(mesh_.num_hexes());
-    for (int32_t h = 0; h < mesh_.num_hexes(); ++h)
-      js[h] = hs_hex_js_at(x_.data(), y_.data(), z_.data(), mesh_.hex_nodes.data(), h);
+    for_each(js.size(), [&](int, size_t h) {
+      js[h] = hs_hex_js_at(x_.data(), y_.data(), z_.data(), mesh_.hex_nodes.data(), int(h));
+    });
     return js;
   }
 
   QualityStats quality_stats() override {
-    QualityStats q;
     const std::vector<double> js = hex_quality();
-    for (size_t h = 0; h < js.size(); ++h) {
-      if (!in_.owned_hex.empty() && !in_.owned_hex[h]) continue;  // another rank counts it
-      q.min_js = std::min(q.min_js, js[h]);
-      q.inverted += js[h] <= 0.0;
-    }
+    std::vector<QualityStats> per_worker(parts_.size());
+    for_each(js.size(), [&](int w, size_t h) {
+      if (!in_.owned_hex.empty() && !in_.owned_hex[h]) return;  // another rank counts it
+      per_worker[w].min_js = std::min(per_worker[w].min_js, js[h]);
+      per_worker[w].inverted += js[h] <= 0.0;
+    });
+    QualityStats q;
+    for (const QualityStats& s : per_worker)
+      q.min_js = std::min(q.min_js, s.min_js), q.inverted += s.inverted;
     return q;
   }
 
   void save_positions() override { saved_x_ = x_, saved_y_ = y_, saved_z_ = z_; }
-  void restore_positions() override { x_ = saved_x_, y_ = saved_y_, z_ = saved_z_; }
+  void restore_positions() override {
+    x_ = saved_x_, y_ = saved_y_, z_ = saved_z_;
+    clock_.invalidate();  // positions went back: no earlier evaluation stands
+  }
 
   void download(HexMesh& mesh) override { mesh.x = x_, mesh.y = y_, mesh.z = z_; }
 
  private:
-  // One Laplacian sub-pass over `set`, smart or plain as the two kernels are (laplace.cl). The
-  // arrays are taken once, before the loop: the moves' push_back would make the compiler load
-  // them again from the members for every node.
-  template <bool kSmart>
-  void laplace_sub_pass(const std::vector<int32_t>& set, PassResult& r) {
-    moves_.clear();
-    const double *x = x_.data(), *y = y_.data(), *z = z_.data(), *edge2 = edge2_.data();
-    const int32_t *hex_nodes = mesh_.hex_nodes.data(), *nh_offsets = adj_.nh_offsets.data(),
-                  *nh_hexes = adj_.nh_hexes.data(), *nn_offsets = adj_.nn_offsets.data(),
-                  *nn_nodes = adj_.nn_nodes.data(), *gn_offsets = in_.entity.offsets.data(),
-                  *gn_nodes = in_.entity.nodes.data(), *sa = in_.model.sa.data(),
-                  *sb = in_.model.sb.data();
-    const uint8_t *nh_corner = adj_.nh_corner.data(), *kind = in_.model.kind.data();
-    const int mode = plan_.objective_mode;
-    for (int32_t n : set) {
-      double p[3], rel2;
-      if (hs_laplace_step(x, y, z, hex_nodes, nh_offsets, nh_hexes, nh_corner, nn_offsets, nn_nodes,
-                          gn_offsets, gn_nodes, edge2, &geom_, kind, sa, sb, kSmart, mode, n, p,
-                          &rel2))
-        record(n, p, rel2, r);
-    }
-  }
+  using Pass = ActiveClock::Pass;
 
   struct Move {
     int32_t node;
     double p[3];
   };
-  void record(int32_t n, const double p[3], double rel_move2, PassResult& r) {
-    r.max_rel_move2 = std::max(r.max_rel_move2, rel_move2);
-    ++r.moved;
-    moves_.push_back({n, {p[0], p[1], p[2]}});
+  // What one worker's chunk of a sub-pass did: its moves (only those that change bits) and its
+  // share of the result.
+  struct Part {
+    std::vector<Move> moves;
+    PassResult r;
+  };
+
+  // fn(worker, item) for every item of [0, count), chunked over the workers.
+  template <typename Fn>
+  void for_each(size_t count, Fn fn) {
+    pool_.run(count, [&](int w, size_t begin, size_t end) {
+      for (size_t i = begin; i < end; ++i) fn(w, i);
+    });
   }
-  // Ends the sub-pass of set `id` (Jacobi: every move at once); ghosts of its nodes then take
-  // their owners' new positions.
-  void commit(int id) {
-    for (const Move& m : moves_) x_[m.node] = m.p[0], y_[m.node] = m.p[1], z_[m.node] = m.p[2];
-    if (in_.parallel) in_.parallel->exchange(x_, y_, z_, id);
+
+  void begin_sub_pass() {
+    clock_.next_sub_pass();
+    for (Part& part : parts_) part.moves.clear(), part.r = PassResult{};
+  }
+
+  // One Laplacian sub-pass over `set`, smart or plain as the two kernels are (laplace.cl). The
+  // arrays are taken once, before the loop: the moves' push_back would make the compiler load
+  // them again from the members for every node.
+  template <bool kSmart>
+  void laplace_sub_pass(const std::vector<int32_t>& set) {
+    begin_sub_pass();
+    const double *x = x_.data(), *y = y_.data(), *z = z_.data(), *edge2 = edge2_.data();
+    const int32_t *hex_nodes = mesh_.hex_nodes.data(), *nh_offsets = adj_.nh_offsets.data(),
+                  *nh_hexes = adj_.nh_hexes.data(), *nn_offsets = adj_.nn_offsets.data(),
+                  *nn_nodes = adj_.nn_nodes.data(), *gn_offsets = in_.entity.offsets.data(),
+                  *gn_nodes = in_.entity.nodes.data(), *sa = in_.model.sa.data(),
+                  *sb = in_.model.sb.data(), *changed = changed_.data();
+    const uint8_t *nh_corner = adj_.nh_corner.data(), *kind = in_.model.kind.data();
+    int32_t* seen = seen_.data();
+    uint8_t* last_moved = last_moved_.data();
+    const int mode = plan_.objective_mode, tick = clock_.tick(), epoch = clock_.epoch();
+    pool_.run(set.size(), [&](int w, size_t begin, size_t end) {
+      Part& part = parts_[size_t(w)];
+      for (size_t i = begin; i < end; ++i) {
+        const int32_t n = set[i];
+        double p[3], rel2;
+        int moved;
+        if (hs_laplace_due(changed, seen, epoch, nn_offsets, nn_nodes, gn_offsets, gn_nodes,
+                           hex_nodes, nh_offsets, nh_hexes, kSmart, n)) {
+          moved = hs_laplace_step(x, y, z, hex_nodes, nh_offsets, nh_hexes, nh_corner, nn_offsets,
+                                  nn_nodes, gn_offsets, gn_nodes, edge2, &geom_, kind, sa, sb,
+                                  kSmart, mode, n, p, &rel2);
+          hs_note_evaluation(seen, last_moved, n, tick, moved);
+          ++part.r.visited;
+        } else {
+          moved = hs_step_not_due(x, y, z, last_moved, n, p, &rel2);
+        }
+        if (moved) record(part, n, p, rel2);
+      }
+    });
+  }
+
+  // One optimization sub-pass over the marked nodes of `set`.
+  void optimize_sub_pass(const std::vector<int32_t>& set) {
+    begin_sub_pass();
+    const int tick = clock_.tick(), epoch = clock_.epoch();
+    pool_.run(set.size(), [&](int w, size_t begin, size_t end) {
+      Part& part = parts_[size_t(w)];
+      for (size_t i = begin; i < end; ++i) {
+        const int32_t n = set[i];
+        if (!marked_[n]) continue;
+        double p[3] = {0, 0, 0}, rel2 = 0.0;
+        int moved;
+        if (hs_optimize_due(changed_.data(), seen_.data(), epoch, mesh_.hex_nodes.data(),
+                            adj_.nh_offsets.data(), adj_.nh_hexes.data(), n)) {
+          moved = hs_optimize_step(ARGS, KIND_ARGS, n, target_[n], alpha_[n], plan_.eps_rel,
+                                   plan_.line_search_steps, plan_.objective_mode, p);
+          hs_note_evaluation(seen_.data(), last_moved_.data(), n, tick, moved);
+          ++part.r.visited;
+        } else {
+          moved = hs_step_not_due(x_.data(), y_.data(), z_.data(), last_moved_.data(), n, p, &rel2);
+        }
+        if (moved) record(part, n, p, 0.0);
+      }
+    });
+  }
+
+  // A move counts whatever it does; only one that changes bits needs committing.
+  void record(Part& part, int32_t n, const double p[3], double rel_move2) {
+    part.r.max_rel_move2 = std::max(part.r.max_rel_move2, rel_move2);
+    ++part.r.moved;
+    if (hs_position_changes(x_[n], y_[n], z_[n], p[0], p[1], p[2]))
+      part.moves.push_back({n, {p[0], p[1], p[2]}});
+  }
+
+  // Ends the sub-pass of set `id` (Jacobi: every move at once), adding its parts to r; ghosts of
+  // its nodes then take their owners' new positions (and count as changed).
+  void end_sub_pass(int id, PassResult& r) {
+    for (const Part& part : parts_) {
+      r.moved += part.r.moved, r.visited += part.r.visited;
+      r.max_rel_move2 = std::max(r.max_rel_move2, part.r.max_rel_move2);
+      for (const Move& m : part.moves) {
+        x_[m.node] = m.p[0], y_[m.node] = m.p[1], z_[m.node] = m.p[2];
+        changed_[m.node] = clock_.tick();
+      }
+    }
+    if (!in_.parallel) return;
+    in_.parallel->exchange(x_, y_, z_, id);
+    for (int32_t n : in_.parallel->recv_nodes(id)) changed_[n] = clock_.tick();
   }
 
   const BackendInput in_;
@@ -159,8 +252,13 @@ class ReferenceBackend final : public SmoothBackend {
   std::vector<double> saved_x_, saved_y_, saved_z_;
   std::vector<double> alpha_, target_, edge2_;
   std::vector<uint8_t> marked_;
-  std::vector<Move> moves_;
+  // Active-set stamps per node (active_set.h), the current sub-pass and the first valid stamp.
+  std::vector<int32_t> changed_, seen_;
+  std::vector<uint8_t> last_moved_;
+  ActiveClock clock_;
   const hs_geometry geom_;  // a view of in_.model.geometry
+  WorkerPool pool_;
+  std::vector<Part> parts_;  // one per worker
 };
 
 #undef ARGS

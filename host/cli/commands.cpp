@@ -30,11 +30,12 @@ std::string base_name(const std::string& path) {
 void print_phases(const std::vector<std::pair<std::string, double>>& before,
                   const SmoothReport& rep,
                   const std::vector<std::pair<std::string, double>>& after) {
-  std::printf("phase            passes     moves   seconds\n");
+  std::printf("phase            passes     moves   seconds     visited\n");
   for (const auto& [name, s] : before)
     std::printf("%-15s %7s %9s %9.4f\n", name.c_str(), "", "", s);
   for (const PhaseReport& p : rep.phases)
-    std::printf("%-15s %7d %9lld %9.4f\n", p.name.c_str(), p.passes, (long long)p.moves, p.seconds);
+    std::printf("%-15s %7d %9lld %9.4f %11lld\n", p.name.c_str(), p.passes, (long long)p.moves,
+                p.seconds, (long long)p.visited);
   for (const auto& [name, s] : after) std::printf("%-15s %7s %9s %9.4f\n", name.c_str(), "", "", s);
 }
 

@@ -49,6 +49,10 @@ struct SmoothPlan {
   double eps_rel = 1e-6;      // gradient offset over the node's mean edge length
   int line_search_steps = 6;  // binary-chop trials per node and pass
 
+  // Internal, not an option: passes evaluate only the nodes whose inputs changed
+  // (kernels/common/active_set.h); off, every node of every pass, for the tests that compare.
+  bool active_sets = true;
+
   // The one place where an option left at -1 gets its method's value (smooth_options.cpp).
   static SmoothPlan from(const SmoothOptions& options);
 };

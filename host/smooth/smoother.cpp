@@ -47,6 +47,7 @@ class Global {
   explicit Global(Communicator& comm) : comm_(comm) {}
   PassResult pass(PassResult r) const {
     r.moved = comm_.sum(r.moved), r.max_rel_move2 = comm_.max(r.max_rel_move2);
+    r.visited = comm_.sum(r.visited);
     return r;
   }
   QualityStats quality(QualityStats q) const {
@@ -111,7 +112,7 @@ void paper_laplace(SmoothBackend& backend, const SmoothPlan& plan, const Global&
   for (int it = 0; it < plan.laplace_passes; ++it) {
     const auto t0 = Clock::now();
     const PassResult pass = global.pass(backend.laplace_pass(false));
-    ++lap.passes, lap.moves += pass.moved;
+    ++lap.passes, lap.moves += pass.moved, lap.visited += pass.visited;
     lap.seconds += seconds_since(t0);
     report_laplace(progress, "laplace", it + 1, plan.laplace_passes, pass);
   }
@@ -145,6 +146,7 @@ void guarded_laplace(SmoothBackend& backend, const SmoothPlan& plan, const Globa
     best = now;
     for (const PassResult& p : block) {
       ++phases.plain.passes, phases.plain.moves += p.moved, ++it;
+      phases.plain.visited += p.visited;
       report_laplace(progress, "laplace", it, passes, p);
     }
     if (converged(block.back())) return;
@@ -153,6 +155,7 @@ void guarded_laplace(SmoothBackend& backend, const SmoothPlan& plan, const Globa
     const auto t0 = Clock::now();
     const PassResult pass = global.pass(backend.laplace_pass(true));
     ++phases.smart.passes, phases.smart.moves += pass.moved, ++it;
+    phases.smart.visited += pass.visited;
     phases.smart.seconds += seconds_since(t0);
     report_laplace(progress, "smart-laplace", it, passes, pass);
     if (converged(pass)) return;
@@ -182,9 +185,10 @@ PhaseReport optimize_phase(SmoothBackend& backend, const SmoothPlan& plan, bool 
       for (int it = 0; it < plan.opt_passes; ++it) {
         const int64_t targets = global.count(backend.mark_targets(threshold, stage == 1));
         if (targets == 0) break;
-        const int64_t moved = global.pass(backend.optimize_pass()).moved;
+        const PassResult pass = global.pass(backend.optimize_pass());
+        const int64_t moved = pass.moved;
         ++opt.passes;
-        opt.moves += moved;
+        opt.moves += moved, opt.visited += pass.visited;
         report(progress, stage ? "optimize(surface)" : "optimize", it + 1, plan.opt_passes, moved,
                "targeted nodes", double(targets));
         if (moved == 0) break;
@@ -223,6 +227,7 @@ void release_and_optimize(HexMesh& mesh, const MeshAdjacency& adj, const SmoothP
     const PhaseReport opt =
         optimize_phase(*backend, plan, has_boundary_nodes(model), global, progress);
     phase.passes += opt.passes, phase.moves += opt.moves, phase.seconds += opt.seconds;
+    phase.visited += opt.visited;
   }
   if (rounds > 0) rep.phases.push_back(phase);
   int64_t released = 0;

@@ -15,6 +15,7 @@ struct PhaseReport {
   int passes = 0;
   int64_t moves = 0;
   double seconds = 0;
+  int64_t visited = 0;  // node evaluations (active sets skip the rest)
 };
 
 struct SmoothReport {

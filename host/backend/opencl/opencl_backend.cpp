@@ -1,12 +1,14 @@
 // The OpenCL backend: the schedule's passes as kernel launches (kernels/*.cl) over device buffers
 // allocated once. Positions are double-buffered: a pass reads x/y/z and writes nx/ny/nz, and a
-// commit launch ends it. Only per-work-group counts, minima and maxima come back between passes.
+// commit launch ends it. Only the nodes whose inputs changed are evaluated (active sets: the
+// kernels check the stamps, ActiveClock keeps the ticks). Only per-work-group counts, minima and maxima come back between passes.
 // Each kernel has one descriptor below (run_*) that sets its whole argument list, in the order of
 // its signature, and launches it; the kernels themselves are the runtime's, created once.
 #include <algorithm>
 #include <cstring>
 #include <memory>
 
+#include "backend/active_clock.hpp"
 #include "backend/backend.hpp"
 #include "backend/opencl/devices.hpp"
 #include "util/errors.hpp"
@@ -28,7 +30,8 @@ class OpenClBackend final : public SmoothBackend {
         owned_node_(in.owned_node),
         owned_hex_(in.owned_hex),
         nn_(in.mesh.num_nodes()),
-        nh_(in.mesh.num_hexes()) {
+        nh_(in.mesh.num_hexes()),
+        clock_(in.plan.active_sets) {
     upload_mesh(in);
     upload_sets(in);
     if (parallel_) upload_exchange_lists(in.sub_passes.count());
@@ -39,9 +42,11 @@ class OpenClBackend final : public SmoothBackend {
   const char* name() const override { return "opencl"; }
 
   PassResult laplace_pass(bool smart) override {
-    using Pass = SubPassPlan::Pass;
+    clock_.enter(smart ? Pass::kSmart : Pass::kPlain);
+    using Sets = SubPassPlan::Pass;
     int base = 0;  // the sub-passes write their own ranges of per-group results
-    for (int set : ids_.ids(smart ? Pass::kColoured : Pass::kPlain)) {
+    for (int set : ids_.ids(smart ? Sets::kColoured : Sets::kPlain)) {
+      clock_.next_sub_pass();
       if (set_count_[set] > 0) {
         base += int(run_laplace(set, smart, base));
         commit(set);
@@ -53,10 +58,15 @@ class OpenClBackend final : public SmoothBackend {
     for (int v : read<int>(group_int_, base)) r.moved += v;
     for (double v : read<double>(group_double_, base))
       r.max_rel_move2 = std::max(r.max_rel_move2, v);
+    for (int v : read<int>(group_visited_, base)) r.visited += v;
     return r;
   }
 
-  void begin_optimization() override { run_begin_optimization(); }
+  void begin_optimization() override {
+    clock_.enter(Pass::kOptimize);
+    clock_.invalidate();  // new scales: every target is evaluated once more
+    run_begin_optimization();
+  }
 
   int64_t mark_targets(double threshold, bool boundary_nodes) override {
     run_hex_quality();
@@ -73,8 +83,10 @@ class OpenClBackend final : public SmoothBackend {
   }
 
   PassResult optimize_pass() override {
+    clock_.enter(Pass::kOptimize);
     int base = 0;
     for (int set : ids_.ids(SubPassPlan::Pass::kColoured)) {
+      clock_.next_sub_pass();
       if (set_count_[set] > 0) {
         run_gradient(set);
         base += int(run_line_search(set, base));
@@ -85,6 +97,7 @@ class OpenClBackend final : public SmoothBackend {
     }
     PassResult r;
     for (int v : read<int>(group_int_, base)) r.moved += v;
+    for (int v : read<int>(group_visited_, base)) r.visited += v;
     return r;
   }
 
@@ -117,6 +130,7 @@ class OpenClBackend final : public SmoothBackend {
   void restore_positions() override {
     copy(sx_, x_), copy(sy_, y_), copy(sz_, z_);
     copy(sx_, nx_), copy(sy_, ny_), copy(sz_, nz_);  // both buffers agree outside a pass
+    clock_.invalidate();  // positions went back: no earlier evaluation stands
   }
 
   void download(HexMesh& mesh) override {
@@ -134,6 +148,8 @@ class OpenClBackend final : public SmoothBackend {
   }
 
  private:
+  using Pass = ActiveClock::Pass;
+
   // ---- Construction, in steps ----
 
   // Positions (twice: the Jacobi double buffer), connectivity, CSR adjacency, fixed flags, the
@@ -200,8 +216,8 @@ class OpenClBackend final : public SmoothBackend {
   }
 
   // What the kernels write besides positions: per-node optimization data, per-hex Js, per-slot
-  // gradient data, and room for the per-group results of every sub-pass of a pass (each set
-  // rounds up once) or of one sweep.
+  // gradient data, room for the per-group results of every sub-pass of a pass (each set rounds
+  // up once) or of one sweep, and the active-set stamps (zero: nothing evaluated yet).
   void allocate_results() {
     marked_ = output(nn_), touches_ = output(nn_);
     alpha_ = output(8 * size_t(nn_)), target_ = output(8 * size_t(nn_));
@@ -212,6 +228,9 @@ class OpenClBackend final : public SmoothBackend {
     const size_t groups =
         (std::max<size_t>({size_t(nn_), size_t(nh_), 1}) + wg_ - 1) / wg_ + set_count_.size() + 1;
     group_int_ = output(4 * groups), group_double_ = output(8 * groups);
+    group_visited_ = output(4 * groups);
+    changed_ = output(4 * size_t(nn_), 0), seen_ = output(4 * size_t(nn_), 0);
+    last_moved_ = output(nn_, 0);
   }
 
   // ---- One descriptor per kernel: its whole argument list in signature order, then the launch.
@@ -224,17 +243,19 @@ class OpenClBackend final : public SmoothBackend {
       bind(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, edge2_, set_nodes_,
            set_begin_[set], set_count_[set], group_int_, group_double_, ints, doubles, group_base,
            hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, plan_.objective_mode, gn_offsets_,
-           gn_nodes_, geom_kind_, geom_count_, geom_reals_, geom_ints_, kind_, sa_, sb_);
+           gn_nodes_, geom_kind_, geom_count_, geom_reals_, geom_ints_, kind_, sa_, sb_, changed_,
+           seen_, last_moved_, clock_.tick(), clock_.epoch(), group_visited_, ints);
     else
       bind(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, edge2_, set_nodes_,
            set_begin_[set], set_count_[set], group_int_, group_double_, ints, doubles, group_base,
            gn_offsets_, gn_nodes_, geom_kind_, geom_count_, geom_reals_, geom_ints_, kind_, sa_,
-           sb_);
+           sb_, changed_, seen_, last_moved_, clock_.tick(), clock_.epoch(), group_visited_, ints);
     return launch(q_, k, set_count_[set], wg_);
   }
 
-  void run_commit(int set) {  // laplace.cl
-    bind(k_.commit, x_, y_, z_, nx_, ny_, nz_, set_nodes_, set_begin_[set], set_count_[set]);
+  void run_commit(int set, bool copy) {  // laplace.cl
+    bind(k_.commit, x_, y_, z_, nx_, ny_, nz_, set_nodes_, set_begin_[set], set_count_[set],
+         changed_, clock_.tick(), int(copy));
     launch(q_, k_.commit, set_count_[set], wg_);
   }
 
@@ -245,7 +266,7 @@ class OpenClBackend final : public SmoothBackend {
 
   void run_unpack(size_t slot) {  // laplace.cl
     bind(k_.unpack_nodes, recv_buf_, recv_list_, recv_begin_[slot], recv_count_[slot], x_, y_, z_,
-         nx_, ny_, nz_);
+         nx_, ny_, nz_, changed_, clock_.tick());
     launch(q_, k_.unpack_nodes, recv_count_[slot], wg_);
   }
 
@@ -253,7 +274,7 @@ class OpenClBackend final : public SmoothBackend {
     bind(k_.gradient, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
          set_begin_[set], set_count_[set], marked_, alpha_, target_, plan_.eps_rel,
          plan_.objective_mode, f0_, neg0_, dir_, has_dir_, geom_kind_, geom_count_, geom_reals_,
-         geom_ints_, kind_, sa_, sb_);
+         geom_ints_, kind_, sa_, sb_, changed_, seen_, last_moved_, clock_.tick(), clock_.epoch());
     launch(q_, k_.gradient, set_count_[set], wg_);
   }
 
@@ -262,7 +283,7 @@ class OpenClBackend final : public SmoothBackend {
          set_begin_[set], set_count_[set], alpha_, target_, plan_.line_search_steps,
          plan_.objective_mode, f0_, neg0_, dir_, has_dir_, nx_, ny_, nz_, group_int_,
          LocalBytes{4 * wg_}, group_base, geom_kind_, geom_count_, geom_reals_, geom_ints_, kind_,
-         sa_, sb_);
+         sa_, sb_, last_moved_, group_visited_, LocalBytes{4 * wg_});
     return launch(q_, k_.line_search, set_count_[set], wg_);
   }
 
@@ -291,14 +312,13 @@ class OpenClBackend final : public SmoothBackend {
 
   // ---- Passes ----
 
-  // Ends a sub-pass. x/y/z always hold the positions; nx/ny/nz hold the fixed nodes too (they
-  // never move), so a pass that wrote every free node can swap the buffers instead of copying
-  // back.
+  // Ends a sub-pass, stamping the nodes whose bits changed. x/y/z always hold the positions;
+  // nx/ny/nz hold the fixed nodes too (they never move), so a pass that wrote every free node
+  // can swap the buffers instead of copying back.
   void commit(int set) {
-    if (covers_all_free_[set])
-      std::swap(x_, nx_), std::swap(y_, ny_), std::swap(z_, nz_);
-    else
-      run_commit(set);
+    const bool swap = covers_all_free_[set];
+    if (swap) std::swap(x_, nx_), std::swap(y_, ny_), std::swap(z_, nz_);
+    run_commit(set, !swap);
     exchange(set);
   }
   // Distributed run: after a sub-pass of `set` (SubPassPlan::kAllNodes: any), ghosts of its nodes
@@ -327,9 +347,11 @@ class OpenClBackend final : public SmoothBackend {
     return make_buffer(rt_->context, staging.size(), staging.data());
   }
   // A device buffer the kernels write, guard region included and registered for the check.
-  cl::Buffer output(size_t bytes) {
+  // fill: the bytes it starts with (the guard byte unless the kernels need a start).
+  cl::Buffer output(size_t bytes, int fill = kGuardByte) {
     bytes = std::max<size_t>(bytes, 8);
     std::vector<unsigned char> staging(bytes + kGuardBytes, kGuardByte);
+    std::fill(staging.begin(), staging.begin() + std::ptrdiff_t(bytes), (unsigned char)fill);
     cl::Buffer b = make_buffer(rt_->context, staging.size(), staging.data());
     guarded_.emplace_back(b, bytes);
     return b;
@@ -361,7 +383,10 @@ class OpenClBackend final : public SmoothBackend {
   cl::Buffer edge2_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, nn_offsets_, nn_nodes_,
       set_nodes_, fixed_;
   cl::Buffer marked_, touches_, alpha_, target_, hex_js_, f0_, neg0_, dir_, has_dir_;
-  cl::Buffer group_int_, group_double_;
+  cl::Buffer group_int_, group_double_, group_visited_;
+  // Active sets (kernels/common/active_set.h): per-node stamps and the sub-pass clock.
+  cl::Buffer changed_, seen_, last_moved_;
+  ActiveClock clock_;
   cl::Buffer send_list_, recv_list_, send_buf_, recv_buf_;              // ghost exchange
   std::vector<int> send_begin_, send_count_, recv_begin_, recv_count_;  // per set id, all last
   bool saved_ = false;
