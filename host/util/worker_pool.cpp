@@ -2,20 +2,11 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <string>
 
 namespace hexsmooth {
-namespace {
 
-// The chunk of worker w out of n over count items: contiguous, sizes differing by at most one.
-void chunk(size_t count, int n, int w, size_t& begin, size_t& end) {
-  begin = count * size_t(w) / size_t(n);
-  end = count * size_t(w + 1) / size_t(n);
-}
-
-}  // namespace
-
-WorkerPool::WorkerPool(int workers) : workers_(std::max(1, workers)) {
+WorkerPool::WorkerPool(int workers)
+    : workers_(std::max(1, workers)), chunks_(uint32_t(workers_) * kChunksPerWorker) {
   for (int w = 1; w < workers_; ++w) threads_.emplace_back([this, w] { work(w); });
 }
 
@@ -33,21 +24,49 @@ void WorkerPool::run(size_t count, const ChunkFn& fn, size_t min_per_worker) {
     fn(0, 0, count);
     return;
   }
+  uint32_t generation;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    fn_ = &fn, count_ = count, pending_ = workers_ - 1, ++generation_;
+    generation = ++generation_;
+    fn_ = &fn, count_ = count;
+    next_ = uint64_t(generation) << 32;
   }
   start_.notify_all();
-  size_t begin, end;
-  chunk(count, workers_, 0, begin, end);
-  fn(0, begin, end);
+  take_chunks(0, generation, fn, count);
+  // Every chunk is taken; wait for those the workers are still running.
   std::unique_lock<std::mutex> lock(mutex_);
-  done_.wait(lock, [this] { return pending_ == 0; });
-  fn_ = nullptr;
+  done_.wait(lock, [this] { return in_flight_ == 0; });
+}
+
+bool WorkerPool::take(uint32_t generation, uint32_t& chunk) {
+  uint64_t cur = next_.load();
+  for (;;) {
+    if (uint32_t(cur >> 32) != generation || uint32_t(cur) >= chunks_) return false;
+    if (next_.compare_exchange_weak(cur, cur + 1)) {
+      chunk = uint32_t(cur);
+      return true;
+    }
+  }
+}
+
+void WorkerPool::take_chunks(int worker, uint32_t generation, const ChunkFn& fn, size_t count) {
+  for (;;) {
+    if (worker != 0) ++in_flight_;  // before taking: the caller then waits for this chunk
+    uint32_t c;
+    const bool took = take(generation, c);
+    if (took) fn(worker, count * c / chunks_, count * (c + 1) / chunks_);
+    if (worker != 0) finished_one();
+    if (!took) return;
+  }
+}
+
+void WorkerPool::finished_one() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (--in_flight_ == 0) done_.notify_one();
 }
 
 void WorkerPool::work(int worker) {
-  long seen = 0;
+  uint32_t seen = 0;
   for (;;) {
     const ChunkFn* fn;
     size_t count;
@@ -57,14 +76,7 @@ void WorkerPool::work(int worker) {
       if (stop_) return;
       seen = generation_, fn = fn_, count = count_;
     }
-    size_t begin, end;
-    chunk(count, workers_, worker, begin, end);
-    (*fn)(worker, begin, end);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      --pending_;
-    }
-    done_.notify_one();
+    take_chunks(worker, seen, *fn, count);
   }
 }
 

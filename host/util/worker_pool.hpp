@@ -1,10 +1,14 @@
 // host/util: a fixed set of worker threads for node- and hex-parallel loops. A loop over `count`
-// items is cut into one contiguous chunk per worker, the same chunks for the same count, and the
-// caller waits for all of them. Callers keep results per worker and combine them with integer
-// sums, minima and maxima, so nothing depends on which thread ran what.
+// items is cut into a fixed partition of contiguous chunks (kChunksPerWorker per worker, the same
+// chunks for the same count); the caller and the workers take chunks until none is left, so a
+// worker the OS has not scheduled yet (a loaded machine) delays nothing. Callers keep results per
+// worker and combine them with integer sums, minima and maxima, so nothing depends on which
+// thread ran what.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
+#include <cstdint>
 #include <cstddef>
 #include <functional>
 #include <mutex>
@@ -15,7 +19,7 @@ namespace hexsmooth {
 
 class WorkerPool {
  public:
-  // fn(worker, begin, end): the items [begin, end) of chunk `worker`.
+  // fn(worker, begin, end): the items [begin, end) of one chunk, run by thread `worker`.
   using ChunkFn = std::function<void(int, size_t, size_t)>;
 
   explicit WorkerPool(int workers);  // workers >= 1; the calling thread is worker 0
@@ -32,16 +36,25 @@ class WorkerPool {
   static int default_workers();
 
  private:
+  static constexpr uint32_t kChunksPerWorker = 4;
+
   void work(int worker);
+  // Takes the next chunk of run `generation`; false when that run has none left (or is over).
+  bool take(uint32_t generation, uint32_t& chunk);
+  // Runs chunks of run `generation` until none is left.
+  void take_chunks(int worker, uint32_t generation, const ChunkFn& fn, size_t count);
+  void finished_one();
 
   const int workers_;
+  const uint32_t chunks_;
   std::vector<std::thread> threads_;
   std::mutex mutex_;
   std::condition_variable start_, done_;
   const ChunkFn* fn_ = nullptr;
   size_t count_ = 0;
-  long generation_ = 0;  // one per run, so each worker takes each run once
-  int pending_ = 0;
+  uint32_t generation_ = 0;         // one per run
+  std::atomic<uint64_t> next_{0};   // generation << 32 | the next chunk to take
+  std::atomic<int> in_flight_{0};   // workers between trying to take a chunk and finishing it
   bool stop_ = false;
 };
 
