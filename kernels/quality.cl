@@ -1,11 +1,13 @@
 /* Quality and the targeted node set.
  *
- * hs_hex_quality: one work-item per hex. Writes hex_js[h] (eq. 2) and per work-group the minimum
- *   Js and the count of hexes with Js <= 0.
+ * hs_hex_quality: one work-item per hex. Writes hex_js[h] (eq. 2), where all = 1 or a corner
+ *   changed since js_seen[h] (common/active_set.h; then js_seen[h] = tick), and per work-group
+ *   the minimum Js and the count of hexes with Js <= 0.
  * hs_mark_touching: one work-item per node: touches[n] = 1 where a hex around n has Js <=
  * threshold. hs_mark_targets: one work-item per node: marked[n] = 1 for free nodes of any hex that
  * holds a touching node (the paper's one extra layer); per work-group count of marked nodes. */
 #pragma OPENCL FP_CONTRACT OFF
+#include "common/active_set.h"
 #include "common/node_steps.h"
 #include "common/reduce.h"
 
@@ -13,13 +15,17 @@ __kernel void hs_hex_quality(__global const double *x, __global const double *y,
                              __global const double *z, __global const int *hex_nodes, int num_hexes,
                              __global double *hex_js, __global double *group_min,
                              __global int *group_inverted, __local double *scratch_double,
-                             __local int *scratch_int) {
+                             __local int *scratch_int, __global const int *changed,
+                             __global int *js_seen, int tick, int all) {
   const int h = (int)get_global_id(0);
   double js = 1.0;
   int inverted = 0;
   if (h < num_hexes) {
-    js = hs_hex_js_at(x, y, z, hex_nodes, h);
-    hex_js[h] = js;
+    if (all || hs_hex_due(changed, hex_nodes, h, js_seen[h])) {
+      hex_js[h] = hs_hex_js_at(x, y, z, hex_nodes, h);
+      js_seen[h] = tick;
+    }
+    js = hex_js[h];
     inverted = js <= 0.0;
   }
   hs_group_sum_min(scratch_int, scratch_double, inverted, js, group_inverted, group_min, 0);

@@ -42,6 +42,8 @@ class ReferenceBackend final : public SmoothBackend {
         seen_(mesh_.num_nodes(), 0),
         last_moved_(mesh_.num_nodes(), 0),
         clock_(plan_.active_sets),
+        js_(mesh_.num_hexes(), 0.0),
+        js_seen_(mesh_.num_hexes(), 0),
         geom_(in_.model.geometry.view()),
         pool_(WorkerPool::default_workers()),
         parts_(size_t(pool_.workers())) {}
@@ -73,7 +75,7 @@ class ReferenceBackend final : public SmoothBackend {
   }
 
   int64_t mark_targets(double threshold, bool boundary_nodes) override {
-    const std::vector<double> js = hex_quality();
+    const std::vector<double>& js = current_js();
     std::vector<uint8_t> touches_bad(mesh_.num_nodes());
     for_each(size_t(mesh_.num_nodes()), [&](int, size_t n) {
       touches_bad[n] = static_cast<uint8_t>(hs_node_touches_bad_hex(
@@ -101,16 +103,10 @@ class ReferenceBackend final : public SmoothBackend {
     return r;
   }
 
-  std::vector<double> hex_quality() override {
-    std::vector<double> js(mesh_.num_hexes());
-    for_each(js.size(), [&](int, size_t h) {
-      js[h] = hs_hex_js_at(x_.data(), y_.data(), z_.data(), mesh_.hex_nodes.data(), int(h));
-    });
-    return js;
-  }
+  std::vector<double> hex_quality() override { return current_js(); }
 
   QualityStats quality_stats() override {
-    const std::vector<double> js = hex_quality();
+    const std::vector<double>& js = current_js();
     std::vector<QualityStats> per_worker(parts_.size());
     for_each(js.size(), [&](int w, size_t h) {
       if (!in_.owned_hex.empty() && !in_.owned_hex[h]) return;  // another rank counts it
@@ -127,6 +123,7 @@ class ReferenceBackend final : public SmoothBackend {
   void restore_positions() override {
     x_ = saved_x_, y_ = saved_y_, z_ = saved_z_;
     clock_.invalidate();  // positions went back: no earlier evaluation stands
+    js_cached_ = false;
   }
 
   void download(HexMesh& mesh) override { mesh.x = x_, mesh.y = y_, mesh.z = z_; }
@@ -151,6 +148,21 @@ class ReferenceBackend final : public SmoothBackend {
     pool_.run(count, [&](int w, size_t begin, size_t end) {
       for (size_t i = begin; i < end; ++i) fn(w, i);
     });
+  }
+
+  // Every hex's Js at the current positions: computed again only where a corner changed since
+  // (active_set.h), or everywhere without a valid cache.
+  const std::vector<double>& current_js() {
+    const bool all = !js_cached_ || !plan_.active_sets;
+    const int tick = clock_.tick();
+    for_each(js_.size(), [&](int, size_t h) {
+      if (!all && !hs_hex_due(changed_.data(), mesh_.hex_nodes.data(), int(h), js_seen_[h]))
+        return;
+      js_[h] = hs_hex_js_at(x_.data(), y_.data(), z_.data(), mesh_.hex_nodes.data(), int(h));
+      js_seen_[h] = tick;
+    });
+    js_cached_ = true;
+    return js_;
   }
 
   void begin_sub_pass() {
@@ -256,6 +268,9 @@ class ReferenceBackend final : public SmoothBackend {
   std::vector<int32_t> changed_, seen_;
   std::vector<uint8_t> last_moved_;
   ActiveClock clock_;
+  std::vector<double> js_;        // per hex: its Js at js_seen_ (current_js)
+  std::vector<int32_t> js_seen_;  // the tick it was computed at
+  bool js_cached_ = false;        // not after a restore
   const hs_geometry geom_;  // a view of in_.model.geometry
   WorkerPool pool_;
   std::vector<Part> parts_;  // one per worker

@@ -68,6 +68,15 @@ HS_INLINE int hs_optimize_due(HS_GLOBAL const int *changed, HS_GLOBAL const int 
          hs_hex_corner_changed(changed, hex_nodes, nh_offsets, nh_hexes, node, since);
 }
 
+/* Whether hex h's Js must be computed again: a corner changed after tick `since`, the tick of
+ * the last commit before its Js was computed (a cache of every hex's Js between sweeps). */
+HS_INLINE int hs_hex_due(HS_GLOBAL const int *changed, HS_GLOBAL const int *hex_nodes, int h,
+                         int since) {
+  for (int a = 0; a < HS_HEX_CORNERS; ++a)
+    if (changed[hex_nodes[HS_HEX_CORNERS * h + a]] > since) return 1;
+  return 0;
+}
+
 /* Records an evaluation of the node at `tick` that returned `moved`. */
 HS_INLINE void hs_note_evaluation(HS_GLOBAL int *seen, HS_GLOBAL unsigned char *last_moved,
                                   int node, int tick, int moved) {

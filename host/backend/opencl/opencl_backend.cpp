@@ -131,6 +131,7 @@ class OpenClBackend final : public SmoothBackend {
     copy(sx_, x_), copy(sy_, y_), copy(sz_, z_);
     copy(sx_, nx_), copy(sy_, ny_), copy(sz_, nz_);  // both buffers agree outside a pass
     clock_.invalidate();  // positions went back: no earlier evaluation stands
+    js_cached_ = false;
   }
 
   void download(HexMesh& mesh) override {
@@ -231,6 +232,7 @@ class OpenClBackend final : public SmoothBackend {
     group_visited_ = output(4 * groups);
     changed_ = output(4 * size_t(nn_), 0), seen_ = output(4 * size_t(nn_), 0);
     last_moved_ = output(nn_, 0);
+    js_seen_ = output(4 * size_t(nh_), 0);
   }
 
   // ---- One descriptor per kernel: its whole argument list in signature order, then the launch.
@@ -294,8 +296,10 @@ class OpenClBackend final : public SmoothBackend {
   }
 
   size_t run_hex_quality() {  // quality.cl
+    const bool all = !js_cached_ || !plan_.active_sets;
     bind(k_.hex_quality, x_, y_, z_, hex_nodes_, nh_, hex_js_, group_double_, group_int_,
-         LocalBytes{8 * wg_}, LocalBytes{4 * wg_});
+         LocalBytes{8 * wg_}, LocalBytes{4 * wg_}, changed_, js_seen_, clock_.tick(), int(all));
+    js_cached_ = true;
     return launch(q_, k_.hex_quality, nh_, wg_);
   }
 
@@ -387,6 +391,8 @@ class OpenClBackend final : public SmoothBackend {
   // Active sets (kernels/common/active_set.h): per-node stamps and the sub-pass clock.
   cl::Buffer changed_, seen_, last_moved_;
   ActiveClock clock_;
+  cl::Buffer js_seen_;      // per hex: the tick its cached hex_js_ was computed at
+  bool js_cached_ = false;  // hex_js_ holds every hex's Js at js_seen_ (not after a restore)
   cl::Buffer send_list_, recv_list_, send_buf_, recv_buf_;              // ghost exchange
   std::vector<int> send_begin_, send_count_, recv_begin_, recv_count_;  // per set id, all last
   bool saved_ = false;
