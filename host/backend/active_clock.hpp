@@ -4,13 +4,19 @@
 // are off, so that every node is evaluated).
 #pragma once
 
+#include <cstdlib>
+#include <cstring>
+
 namespace hexsmooth {
 
 class ActiveClock {
  public:
   enum class Pass { kNone, kPlain, kSmart, kOptimize };
 
-  explicit ActiveClock(bool active_sets) : active_(active_sets) {}
+  // Off where the plan says so, or HEXSMOOTH_ACTIVE_SETS=0 (to time the full passes).
+  explicit ActiveClock(bool active_sets) : active_(active_sets && !env_off()) {}
+
+  bool active() const { return active_; }
 
   // Before a pass: an evaluation in a pass of another kind computed something else.
   void enter(Pass pass) {
@@ -24,6 +30,11 @@ class ActiveClock {
   }
   int tick() const { return tick_; }
   int epoch() const { return epoch_; }
+
+  static bool env_off() {
+    const char* env = std::getenv("HEXSMOOTH_ACTIVE_SETS");
+    return env && std::strcmp(env, "0") == 0;
+  }
 
  private:
   bool active_;

@@ -153,7 +153,7 @@ class ReferenceBackend final : public SmoothBackend {
   // Every hex's Js at the current positions: computed again only where a corner changed since
   // (active_set.h), or everywhere without a valid cache.
   const std::vector<double>& current_js() {
-    const bool all = !js_cached_ || !plan_.active_sets;
+    const bool all = !js_cached_ || !clock_.active();
     const int tick = clock_.tick();
     for_each(js_.size(), [&](int, size_t h) {
       if (!all && !hs_hex_due(changed_.data(), mesh_.hex_nodes.data(), int(h), js_seen_[h]))

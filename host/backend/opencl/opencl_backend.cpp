@@ -296,7 +296,7 @@ class OpenClBackend final : public SmoothBackend {
   }
 
   size_t run_hex_quality() {  // quality.cl
-    const bool all = !js_cached_ || !plan_.active_sets;
+    const bool all = !js_cached_ || !clock_.active();
     bind(k_.hex_quality, x_, y_, z_, hex_nodes_, nh_, hex_js_, group_double_, group_int_,
          LocalBytes{8 * wg_}, LocalBytes{4 * wg_}, changed_, js_seen_, clock_.tick(), int(all));
     js_cached_ = true;
