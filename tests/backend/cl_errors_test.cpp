@@ -49,7 +49,8 @@ TEST(OpenClErrors, FailingCallsOnTheDeviceNameCallKernelAndStatus) {
   const auto rt = open_device(-1);
   const ClKernel& k = rt->kernels.commit;
   EXPECT_EQ(k.name, "hs_commit");
-  EXPECT_EQ(k.num_args, 9u);  // x, y, z, nx, ny, nz, set_nodes, set_begin, set_count
+  // x, y, z, nx, ny, nz, set_nodes, set_begin, set_count, changed, tick, copy
+  EXPECT_EQ(k.num_args, 12u);
   // A deliberately bad argument: an index past the kernel's last.
   EXPECT_THROW_MSG(set_kernel_arg(k, 99, 1), OpenClError,
                    "clSetKernelArg(hs_commit, argument 99) failed: CL_INVALID_ARG_INDEX");
@@ -58,13 +59,13 @@ TEST(OpenClErrors, FailingCallsOnTheDeviceNameCallKernelAndStatus) {
   const std::vector<int> nodes(16, 0);
   const cl::Buffer b = make_buffer(rt->context, 8 * xs.size(), xs.data());
   const cl::Buffer n = make_buffer(rt->context, 4 * nodes.size(), nodes.data());
-  bind(k, b, b, b, b, b, b, n, 0, 16);
+  bind(k, b, b, b, b, b, b, n, 0, 16, n, 1, 1);
   const size_t too_big = 4 * std::max(rt->info.max_work_group, k.max_work_group);
   EXPECT_THROW_MSG(launch(rt->queue, k, too_big, too_big), OpenClError,
                    "clEnqueueNDRangeKernel(hs_commit) failed: CL_INVALID_WORK_");
   // The wrong number of arguments never reaches the device.
   EXPECT_THROW_MSG(bind(k, b, b, b), std::logic_error,
-                   "hs_commit: 3 arguments bound, the kernel takes 9");
+                   "hs_commit: 3 arguments bound, the kernel takes 12");
 }
 
 }  // namespace
