@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -36,6 +37,20 @@ template <class E, class F>
 }
 #define EXPECT_THROW_MSG(statement, E, part) \
   EXPECT_TRUE(::hexsmooth::test::throws_with<E>([&] { statement; }, part))
+
+// An example spec of examples/ by name.
+inline std::string example(const std::string& name) {
+  return std::string(HEXSMOOTH_SOURCE_DIR) + "/examples/" + name + ".json";
+}
+
+// The JSON object a command printed (its one line that starts with '{').
+inline nlohmann::json json_line(const std::string& output) {
+  std::istringstream in(output);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty() && line[0] == '{') return nlohmann::json::parse(line);
+  ADD_FAILURE() << "no JSON line in: " << output;
+  return {};
+}
 
 inline std::string mesquite(const std::string& name) {
   return std::string(HEXSMOOTH_DATA_DIR) + "/mesquite/" + name;

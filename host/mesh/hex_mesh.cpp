@@ -76,6 +76,22 @@ MeshAdjacency MeshAdjacency::build(const HexMesh& mesh) {
   return adj;
 }
 
+std::vector<uint8_t> nodes_of(const HexMesh& mesh, const std::vector<uint8_t>& hexes) {
+  std::vector<uint8_t> in(size_t(mesh.num_nodes()), 0);
+  for (int32_t h = 0; h < mesh.num_hexes(); ++h)
+    if (hexes[h])
+      for (int a = 0; a < 8; ++a) in[mesh.hex_nodes[8 * size_t(h) + a]] = 1;
+  return in;
+}
+
+void add_hex_layer(const HexMesh& mesh, const MeshAdjacency& adj, std::vector<uint8_t>& hexes) {
+  const std::vector<uint8_t> near = nodes_of(mesh, hexes);
+  for (int32_t n = 0; n < mesh.num_nodes(); ++n)
+    if (near[n])
+      for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i)
+        hexes[adj.nh_hexes[i]] = 1;
+}
+
 std::vector<uint8_t> boundary_nodes(const HexMesh& mesh) {
   struct QuadHash {
     size_t operator()(const std::array<int32_t, 4>& q) const {

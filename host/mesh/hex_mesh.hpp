@@ -68,6 +68,11 @@ struct MeshAdjacency {
   static MeshAdjacency build(const HexMesh& mesh);
 };
 
+// The nodes of the flagged hexes (1 per node).
+std::vector<uint8_t> nodes_of(const HexMesh& mesh, const std::vector<uint8_t>& hexes);
+// Adds one layer to the flagged hexes: every hex that shares a node with one of them.
+void add_hex_layer(const HexMesh& mesh, const MeshAdjacency& adj, std::vector<uint8_t>& hexes);
+
 // Nodes on boundary faces (faces that belong to exactly one hex).
 std::vector<uint8_t> boundary_nodes(const HexMesh& mesh);
 

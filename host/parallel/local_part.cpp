@@ -91,29 +91,13 @@ namespace {
 std::vector<uint8_t> held_hexes(const HexMesh& mesh, const MeshAdjacency& adj,
                                 const std::vector<int32_t>& hex_part,
                                 const std::vector<int32_t>& owner, int r) {
-  std::vector<uint8_t> held(mesh.num_hexes(), 0), node_in(mesh.num_nodes(), 0);
+  std::vector<uint8_t> held(mesh.num_hexes(), 0);
   for (int32_t h = 0; h < mesh.num_hexes(); ++h) held[h] = hex_part[h] == r;
   for (int32_t n = 0; n < mesh.num_nodes(); ++n)
     if (owner[n] == r)
       for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i) held[adj.nh_hexes[i]] = 1;
-  for (int layer = 0; layer < 1; ++layer) {
-    for (int32_t h = 0; h < mesh.num_hexes(); ++h)
-      if (held[h])
-        for (int a = 0; a < 8; ++a) node_in[mesh.hex_nodes[8 * size_t(h) + a]] = 1;
-    for (int32_t n = 0; n < mesh.num_nodes(); ++n)
-      if (node_in[n])
-        for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i)
-          held[adj.nh_hexes[i]] = 1;
-  }
+  add_hex_layer(mesh, adj, held);
   return held;
-}
-
-std::vector<uint8_t> nodes_of(const HexMesh& mesh, const std::vector<uint8_t>& hexes) {
-  std::vector<uint8_t> in(mesh.num_nodes(), 0);
-  for (int32_t h = 0; h < mesh.num_hexes(); ++h)
-    if (hexes[h])
-      for (int a = 0; a < 8; ++a) in[mesh.hex_nodes[8 * size_t(h) + a]] = 1;
-  return in;
 }
 
 }  // namespace

@@ -12,22 +12,10 @@ namespace hexsmooth {
 std::vector<uint8_t> nodes_to_release(const HexMesh& mesh, const MeshAdjacency& adj,
                                       const std::vector<double>& hex_js, int round) {
   const int32_t nh = mesh.num_hexes();
-  std::vector<uint8_t> bad_hex(size_t(nh), 0), flags(size_t(mesh.num_nodes()), 0);
+  std::vector<uint8_t> bad_hex(size_t(nh), 0);
   for (int32_t h = 0; h < nh; ++h) bad_hex[h] = hex_js[h] < HS_UNTANGLE_MARGIN;
-  for (int layer = 1; layer < round; ++layer) {  // round r: r - 1 layers of hexes around them
-    std::vector<uint8_t> near(size_t(mesh.num_nodes()), 0);
-    for (int32_t h = 0; h < nh; ++h)
-      if (bad_hex[h])
-        for (int c = 0; c < 8; ++c) near[mesh.hex_nodes[8 * size_t(h) + c]] = 1;
-    for (int32_t n = 0; n < mesh.num_nodes(); ++n)
-      if (near[n])
-        for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i)
-          bad_hex[adj.nh_hexes[i]] = 1;
-  }
-  for (int32_t h = 0; h < nh; ++h)
-    if (bad_hex[h])
-      for (int c = 0; c < 8; ++c) flags[mesh.hex_nodes[8 * size_t(h) + c]] = 1;
-  return flags;
+  for (int layer = 1; layer < round; ++layer) add_hex_layer(mesh, adj, bad_hex);  // r - 1 layers
+  return nodes_of(mesh, bad_hex);
 }
 
 int64_t apply_release(const std::vector<uint8_t>& flags, int round, const HexMesh& mesh,

@@ -12,6 +12,8 @@
 namespace hexsmooth {
 namespace {
 
+using test::example;
+using test::json_line;
 using test::run_cli;
 
 bool exists(const std::string& path) { return test::path_exists(path); }
@@ -46,19 +48,6 @@ TEST(MeshCli, NoSmoothWritesTheGeneratedMesh) {
   ASSERT_EQ(smooth_q.exit_code, 0) << smooth_q.output;
   EXPECT_EQ(raw_q.output.find("\"inverted\": 0,"), std::string::npos) << raw_q.output;
   EXPECT_NE(smooth_q.output.find("\"inverted\": 0,"), std::string::npos) << smooth_q.output;
-}
-
-// The JSON object `mesh --json` prints (the one line that starts with '{').
-nlohmann::json json_line(const std::string& output) {
-  std::istringstream in(output);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line[0] == '{') return nlohmann::json::parse(line);
-  ADD_FAILURE() << "no JSON line in: " << output;
-  return {};
-}
-
-std::string example(const std::string& name) {
-  return std::string(HEXSMOOTH_SOURCE_DIR) + "/examples/" + name + ".json";
 }
 
 TEST(MeshCli, TheQualityBarDecidesTheExitStatus) {

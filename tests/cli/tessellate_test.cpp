@@ -14,19 +14,9 @@
 namespace hexsmooth {
 namespace {
 
+using test::example;
+using test::json_line;
 using test::run_cli;
-
-std::string example(const std::string& name) {
-  return std::string(HEXSMOOTH_SOURCE_DIR) + "/examples/" + name + ".json";
-}
-
-nlohmann::json json_line(const std::string& output) {
-  std::istringstream in(output);
-  for (std::string line; std::getline(in, line);)
-    if (!line.empty() && line[0] == '{') return nlohmann::json::parse(line);
-  ADD_FAILURE() << "no JSON line in: " << output;
-  return {};
-}
 
 std::string tessellated(const std::string& name, int cells) {
   const std::string out = test::fresh_dir("tessellate_" + name) + "/" + name + ".stl";
