@@ -59,15 +59,18 @@ add_library(hexsmooth_core STATIC
   host/io/vtu_reader.cpp
   host/io/mesh_pieces.cpp
   host/io/stl_reader.cpp
+  host/io/npy_reader.cpp
   host/geometry/geometry.cpp
   host/geometry/triangle_surface.cpp
   host/geometry/stl_geometry.cpp
+  host/geometry/image_geometry.cpp
   host/geometry/tessellate.cpp
   host/geometry/triangle_topology.cpp
   host/geometry/triangle_features.cpp
   host/geometry/triangle_bvh.cpp
   host/geometry/triangle_winding.cpp
   host/generate/overlay_grid.cpp
+  host/generate/image_cells.cpp
   host/generate/hex_generator.cpp
   host/generate/manifold_repair.cpp
   host/generate/grid_hexes.cpp

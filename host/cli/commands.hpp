@@ -6,6 +6,7 @@
 
 #include "backend/backend.hpp"
 #include "parallel/communicator.hpp"
+#include "geometry/geometry.hpp"
 #include "smooth/smooth_options.hpp"
 #include "smooth/smoother.hpp"
 
@@ -60,6 +61,8 @@ struct MeshArgs {
   SmoothArgs smooth;            // the smoothing options (input/output unused)
   double min_quality = 0.2;     // the bar: every hex's Js at least this (and none inverted)
   double feature_angle = 35;    // STL: sharp edges (curves) beyond this dihedral angle, degrees
+  ImageOptions image;           // .npy: voxel size, origin, void, removed labels, islands
+  std::string void_label = "0";  // --void: a label or "none"
   bool json = false;            // one JSON object instead of the summary
 };
 

@@ -57,8 +57,9 @@ void add_mesh(CLI::App& app, MeshArgs& a) {
       "mesh", "Generate a hex mesh from a geometry (a JSON spec or an STL surface), then smooth it");
   cmd->add_option(
       "geometry", a.geometry,
-      "Geometry: a spec (.json, see examples/) or a triangle surface (.stl, binary or ASCII); "
-      "none: the built-in default part, written to hexsmooth-demo.exo and .vtu");
+      "Geometry: a spec (.json, see examples/), a triangle surface (.stl, binary or ASCII) or a "
+      "labelled image (.npy, one block per label); none: the built-in default part, written to "
+      "hexsmooth-demo.exo and .vtu");
   cmd->add_option("-o,--output", a.output,
                   "Output mesh (.exo, .e, .vtu or .vtk; default NAME.exo)");
   cmd->add_option("--cell-size", a.cell_size, "Overlay grid cell size")->check(CLI::PositiveNumber);
@@ -66,7 +67,23 @@ void add_mesh(CLI::App& app, MeshArgs& a) {
                   "STL: edges whose faces meet at more than this many degrees are curves")
       ->capture_default_str()
       ->check(CLI::Range(1.0, 179.0));
-  cmd->add_option("--cells", a.cells, "Cells along the longest axis (default 32)")
+  cmd->add_option("--voxel-size", a.image.voxel_size, "Image (.npy): the voxels' edge length")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--origin", a.image.origin, "Image: where voxel (0, 0, 0)'s low corner lies")
+      ->expected(3);
+  cmd->add_option("--void", a.void_label,
+                  "Image: the label that is not meshed, or none (every label is a material)")
+      ->capture_default_str();
+  cmd->add_option("--remove", a.image.remove, "Image: labels not meshed (they become void)")
+      ->expected(1, 1 << 20);
+  cmd->add_option("--min-island", a.image.min_island,
+                  "Image: face-connected pieces of one label smaller than this many voxels join "
+                  "the label around them")
+      ->capture_default_str()
+      ->check(CLI::Range(int64_t(0), int64_t(1) << 40));
+  cmd->add_option("--cells", a.cells,
+                  "Cells along the longest axis (default 32; an image: one cell per voxel)")
       ->check(CLI::Range(1, 100000));
   cmd->add_flag("--no-smooth", a.no_smooth, "Write the mesh as generated (it has inverted hexes)");
   cmd->add_flag(

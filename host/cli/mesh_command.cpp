@@ -2,7 +2,9 @@
 // the ranks of the communicator (one in a serial run).
 #include <algorithm>
 #include <chrono>
+#include <climits>
 #include <cstdio>
+#include <cstdlib>
 
 #include "cli/smooth_on_ranks.hpp"
 #include "generate/hex_generator.hpp"
@@ -137,7 +139,21 @@ void resolve_mesh_args(MeshArgs& a, const Communicator& comm) {
     throw InputError("--surface-opt " + a.surface_opt + ": use on or off");
   a.smooth.options.surface_opt = a.surface_opt == "on";
   if (a.cell_size > 0 && a.cells > 0) throw InputError("give --cell-size or --cells, not both");
-  if (a.cell_size <= 0 && a.cells <= 0) a.cells = 32;
+  if (a.void_label == "none") {
+    a.image.has_void = false;
+  } else {
+    char* end = nullptr;
+    const long v = std::strtol(a.void_label.c_str(), &end, 10);
+    if (a.void_label.empty() || *end != '\0' || v < INT32_MIN || v > INT32_MAX)
+      throw InputError("--void " + a.void_label + ": give a label (an integer) or none");
+    a.image.void_label = int32_t(v);
+  }
+  if (a.cell_size <= 0 && a.cells <= 0) {
+    if (is_image_path(a.geometry))
+      a.cell_size = a.image.voxel_size;
+    else
+      a.cells = 32;
+  }
   if (!a.geometry.empty()) check_input_file(a.geometry);
 }
 
@@ -149,7 +165,7 @@ int run_mesh(MeshArgs a, Communicator& comm) {
   auto t0 = std::chrono::steady_clock::now();
   const Geometry g = a.geometry.empty()
                          ? parse_geometry(default_geometry_json(), "built-in geometry")
-                         : load_geometry(a.geometry, {a.feature_angle});
+                         : load_geometry(a.geometry, {a.feature_angle, a.image});
   const GridSize size = size_grid(g, a.cell_size, a.cells);
   const double parse_s = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();

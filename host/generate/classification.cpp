@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "generate/stages.hpp"
+#include "geometry/image_geometry.hpp"
 
 namespace hexsmooth {
 namespace {
@@ -21,18 +22,62 @@ std::vector<int32_t> face_surfaces(const Geometry& g, double h, const HexMesh& m
   return surface;
 }
 
+// An image's faces: the interface between the face's material and what lies beyond it (another
+// material, the void, or the box's side the face looks through).
+std::vector<int32_t> interface_surfaces(const LabelImage& im, const BoundaryFaces& faces) {
+  std::vector<int32_t> surface(faces.size());
+  for (size_t b = 0; b < faces.size(); ++b) {
+    const int f = int(faces.gid[b] % 6), beyond = faces.beyond[b];
+    int region = beyond;
+    if (beyond == LabelImage::kVoid) region = im.void_slot;
+    if (beyond < 0 && (beyond != LabelImage::kVoid || im.void_slot < 0)) {
+      int axis = 0;
+      while (kFaceDir[f][axis] == 0) ++axis;
+      region = im.side_region(2 * axis + (kFaceDir[f][axis] > 0));
+    }
+    surface[b] = im.surface(faces.material[b], region);
+  }
+  return surface;
+}
+
+// An image's surfaces around a node are interfaces between regions, and three regions meeting on
+// a triple line bring three interfaces of which any two define the line: only those that join
+// regions not yet joined count (in surface id order), so the level is the regions less one.
+void keep_independent_interfaces(const Geometry& g, SurfaceCounts& around) {
+  const int32_t* pairs = g.buffers.ints.data() + HS_LABEL_HEADER_INTS;
+  std::map<int, int> parent;
+  auto root = [&](int r) {
+    parent.emplace(r, r);
+    while (parent[r] != r) r = parent[r];
+    return r;
+  };
+  for (auto it = around.begin(); it != around.end();) {
+    const int a = root(pairs[2 * it->first]), b = root(pairs[2 * it->first + 1]);
+    if (a == b) {
+      it = around.erase(it);
+    } else {
+      parent[a] = b;
+      ++it;
+    }
+  }
+}
+
 }  // namespace
 
 Classification classify_boundary(const Geometry& g, double h, const HexMesh& mesh,
                                  const BoundaryFaces& faces, const PillowLayer& pillow) {
   Classification c;
-  c.face_surface = face_surfaces(g, h, mesh, faces);
+  c.face_surface = g.image ? interface_surfaces(*g.image, faces) : face_surfaces(g, h, mesh, faces);
   c.around.resize(mesh.num_nodes());
-  for (size_t b = 0; b < faces.size(); ++b)
+  for (size_t b = 0; b < faces.size(); ++b) {
+    if (faces.beyond[b] >= 0 && faces.beyond[b] < faces.material[b]) continue;  // counted once
     for (int32_t n : faces.nodes[b]) ++c.around[pillow.outer[n]][c.face_surface[b]];
+  }
   c.level.assign(mesh.num_nodes(), 0);
-  for (int32_t n = pillow.grid_nodes; n < mesh.num_nodes(); ++n)
+  for (int32_t n = pillow.grid_nodes; n < mesh.num_nodes(); ++n) {
+    if (g.image) keep_independent_interfaces(g, c.around[n]);
     c.level[n] = std::min<int>(3, int(c.around[n].size()));
+  }
   return c;
 }
 

@@ -1,5 +1,7 @@
 // Grid hexes (docs/mesh-generation.md, step 4): the kept cells of the region as hexes on
 // the grid points they use, and their boundary faces.
+#include <algorithm>
+
 #include "generate/stages.hpp"
 
 extern "C" {
@@ -25,71 +27,126 @@ struct RegionPoints {
   }
 };
 
-// Numbers the grid points that kept cells of the region use, in grid order, and makes them the
-// mesh's nodes (global id = point index). Returns each region point's node, -1 where unused.
-std::vector<int32_t> number_grid_nodes(const OverlayGrid& grid, const RegionPoints& point,
-                                       GridHexes& out) {
+// A cell's material slot: the image's, or 0 for a kept cell of a one-material part; -1 (or
+// LabelImage's kVoid / kOutside) where not kept, and beyond the grid.
+int slot_of(const OverlayGrid& grid, int i, int j, int k) {
   const GridSize& s = grid.size;
-  const CellBox& region = point.region;
-  std::vector<int32_t> local(point.count(), -1);
-  for (int k = region.lo[2]; k < region.hi[2]; ++k)
-    for (int j = region.lo[1]; j < region.hi[1]; ++j)
-      for (int i = region.lo[0]; i < region.hi[0]; ++i) {
-        if (!grid.keep[s.cell(i, j, k)]) continue;
-        for (int c = 0; c < 8; ++c) local[point(i + (c & 1), j + ((c >> 1) & 1), k + (c >> 2))] = 0;
-      }
-  HexMesh& m = out.mesh;
-  for (int k = region.lo[2]; k <= region.hi[2]; ++k)
-    for (int j = region.lo[1]; j <= region.hi[1]; ++j)
-      for (int i = region.lo[0]; i <= region.hi[0]; ++i) {
-        int32_t& l = local[point(i, j, k)];
-        if (l < 0) continue;
-        l = m.num_nodes();
-        m.x.push_back(s.origin[0] + i * s.h);
-        m.y.push_back(s.origin[1] + j * s.h);
-        m.z.push_back(s.origin[2] + k * s.h);
-        m.node_gid.push_back(s.point(i, j, k));
-        out.ijk.push_back({i, j, k});
-      }
-  return local;
+  if (i < 0 || j < 0 || k < 0 || i >= s.nx || j >= s.ny || k >= s.nz) return -2;
+  const int64_t c = s.cell(i, j, k);
+  if (!grid.material.empty()) return grid.material[c];
+  return grid.keep[c] ? 0 : -1;
 }
 
-bool is_kept(const OverlayGrid& grid, int i, int j, int k) {
+// Each region point's nodes, one per material of the kept cells around it: (slot, node) pairs in
+// slot order, point by point.
+struct PointNodes {
+  std::vector<int64_t> start;                       // per region point, into entries; + the end
+  std::vector<std::pair<int32_t, int32_t>> entries;  // (slot, node)
+
+  int32_t node(int64_t point, int slot) const {
+    for (int64_t e = start[point]; e < start[point + 1]; ++e)
+      if (entries[e].first == slot) return entries[e].second;
+    return -1;
+  }
+};
+
+// Numbers the nodes of the kept cells of the region: a node per grid point and material around it,
+// material slot by slot, each in grid order (global id = slot x grid points + point index), and
+// makes them the mesh's nodes.
+PointNodes number_grid_nodes(const OverlayGrid& grid, const RegionPoints& point, int slots,
+                             GridHexes& out) {
   const GridSize& s = grid.size;
-  return i >= 0 && j >= 0 && k >= 0 && i < s.nx && j < s.ny && k < s.nz &&
-         grid.keep[s.cell(i, j, k)];
+  const CellBox& region = point.region;
+  PointNodes nodes;
+  nodes.start.assign(point.count() + 1, 0);
+  std::vector<int64_t> per_slot(slots, 0);
+  auto slots_at = [&](int i, int j, int k, int found[8]) {  // sorted distinct slots around
+    int n = 0;
+    for (int c = 0; c < 8; ++c) {
+      const int ci = i - 1 + (c & 1), cj = j - 1 + ((c >> 1) & 1), ck = k - 1 + (c >> 2);
+      if (!region.has_cell(ci, cj, ck)) continue;
+      const int sl = slot_of(grid, ci, cj, ck);
+      if (sl < 0 || std::find(found, found + n, sl) != found + n) continue;
+      found[n++] = sl;
+    }
+    std::sort(found, found + n);
+    return n;
+  };
+  int found[8];
+  for (int pass = 0; pass < 2; ++pass) {  // count, then number
+    std::vector<int64_t> next(slots, 0);
+    if (pass == 1) {
+      int64_t sum = 0;
+      for (int sl = 0; sl < slots; ++sl) next[sl] = sum, sum += per_slot[sl];
+      nodes.entries.reserve(size_t(sum));
+      HexMesh& m = out.mesh;
+      m.x.resize(sum), m.y.resize(sum), m.z.resize(sum), m.node_gid.resize(sum);
+      out.ijk.resize(sum);
+    }
+    for (int k = region.lo[2]; k <= region.hi[2]; ++k)
+      for (int j = region.lo[1]; j <= region.hi[1]; ++j)
+        for (int i = region.lo[0]; i <= region.hi[0]; ++i) {
+          const int n = slots_at(i, j, k, found);
+          const int64_t pt = point(i, j, k);
+          if (pass == 0) {
+            for (int e = 0; e < n; ++e) ++per_slot[found[e]];
+            nodes.start[pt + 1] = n;
+            continue;
+          }
+          for (int e = 0; e < n; ++e) {
+            const int32_t id = int32_t(next[found[e]]++);
+            nodes.entries.push_back({found[e], id});
+            HexMesh& m = out.mesh;
+            m.x[id] = s.origin[0] + i * s.h;
+            m.y[id] = s.origin[1] + j * s.h;
+            m.z[id] = s.origin[2] + k * s.h;
+            m.node_gid[id] = int64_t(found[e]) * s.points() + s.point(i, j, k);
+            out.ijk[id] = {i, j, k};
+          }
+        }
+    if (pass == 0)
+      for (size_t p = 0; p < point.count(); ++p) nodes.start[p + 1] += nodes.start[p];
+  }
+  return nodes;
 }
 
 }  // namespace
 
-GridHexes build_grid_hexes(const OverlayGrid& grid, const CellBox& region, const CellBox& owned) {
+GridHexes build_grid_hexes(const OverlayGrid& grid, const CellBox& region, const CellBox& owned,
+                           int slots) {
   const GridSize& s = grid.size;
   const RegionPoints point(region);
   GridHexes out;
-  const std::vector<int32_t> local = number_grid_nodes(grid, point, out);
+  out.slots = slots;
+  const PointNodes local = number_grid_nodes(grid, point, slots, out);
   HexMesh& m = out.mesh;
   BoundaryFaces& faces = out.faces;
   for (int k = region.lo[2]; k < region.hi[2]; ++k)
     for (int j = region.lo[1]; j < region.hi[1]; ++j)
       for (int i = region.lo[0]; i < region.hi[0]; ++i) {
         const int64_t cell = s.cell(i, j, k);
-        if (!grid.keep[cell]) continue;
-        const int32_t h[8] = {local[point(i, j, k)],
-                              local[point(i + 1, j, k)],
-                              local[point(i + 1, j + 1, k)],
-                              local[point(i, j + 1, k)],
-                              local[point(i, j, k + 1)],
-                              local[point(i + 1, j, k + 1)],
-                              local[point(i + 1, j + 1, k + 1)],
-                              local[point(i, j + 1, k + 1)]};
+        const int sl = slot_of(grid, i, j, k);
+        if (sl < 0) continue;
+        const int32_t h[8] = {local.node(point(i, j, k), sl),
+                              local.node(point(i + 1, j, k), sl),
+                              local.node(point(i + 1, j + 1, k), sl),
+                              local.node(point(i, j + 1, k), sl),
+                              local.node(point(i, j, k + 1), sl),
+                              local.node(point(i + 1, j, k + 1), sl),
+                              local.node(point(i + 1, j + 1, k + 1), sl),
+                              local.node(point(i, j + 1, k + 1), sl)};
         m.hex_nodes.insert(m.hex_nodes.end(), h, h + 8);
         m.hex_gid.push_back(cell);
+        if (!grid.material.empty()) out.hex_material.push_back(sl);
         for (int f = 0; f < 6; ++f) {
-          if (is_kept(grid, i + kFaceDir[f][0], j + kFaceDir[f][1], k + kFaceDir[f][2])) continue;
+          const int beyond = slot_of(grid, i + kFaceDir[f][0], j + kFaceDir[f][1], k + kFaceDir[f][2]);
+          if (beyond == sl) continue;
           faces.nodes.push_back({h[hs_hex_faces[f][0]], h[hs_hex_faces[f][1]],
                                  h[hs_hex_faces[f][2]], h[hs_hex_faces[f][3]]});
           faces.gid.push_back(6 * cell + f);
           faces.owned.push_back(owned.has_cell(i, j, k));
+          faces.material.push_back(sl);
+          faces.beyond.push_back(beyond);
         }
       }
   return out;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "generate/stages.hpp"
+#include "geometry/image_geometry.hpp"
 #include "util/errors.hpp"
 
 extern "C" {
@@ -16,6 +17,16 @@ void refuse_empty(const Geometry& g, const GridSize& s) {
   throw InputError((g.origin.empty() ? g.name : g.origin) +
                    ": no cell is inside the geometry at cell size " + std::to_string(s.h) +
                    " (the volume is empty or thinner than a cell)");
+}
+
+// One element block per material (id = its label, named material_L); a pillow hex belongs to its
+// face's material.
+void name_material_blocks(const LabelImage& im, const std::vector<int32_t>& grid_hex_material,
+                          const BoundaryFaces& faces, HexMesh& m) {
+  m.sets.blocks.clear();
+  for (int32_t label : im.labels) m.sets.blocks.push_back({label, "material_" + std::to_string(label)});
+  m.hex_block = grid_hex_material;
+  m.hex_block.insert(m.hex_block.end(), faces.material.begin(), faces.material.end());
 }
 
 }  // namespace
@@ -43,10 +54,11 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size,
   out.kept_cells = std::count(grid.keep.begin(), grid.keep.end(), uint8_t(1));
   if (out.kept_cells == 0) refuse_empty(g, size);
 
-  GridHexes hexes = build_grid_hexes(grid, scope.region, scope.owned);
+  const int slots = g.image ? g.image->materials() : 1;
+  GridHexes hexes = build_grid_hexes(grid, scope.region, scope.owned, slots);
   out.mesh = std::move(hexes.mesh);
   const BoundaryFaces& faces = hexes.faces;
-  const PillowLayer pillow = add_pillow_layer(size, scope.owned, hexes.ijk, faces, out.mesh);
+  const PillowLayer pillow = add_pillow_layer(size, scope.owned, slots, hexes.ijk, faces, out.mesh);
   out.boundary_hex = pillow.boundary_hex;
 
   Classification c = classify_boundary(g, size.h, out.mesh, faces, pillow);
@@ -62,6 +74,7 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size,
   set_pillow_thickness(size.h, faces, pillow, out.mesh);
   out.boundary_surface = std::move(c.face_surface);
   out.mesh.sets = boundary_sets(g, *scope.comm, faces, pillow, out);
+  if (g.image) name_material_blocks(*g.image, hexes.hex_material, faces, out.mesh);
   return out;
 }
 

@@ -168,6 +168,7 @@ OverlayGrid kept_cells(const Geometry& g, const GridSize& size, Communicator& co
 }
 
 OverlayGrid build_overlay_grid(const Geometry& g, const GridSize& size, Communicator& comm) {
+  if (g.image) return image_cells(g, size);  // every rank reads the image itself
   OverlayGrid grid = kept_cells(g, size, comm);
   repair_manifold(grid);
   return grid;

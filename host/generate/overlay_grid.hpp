@@ -70,6 +70,9 @@ struct OverlayGrid {
   GridSize size;
   std::vector<uint8_t> inside;  // sub-samples inside (of 64) per cell: the volume fraction
   std::vector<uint8_t> keep;    // 1 = the cell becomes a hex
+  // A labelled image's cells: the material slot of a kept cell; kVoid or kOutside (LabelImage)
+  // for the others. Empty for a part of one material (keep says it all).
+  std::vector<int32_t> material;
   int manifold_fixes = 0;       // cells added to make the boundary a manifold
 };
 
@@ -85,7 +88,15 @@ OverlayGrid kept_cells(const Geometry& g, const GridSize& size, Communicator& co
 // stays, and the sweeps run again.
 void repair_manifold(OverlayGrid& grid);
 
-// kept_cells, then repair_manifold (docs/mesh-generation.md).
+// A labelled image's cells (geometry/image_geometry.hpp): each takes the region most of its 4x4x4
+// sub-samples lie in (ties: the lower slot, materials before the void, the void before outside);
+// kept where that is a material; `inside` holds that region's share. Then, in sweeps (at most
+// 100), every material and the void are made manifold around each grid point and edge as
+// repair_manifold does for one material: the cell of the block with the largest share of the
+// region that falls apart joins it.
+OverlayGrid image_cells(const Geometry& g, const GridSize& size);
+
+// kept_cells, then repair_manifold; for a labelled image, image_cells (docs/mesh-generation.md).
 OverlayGrid build_overlay_grid(const Geometry& g, const GridSize& size,
                                Communicator& comm = one_rank());
 

@@ -1,36 +1,46 @@
 // Pillow layer (docs/mesh-generation.md, step 5): one layer of hexes along the whole boundary, so
 // that no hex has more than one face on it.
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "generate/stages.hpp"
 
 namespace hexsmooth {
 namespace {
 
-// Outer copies of the boundary grid nodes, in grid order.
-void copy_boundary_nodes(const GridSize& s, const CellBox& owned,
+// One outer copy per grid point with boundary nodes (shared by every material's nodes there), in
+// grid order.
+void copy_boundary_nodes(const GridSize& s, const CellBox& owned, int slots,
                          const std::vector<std::array<int, 3>>& ijk, const BoundaryFaces& faces,
                          HexMesh& m, PillowLayer& out) {
   out.grid_nodes = m.num_nodes();
   out.outer.assign(out.grid_nodes, -1);
+  std::vector<std::pair<int64_t, int32_t>> on_boundary;  // (point, node)
   for (const auto& f : faces.nodes)
-    for (int32_t n : f) out.outer[n] = 0;
-  for (int32_t n = 0; n < out.grid_nodes; ++n) {
-    if (out.outer[n] != 0) continue;
+    for (int32_t n : f)
+      if (out.outer[n] < 0) out.outer[n] = 0, on_boundary.push_back({m.node_gid[n] % s.points(), n});
+  std::sort(on_boundary.begin(), on_boundary.end());
+  for (size_t b = 0; b < on_boundary.size(); ++b) {
+    const int32_t n = on_boundary[b].second;
+    if (b > 0 && on_boundary[b - 1].first == on_boundary[b].first) {
+      out.outer[n] = out.outer[on_boundary[b - 1].second];
+      continue;
+    }
     out.outer[n] = m.num_nodes();
     m.x.push_back(m.x[n]), m.y.push_back(m.y[n]), m.z.push_back(m.z[n]);
-    m.node_gid.push_back(s.points() + m.node_gid[n]);
+    m.node_gid.push_back(int64_t(slots) * s.points() + on_boundary[b].first);
     out.speaks.push_back(owned.owns_point(s, ijk[n][0], ijk[n][1], ijk[n][2]));
   }
 }
 
 }  // namespace
 
-PillowLayer add_pillow_layer(const GridSize& s, const CellBox& owned,
+PillowLayer add_pillow_layer(const GridSize& s, const CellBox& owned, int slots,
                              const std::vector<std::array<int, 3>>& ijk, const BoundaryFaces& faces,
                              HexMesh& m) {
   PillowLayer out;
-  copy_boundary_nodes(s, owned, ijk, faces, m, out);
+  copy_boundary_nodes(s, owned, slots, ijk, faces, m, out);
   for (size_t b = 0; b < faces.size(); ++b) {
     const auto& f = faces.nodes[b];
     // VTK's bottom face (0,1,2,3) has its right-hand normal towards the top (4,5,6,7): here the

@@ -45,6 +45,17 @@ Landing landing(const Geometry& g, const double p0[3], const double p[3]) {
   return {dist2(p, p0), std::fabs(g.phi(p, grad, &active))};
 }
 
+// An image's interfaces have no one phi: a node goes onto its surfaces' own functions, failing
+// with a jump of more than two cells, and a surface node whose projection fails stays at its grid
+// point (the staircase) for smoothing to bring it onto its interface.
+bool project_onto_interfaces(const Geometry& g, double h, const int* ids, int level,
+                             const double p0[3], double p[3]) {
+  std::copy(p0, p0 + 3, p);
+  const bool ok = project_onto_faces(g, h, ids, level, p) && dist2(p, p0) <= 4 * h * h;
+  if (!ok && level == 1) std::copy(p0, p0 + 3, p);
+  return ok || level == 1;
+}
+
 }  // namespace
 
 void project_onto_boundary(const Geometry& g, double h, double p[3]) {
@@ -60,6 +71,7 @@ bool project_node(const Geometry& g, double h, const SurfaceCounts& around, cons
   const auto by_count = ranked_surfaces(around);
   for (int r = 0; r < level; ++r) ids[r] = by_count[r].second;
   sort_small(ids, level);
+  if (g.image) return project_onto_interfaces(g, h, ids, level, p0, p);
   std::copy(p0, p0 + 3, p);
   const bool ok = project_onto_faces(g, h, ids, level, p);
   const Landing l = landing(g, p0, p);

@@ -65,34 +65,45 @@ struct BoundaryFaces {
   std::vector<std::array<int32_t, 4>> nodes;  // grid nodes
   std::vector<int64_t> gid;                   // 6 x cell + face
   std::vector<uint8_t> owned;                 // its cell is in the owned block
+  std::vector<int32_t> material;              // its cell's material slot
+  // The neighbour's: a material slot, or (< 0) not kept: OverlayGrid::material's kVoid or
+  // kOutside for an image, -1 for a part (-2 beyond the grid for either).
+  std::vector<int32_t> beyond;
   size_t size() const { return nodes.size(); }
 };
 
 struct GridHexes {
-  HexMesh mesh;  // the grid points used by kept cells of the region (global id = point index, in
-                 // that order) and the kept cells' hexes (VTK order, hex id = cell index)
+  HexMesh mesh;  // a node per grid point used by kept cells of the region and material around it
+                 // (global id = slot x grid points + point index, in that order) and the kept
+                 // cells' hexes (VTK order, hex id = cell index)
   std::vector<std::array<int, 3>> ijk;  // per node: its grid point
-  BoundaryFaces faces;
+  BoundaryFaces faces;                  // between cells of two materials: one from each side
+  int slots = 1;                        // materials
+  std::vector<int32_t> hex_material;    // per hex: its material slot (an image's; else empty)
 };
 
-GridHexes build_grid_hexes(const OverlayGrid& grid, const CellBox& region, const CellBox& owned);
+// With several materials (an image's), a grid point where they meet has a node for each, so that
+// each material's cells get their own pillow layer on the interface.
+GridHexes build_grid_hexes(const OverlayGrid& grid, const CellBox& region, const CellBox& owned,
+                           int slots = 1);
 
 // ---- Pillow layer ------------------------------------------------------------------------------
 
 struct PillowLayer {
   int32_t grid_nodes = 0;             // nodes [0, grid_nodes) are grid nodes, the rest outer copies
-  std::vector<int32_t> outer;         // per grid node: its outer copy, -1 off the boundary
+  std::vector<int32_t> outer;         // per grid node: its point's outer copy, -1 off the boundary
   std::vector<uint8_t> speaks;        // per outer copy n, at n - grid_nodes: its point is owned
   std::vector<int32_t> boundary_hex;  // per boundary face: its pillow hex
 
   bool speaks_for(int32_t n) const { return speaks[size_t(n - grid_nodes)] != 0; }
 };
 
-// Appends to mesh (the grid hexes') an outer copy of each boundary grid node, in grid order (so
-// every node stays in global-id order; id = point count + the grid node's id), and a hex on each
-// boundary face, the face at its bottom and the copies on top (id = cell count + the face's gid).
-// The copies are fixed, every other node free.
-PillowLayer add_pillow_layer(const GridSize& s, const CellBox& owned,
+// Appends to mesh (the grid hexes') an outer copy of each grid point with boundary nodes, in grid
+// order (so every node stays in global-id order; id = slots x point count + the point's index),
+// shared by the nodes of every material there, and a hex on each boundary face, the face at its
+// bottom and the copies on top (id = cell count + the face's gid): an interface between two
+// materials gets a hex on each side. The copies are fixed, every other node free.
+PillowLayer add_pillow_layer(const GridSize& s, const CellBox& owned, int slots,
                              const std::vector<std::array<int, 3>>& ijk, const BoundaryFaces& faces,
                              HexMesh& mesh);
 

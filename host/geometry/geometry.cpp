@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "geometry/image_geometry.hpp"
 #include "geometry/stl_geometry.hpp"
 #include "util/errors.hpp"
 #include "util/input_file.hpp"
@@ -615,6 +616,11 @@ Geometry parse_geometry(const std::string& text, const std::string& origin) {
   return g;
 }
 
+bool is_image_path(const std::string& path) {
+  const std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
+  return ext == ".npy" || ext == ".NPY";
+}
+
 Geometry load_geometry(const std::string& path, const GeometryOptions& options) {
   const std::string ext = path.size() >= 4 ? path.substr(path.size() - 4) : "";
   if (ext == ".stl" || ext == ".STL") {
@@ -622,6 +628,7 @@ Geometry load_geometry(const std::string& path, const GeometryOptions& options) 
     surface.feature_angle = options.feature_angle;
     return stl_geometry(read_stl(path), surface);
   }
+  if (is_image_path(path)) return image_geometry(read_npy_labels(path), options.image);
   return parse_geometry(read_input_file(path, kMaxSpecBytes), path);
 }
 

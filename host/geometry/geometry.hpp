@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -27,6 +28,8 @@ struct HostPhi {
   virtual std::vector<double> phi_on_grid(const GridAxes& axes, double band) const;
 };
 
+struct LabelImage;  // geometry/image_geometry.hpp
+
 // A part: what it is on a device (buffers), what its surfaces are called, where it lies. Every
 // question generation asks goes through the methods below; a kind only fills the fields.
 struct Geometry {
@@ -34,6 +37,9 @@ struct Geometry {
   std::string origin;                      // where it came from (a path), for messages
   GeometryBuffers buffers;                 // what the kernels evaluate (kernels/common/geometry.h)
   std::shared_ptr<const HostPhi> host_phi;  // null: phi from the buffers
+  // A labelled image's materials (several blocks, interfaces between regions); null for a part of
+  // one material, whose cells phi classifies.
+  std::shared_ptr<const LabelImage> image;
   std::vector<std::string> surface_names;  // by surface id
   std::array<double, 3> lo{}, hi{};        // bounding box of the volume
   // Analytic volume where known (one primitive, or "volume" in the file): for checks only; the
@@ -65,12 +71,25 @@ struct Geometry {
 // distance from the origin, and files over 16 MiB.
 Geometry parse_geometry(const std::string& text, const std::string& origin);
 
+// A labelled image's options (geometry/image_geometry.hpp).
+struct ImageOptions {
+  double voxel_size = 1;
+  std::array<double, 3> origin{0, 0, 0};  // where voxel (0, 0, 0)'s low corner lies
+  bool has_void = true;                   // --void none: every label is a material
+  int32_t void_label = 0;
+  std::vector<int32_t> remove;  // labels that become void
+  int64_t min_island = 8;       // smaller face-connected pieces of one label join their surroundings
+};
+
 struct GeometryOptions {
   double feature_angle = 35;  // STL: an edge is sharp (a curve) beyond this dihedral angle
+  ImageOptions image;         // .npy
 };
-// A part from a file, by extension: .stl a triangle surface (geometry/stl_geometry.hpp), anything
-// else a JSON spec.
+// A part from a file, by extension: .stl a triangle surface (geometry/stl_geometry.hpp), .npy a
+// labelled image (geometry/image_geometry.hpp), anything else a JSON spec.
 Geometry load_geometry(const std::string& path, const GeometryOptions& options = {});
+// Whether load_geometry reads `path` as a labelled image (.npy).
+bool is_image_path(const std::string& path);
 
 // The built-in default part (README's main job): a block with a cylindrical hole and a
 // torus-shaped rim around it, a high-curvature feature like the paper's Fig. 3.

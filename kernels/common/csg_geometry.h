@@ -232,10 +232,9 @@ HS_INLINE double hs_geom_face(HS_GLOBAL const double *prog, int count, int surfa
   return 0.0;
 }
 
-/* Projection onto the CSG geometry. hs_project_phi: Newton along grad phi onto phi = 0, the
- * volume's boundary. hs_project_faces: least-norm Gauss-Newton p -= J^T (J J^T)^-1 f onto
- * m = 1..3 face functions at once (one face, a curve, a vertex). Both return 1 when the point
- * reached the rule's tol, 0 when the steps ran out or the step had no solution. */
+/* Newton along grad phi onto phi = 0, the volume's boundary: 1 when the point reached the rule's
+ * tol, 0 when the steps ran out or the step had no solution. (Onto one to three face functions at
+ * once: geometry.h, hs_project_face_functions.) */
 HS_INLINE int hs_project_phi(HS_GLOBAL const double *prog, int count, hs_projection_rule rule,
                              double p[3]) {
   for (int it = 0; it < rule.steps; ++it) {
@@ -248,64 +247,6 @@ HS_INLINE int hs_project_phi(HS_GLOBAL const double *prog, int count, hs_project
     p[0] -= phi * g[0] / g2;
     p[1] -= phi * g[1] / g2;
     p[2] -= phi * g[2] / g2;
-  }
-  return 0;
-}
-
-/* Solves (J J^T) y = f for the first m (1..3) rows of J by Cramer's rule; 0 where J J^T is
- * singular by the rule's det_rel. */
-HS_INLINE int hs_gram_solve(double J[3][3], const double f[3], int m, double det_rel, double y[3]) {
-  double A[3][3];
-  for (int r = 0; r < m; ++r)
-    for (int c = 0; c < m; ++c) A[r][c] = J[r][0] * J[c][0] + J[r][1] * J[c][1] + J[r][2] * J[c][2];
-  if (m == 1) {
-    if (!(A[0][0] > det_rel * A[0][0])) return 0;
-    y[0] = f[0] / A[0][0];
-    return 1;
-  }
-  if (m == 2) {
-    const double det = A[0][0] * A[1][1] - A[0][1] * A[1][0];
-    if (!(det > det_rel * (A[0][0] * A[1][1]))) return 0;
-    y[0] = (f[0] * A[1][1] - A[0][1] * f[1]) / det;
-    y[1] = (A[0][0] * f[1] - f[0] * A[1][0]) / det;
-    return 1;
-  }
-  const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
-                     A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
-                     A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
-  if (!(det > det_rel * (A[0][0] * A[1][1] * A[2][2]))) return 0;
-  for (int col = 0; col < 3; ++col) {
-    double B[3][3];
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) B[r][c] = c == col ? f[r] : A[r][c];
-    y[col] = (B[0][0] * (B[1][1] * B[2][2] - B[1][2] * B[2][1]) -
-              B[0][1] * (B[1][0] * B[2][2] - B[1][2] * B[2][0]) +
-              B[0][2] * (B[1][0] * B[2][1] - B[1][1] * B[2][0])) /
-             det;
-  }
-  return 1;
-}
-
-HS_INLINE int hs_project_faces(HS_GLOBAL const double *prog, int count, const int *ids, int m,
-                               hs_projection_rule rule, double p[3]) {
-  for (int it = 0; it < rule.steps; ++it) {
-    double f[3], J[3][3], y[3];
-    int far = 0;
-    for (int r = 0; r < m; ++r) {
-      f[r] = hs_geom_face(prog, count, ids[r], p, J[r]);
-      far |= f[r] > rule.tol || f[r] < -rule.tol;
-    }
-    if (!far) return 1;
-    if (!hs_gram_solve(J, f, m, rule.det_rel, y)) return 0;
-    for (int c = 0; c < 3; ++c) {
-      if (rule.summed) {
-        double step = J[0][c] * y[0];
-        for (int r = 1; r < m; ++r) step += J[r][c] * y[r];
-        p[c] -= step;
-      } else {
-        for (int r = 0; r < m; ++r) p[c] -= J[r][c] * y[r];
-      }
-    }
   }
   return 0;
 }

@@ -19,15 +19,20 @@
  *                          surfaces, feature curves and vertices; exact closest points, so the
  *                          projection rule does not apply. Its phi here is the unsigned distance:
  *                          inside/outside (winding numbers) is the host's (Geometry::host_phi),
- *                          and only generation asks it. */
+ *                          and only generation asks it.
+ *   HS_GEOMETRY_LABELS     label_geometry.h (a labelled image): smoothed indicator lattices;
+ *                          surfaces are the interfaces between two regions. Generation takes the
+ *                          cells' materials from the image (host), so its phi is only the box's. */
 #ifndef HEXSMOOTH_GEOMETRY_H
 #define HEXSMOOTH_GEOMETRY_H
 
 #include "csg_geometry.h"
+#include "label_geometry.h"
 #include "triangle_geometry.h"
 
 #define HS_GEOMETRY_CSG 0
 #define HS_GEOMETRY_TRIANGLES 1
+#define HS_GEOMETRY_LABELS 2
 
 typedef struct {
   int kind;
@@ -56,7 +61,63 @@ HS_INLINE double hs_geometry_phi(const hs_geometry *g, const double p[3], double
                                  int *surface) {
   if (g->kind == HS_GEOMETRY_TRIANGLES)
     return hs_tri_unsigned_distance(g->reals, g->ints, p, grad, surface);
+  if (g->kind == HS_GEOMETRY_LABELS) return hs_label_phi(g->reals, p, grad, surface);
   return hs_geom_eval(g->reals, g->count, p, grad, surface);
+}
+
+/* A surface's smooth face function (a distance near the surface) with its gradient: CSG's
+ * primitive faces, an image's interfaces. */
+HS_INLINE double hs_geometry_face_function(const hs_geometry *g, int surface, const double p[3],
+                                           double grad[3]) {
+  if (g->kind == HS_GEOMETRY_LABELS) return hs_label_face(g->reals, g->ints, surface, p, grad);
+  return hs_geom_face(g->reals, g->count, surface, p, grad);
+}
+
+/* Least-norm Gauss-Newton p -= J^T (J J^T)^-1 f onto m = 1..3 face functions at once (one face, a
+ * curve, a vertex): 1 when the point reached the rule's tol, 0 when the steps ran out or the step
+ * had no solution. */
+HS_INLINE int hs_project_face_functions(const hs_geometry *g, const int *ids, int m,
+                                        hs_projection_rule rule, double p[3]) {
+  for (int it = 0; it < rule.steps; ++it) {
+    double f[3], J[3][3], y[3];
+    int far = 0;
+    for (int r = 0; r < m; ++r) {
+      f[r] = hs_geometry_face_function(g, ids[r], p, J[r]);
+      far |= f[r] > rule.tol || f[r] < -rule.tol;
+    }
+    if (!far) return 1;
+    if (!hs_gram_solve(J, f, m, rule.det_rel, y)) return 0;
+    for (int c = 0; c < 3; ++c) {
+      if (rule.summed) {
+        double step = J[0][c] * y[0];
+        for (int r = 1; r < m; ++r) step += J[r][c] * y[r];
+        p[c] -= step;
+      } else {
+        for (int r = 0; r < m; ++r) p[c] -= J[r][c] * y[r];
+      }
+    }
+  }
+  return 0;
+}
+
+/* Labels (label_geometry.h): a curve or vertex restricted to where its regions lie: where the
+ * point lands in another region, onto the vertex where the curve ends. A surface node slides on:
+ * where it lands beyond its interface's regions, onto the interface between the region it is in
+ * and the nearer of its own (as CSG's Newton on the whole phi slides onto the next face), at most
+ * three times. */
+HS_INLINE int hs_label_project_restricted(const hs_geometry *g, const int *ids, int m,
+                                          hs_projection_rule rule, double p[3]) {
+  int cur[3];
+  for (int r = 0; r < m; ++r) cur[r] = ids[r];
+  const int slide = m == 1;
+  for (;;) {
+    const int last = slide ? m - 1 : 0;
+    if (!hs_project_face_functions(g, cur + last, slide ? 1 : m, rule, p)) return 0;
+    if (m == 3) return 1;
+    const int add = hs_label_worst_violation(g->reals, g->ints, cur, m, rule.tol, p);
+    if (add < 0) return 1;
+    cur[m++] = add;
+  }
 }
 
 /* Triangles: the distance to the patch's closest point (never negative). */
@@ -72,7 +133,7 @@ HS_INLINE double hs_geometry_surface_distance(const hs_geometry *g, int surface,
     if (len > 0.0) grad[0] = d[0] / len, grad[1] = d[1] / len, grad[2] = d[2] / len;
     return len;
   }
-  return hs_geom_face(g->reals, g->count, surface, p, grad);
+  return hs_geometry_face_function(g, surface, p, grad);
 }
 
 HS_INLINE int hs_geometry_project_boundary(const hs_geometry *g, hs_projection_rule rule,
@@ -81,20 +142,24 @@ HS_INLINE int hs_geometry_project_boundary(const hs_geometry *g, hs_projection_r
     const int all = -1;
     return hs_tri_project(g->reals, g->ints, &all, 1, p);
   }
+  if (g->kind == HS_GEOMETRY_LABELS) return 0; /* no one boundary: project onto an interface */
   return hs_project_phi(g->reals, g->count, rule, p);
 }
 
 HS_INLINE int hs_geometry_project(const hs_geometry *g, const int *ids, int m,
                                   hs_projection_rule rule, double p[3]) {
   if (g->kind == HS_GEOMETRY_TRIANGLES) return hs_tri_project(g->reals, g->ints, ids, m, p);
-  return hs_project_faces(g->reals, g->count, ids, m, rule, p);
+  if (g->kind == HS_GEOMETRY_LABELS) return hs_label_project_restricted(g, ids, m, rule, p);
+  return hs_project_face_functions(g, ids, m, rule, p);
 }
 
 /* CSG: Newton on the whole phi rather than on the surface's face function, so that a node near
- * where its face ends stays on the part's boundary. Triangles: the patch's closest point. */
+ * where its face ends stays on the part's boundary. Triangles: the patch's closest point. Labels:
+ * the interface's own function (there is no one phi of all interfaces). */
 HS_INLINE int hs_geometry_relax_surface(const hs_geometry *g, int surface, hs_projection_rule rule,
                                         double p[3]) {
   if (g->kind == HS_GEOMETRY_TRIANGLES) return hs_tri_project(g->reals, g->ints, &surface, 1, p);
+  if (g->kind == HS_GEOMETRY_LABELS) return hs_label_project_restricted(g, &surface, 1, rule, p);
   return hs_geometry_project_boundary(g, rule, p);
 }
 
@@ -103,6 +168,10 @@ HS_INLINE void hs_geometry_surface_normal(const hs_geometry *g, int surface, con
   int active;
   if (g->kind == HS_GEOMETRY_TRIANGLES) {
     if (!hs_tri_normal(g->reals, g->ints, surface, p, n)) n[0] = n[1] = n[2] = 0.0;
+    return;
+  }
+  if (g->kind == HS_GEOMETRY_LABELS) {
+    hs_label_face(g->reals, g->ints, surface, p, n);
     return;
   }
   hs_geom_eval(g->reals, g->count, p, n, &active);
@@ -115,8 +184,8 @@ HS_INLINE void hs_geometry_curve_direction(const hs_geometry *g, int sa, int sb,
     return;
   }
   double ga[3], gb[3];
-  hs_geom_face(g->reals, g->count, sa, p, ga);
-  hs_geom_face(g->reals, g->count, sb, p, gb);
+  hs_geometry_face_function(g, sa, p, ga);
+  hs_geometry_face_function(g, sb, p, gb);
   t[0] = ga[1] * gb[2] - ga[2] * gb[1];
   t[1] = ga[2] * gb[0] - ga[0] * gb[2];
   t[2] = ga[0] * gb[1] - ga[1] * gb[0];

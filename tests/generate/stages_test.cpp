@@ -132,7 +132,7 @@ struct PillowedBlock {
   OverlayGrid grid = hand_grid(5, block({1, 1, 1}, {4, 4, 4}));
   GridHexes hexes = build_grid_hexes(grid, CellBox::whole(grid.size), CellBox::whole(grid.size));
   PillowLayer pillow =
-      add_pillow_layer(grid.size, CellBox::whole(grid.size), hexes.ijk, hexes.faces, hexes.mesh);
+      add_pillow_layer(grid.size, CellBox::whole(grid.size), 1, hexes.ijk, hexes.faces, hexes.mesh);
 };
 
 TEST(PillowLayer, OneHexOnEachBoundaryFaceWithTheCopiesOnTop) {
@@ -219,7 +219,7 @@ struct ClassifiedBox {
   OverlayGrid grid = build_overlay_grid(g, size);
   GridHexes hexes = build_grid_hexes(grid, CellBox::whole(size), CellBox::whole(size));
   PillowLayer pillow =
-      add_pillow_layer(size, CellBox::whole(size), hexes.ijk, hexes.faces, hexes.mesh);
+      add_pillow_layer(size, CellBox::whole(size), 1, hexes.ijk, hexes.faces, hexes.mesh);
   Classification c = classify_boundary(g, size.h, hexes.mesh, hexes.faces, pillow);
 };
 
