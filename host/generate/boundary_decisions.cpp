@@ -59,6 +59,22 @@ void for_each_projected_node(const BoundaryView& b, const Classification& c, int
   }
 }
 
+// Of a node's surfaces, the one its grid point is nearest to (ties: the lower id): where a
+// crowded node of an image goes, rather than its main surface by count, which may put it back on
+// the curve beside the node that kept it.
+int nearest_surface(const BoundaryView& b, const SurfaceCounts& around, int32_t n) {
+  int best = around.begin()->first;
+  double best_d2 = -1;
+  for (const auto& [surface, count] : around) {
+    double p[3] = {b.mesh.x[n], b.mesh.y[n], b.mesh.z[n]};
+    const double p0[3] = {p[0], p[1], p[2]};
+    if (!project_onto_faces(b.g, b.h, &surface, 1, p)) continue;
+    const double d2 = dist2(p, p0);
+    if (best_d2 < 0 || d2 < best_d2) best_d2 = d2, best = surface;
+  }
+  return best;
+}
+
 }  // namespace
 
 std::vector<VertexCandidate> vertex_candidates(const BoundaryView& b, const Classification& c) {
@@ -139,19 +155,23 @@ int keep_one_node_per_curve_point(const GenerationScope& scope, const BoundaryVi
   const std::set<int64_t> crowded =
       crowded_curve_nodes(gather_records(scope, curve_candidates(b, c)), b.h);
   int changed = 0;
-  for (int32_t n = b.pillow.grid_nodes; n < b.mesh.num_nodes(); ++n)
-    if (c.level[n] == 2 && crowded.count(b.mesh.node_gid[n])) c.level[n] = 1, ++changed;
+  for (int32_t n = b.pillow.grid_nodes; n < b.mesh.num_nodes(); ++n) {
+    if (c.level[n] != 2 || !crowded.count(b.mesh.node_gid[n])) continue;
+    c.level[n] = 1, ++changed;
+    if (b.g.image) c.around[n] = {{nearest_surface(b, c.around[n], n), 1}};
+  }
   return changed;
 }
 
 void CurveQuad::put(BytePacker& out) const {
-  out.put(face_gid);
+  out.put(face_gid), out.put(surface);
   for (const QuadCorner& q : corners) out.put(q.gid), out.put(q.level), out.put(q.curve);
 }
 
 CurveQuad CurveQuad::get(ByteUnpacker& in) {
   CurveQuad quad;
   quad.face_gid = in.get<int64_t>();
+  quad.surface = in.get<int32_t>();
   for (QuadCorner& q : quad.corners) {
     q.gid = in.get<int64_t>();
     q.level = in.get<int>();
@@ -169,6 +189,7 @@ std::vector<CurveQuad> quads_with_curve_nodes(const BoundaryView& b, const Class
     if (!curve) continue;
     CurveQuad quad;
     quad.face_gid = b.faces.gid[f];
+    quad.surface = c.face_surface[f];
     for (int a = 0; a < 4; ++a) {
       const int32_t o = b.pillow.outer[b.faces.nodes[f][a]];
       quad.corners[a] = {b.mesh.node_gid[o], c.level[o], curve_key(c, o)};
@@ -178,17 +199,21 @@ std::vector<CurveQuad> quads_with_curve_nodes(const BoundaryView& b, const Class
   return mine;
 }
 
-std::map<int64_t, int> unwrap_quads(const std::vector<CurveQuad>& all) {
+Unwrapped unwrap_quads(const std::vector<CurveQuad>& all) {
   std::map<int64_t, std::array<int64_t, 4>> quads;  // face gid -> its outer nodes' gids
-  std::map<int64_t, int> lv;                        // gid -> level
+  std::map<int64_t, int32_t> quad_surface;           // face gid -> its surface
+  Unwrapped out;
+  std::map<int64_t, int>& lv = out.level;            // gid -> level
   std::map<int64_t, std::array<int, 2>> key_of;     // gid -> its two main surfaces
-  for (const CurveQuad& quad : all)
+  for (const CurveQuad& quad : all) {
+    quad_surface[quad.face_gid] = quad.surface;
     for (int a = 0; a < 4; ++a) {
       const QuadCorner& q = quad.corners[a];
       quads[quad.face_gid][a] = q.gid;
       lv[q.gid] = q.level;
       key_of[q.gid] = q.curve;
     }
+  }
   for (bool changed = true; changed;) {
     changed = false;
     for (const auto& [f, q] : quads)
@@ -197,20 +222,23 @@ std::map<int64_t, int> unwrap_quads(const std::vector<CurveQuad>& all) {
         if (lv[mid] != 2 || lv[prev] < 2 || lv[next] < 2) continue;
         const bool prev_on = lv[prev] == 3 || key_of[prev] == key_of[mid];
         const bool next_on = lv[next] == 3 || key_of[next] == key_of[mid];
-        if (prev_on && next_on) lv[mid] = 1, changed = true;
+        if (prev_on && next_on) lv[mid] = 1, out.surface[mid] = quad_surface[f], changed = true;
       }
   }
-  return lv;
+  return out;
 }
 
 int unwrap_quads_around_curves(const GenerationScope& scope, const BoundaryView& b,
                                Classification& c) {
-  const std::map<int64_t, int> lv =
-      unwrap_quads(gather_records(scope, quads_with_curve_nodes(b, c)));
+  const Unwrapped u = unwrap_quads(gather_records(scope, quads_with_curve_nodes(b, c)));
   int changed = 0;
   for (int32_t n = b.pillow.grid_nodes; n < b.mesh.num_nodes(); ++n) {
-    const auto it = lv.find(b.mesh.node_gid[n]);
-    if (it != lv.end() && it->second != c.level[n]) c.level[n] = it->second, ++changed;
+    const int64_t gid = b.mesh.node_gid[n];
+    const auto it = u.level.find(gid);
+    if (it == u.level.end() || it->second == c.level[n]) continue;
+    c.level[n] = it->second, ++changed;
+    const auto s = u.surface.find(gid);
+    if (b.g.image && s != u.surface.end()) c.around[n] = {{s->second, 1}};
   }
   return changed;
 }

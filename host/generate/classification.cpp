@@ -40,26 +40,25 @@ std::vector<int32_t> interface_surfaces(const LabelImage& im, const BoundaryFace
   return surface;
 }
 
-// An image's surfaces around a node are interfaces between regions, and three regions meeting on
-// a triple line bring three interfaces of which any two define the line: only those that join
-// regions not yet joined count (in surface id order), so the level is the regions less one.
-void keep_independent_interfaces(const Geometry& g, SurfaceCounts& around) {
+// An image's surfaces around a node are interfaces between the regions there, and three regions
+// meeting on a triple line bring three interfaces of which any two define the line. So that every
+// node of one curve or vertex names it alike, the node's surfaces become those between its lowest
+// region and each other one (the regions less one of them: the level), each with the faces of the
+// interfaces that other region has around the node.
+void canonical_interfaces(const Geometry& g, SurfaceCounts& around) {
   const int32_t* pairs = g.buffers.ints.data() + HS_LABEL_HEADER_INTS;
-  std::map<int, int> parent;
-  auto root = [&](int r) {
-    parent.emplace(r, r);
-    while (parent[r] != r) r = parent[r];
-    return r;
-  };
-  for (auto it = around.begin(); it != around.end();) {
-    const int a = root(pairs[2 * it->first]), b = root(pairs[2 * it->first + 1]);
-    if (a == b) {
-      it = around.erase(it);
-    } else {
-      parent[a] = b;
-      ++it;
-    }
+  std::map<int, int> faces_of_region;  // region -> faces around the node that it has
+  for (const auto& [surface, count] : around)
+    for (int e = 0; e < 2; ++e) faces_of_region[pairs[2 * surface + e]] += count;
+  if (faces_of_region.size() <= 2) return;
+  const int lowest = faces_of_region.begin()->first;
+  SurfaceCounts canonical;
+  for (const auto& [region, count] : faces_of_region) {
+    if (region == lowest) continue;
+    const int surface = g.image->surface(lowest, region);
+    if (surface >= 0) canonical[surface] += count;
   }
+  around = std::move(canonical);
 }
 
 }  // namespace
@@ -69,13 +68,11 @@ Classification classify_boundary(const Geometry& g, double h, const HexMesh& mes
   Classification c;
   c.face_surface = g.image ? interface_surfaces(*g.image, faces) : face_surfaces(g, h, mesh, faces);
   c.around.resize(mesh.num_nodes());
-  for (size_t b = 0; b < faces.size(); ++b) {
-    if (faces.beyond[b] >= 0 && faces.beyond[b] < faces.material[b]) continue;  // counted once
+  for (size_t b = 0; b < faces.size(); ++b)
     for (int32_t n : faces.nodes[b]) ++c.around[pillow.outer[n]][c.face_surface[b]];
-  }
   c.level.assign(mesh.num_nodes(), 0);
   for (int32_t n = pillow.grid_nodes; n < mesh.num_nodes(); ++n) {
-    if (g.image) keep_independent_interfaces(g, c.around[n]);
+    if (g.image) canonical_interfaces(g, c.around[n]);
     c.level[n] = std::min<int>(3, int(c.around[n].size()));
   }
   return c;

@@ -214,6 +214,7 @@ struct QuadCorner {
 };
 struct CurveQuad {
   int64_t face_gid;
+  int32_t surface;                    // the face's
   std::array<QuadCorner, 4> corners;  // in the face's order
   void put(BytePacker& out) const;
   static CurveQuad get(ByteUnpacker& in);
@@ -221,10 +222,17 @@ struct CurveQuad {
 
 std::vector<CurveQuad> quads_with_curve_nodes(const BoundaryView& b, const Classification& c);
 // Quads in face gid order until nothing changes: a curve node whose two quad neighbours are on its
-// curve (or vertices) becomes a surface node. Returns every corner's level (by gid) after that.
-std::map<int64_t, int> unwrap_quads(const std::vector<CurveQuad>& all);
+// curve (or vertices) becomes a surface node. Returns every corner's level (by gid) after that,
+// and for the nodes that became surface nodes the surface of the quad that made them.
+struct Unwrapped {
+  std::map<int64_t, int> level;
+  std::map<int64_t, int32_t> surface;
+};
+Unwrapped unwrap_quads(const std::vector<CurveQuad>& all);
 // A boundary quad must not wrap around a curve: with three of its nodes on one curve it would
-// fold across the edge once projected. Returns how many of this rank's nodes changed level.
+// fold across the edge once projected. Returns how many of this rank's nodes changed level. On an
+// image the node becomes a node of that quad's surface (an interface's main surface by count would
+// put it back on the curve, where an interface meets the box or two others).
 int unwrap_quads_around_curves(const GenerationScope& scope, const BoundaryView& b,
                                Classification& c);
 

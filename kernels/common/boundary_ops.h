@@ -38,31 +38,39 @@ HS_INLINE hs_projection_rule hs_relax_rule(double scale) {
   return rule;
 }
 
-/* Puts p back on a surface node's surface or a curve node's curve; other kinds stay where they
- * are. */
-/* Pulls p back to within HS_FREED_BOUND * scale of surface sa (a freed node). */
-HS_INLINE void hs_bound_to_surface(const hs_geometry *geom, int sa, hs_projection_rule rule,
-                                   double scale, double p[3]) {
+/* Pulls p back to within HS_FREED_BOUND * scale of surface sa (a freed node); 0 where the
+ * projection failed (p unbounded). */
+HS_INLINE int hs_bound_to_surface(const hs_geometry *geom, int sa, hs_projection_rule rule,
+                                  double scale, double p[3]) {
   double q[3] = {p[0], p[1], p[2]};
-  if (!hs_geometry_relax_surface(geom, sa, rule, q)) return;
+  if (!hs_geometry_relax_surface(geom, sa, rule, q)) return 0;
   const double d[3] = {p[0] - q[0], p[1] - q[1], p[2] - q[2]};
   const double len = hs_sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), bound = HS_FREED_BOUND * scale;
-  if (!(len > bound)) return;
+  if (!(len > bound)) return 1;
   const double t = bound / len;
   p[0] = q[0] + t * d[0], p[1] = q[1] + t * d[1], p[2] = q[2] + t * d[2];
+  return 1;
 }
 
-HS_INLINE void hs_relax(const hs_geometry *geom, int kind, int sa, int sb, double scale,
-                        double p[3]) {
+/* Puts p back on a surface node's surface or a curve node's curve (a freed node within its bound);
+ * other kinds stay where they are. Returns 0 where the projection failed. The caller drops such a point only for an image's
+ * interfaces, whose fields are flat far from them (label_geometry.h); the other kinds keep what
+ * they always did with it, and their bits. */
+HS_INLINE int hs_relax(const hs_geometry *geom, int kind, int sa, int sb, double scale,
+                       double p[3]) {
   const hs_projection_rule rule = hs_relax_rule(scale);
-  if (kind == HS_KIND_FREED) {
-    hs_bound_to_surface(geom, sa, rule, scale, p);
-  } else if (kind == HS_KIND_SURFACE) {
-    hs_geometry_relax_surface(geom, sa, rule, p);
-  } else if (kind == HS_KIND_CURVE) {
+  if (kind == HS_KIND_FREED) return hs_bound_to_surface(geom, sa, rule, scale, p);
+  if (kind == HS_KIND_SURFACE) return hs_geometry_relax_surface(geom, sa, rule, p);
+  if (kind == HS_KIND_CURVE) {
     const int ids[2] = {sa, sb};
-    hs_geometry_project(geom, ids, 2, rule, p);
+    return hs_geometry_project(geom, ids, 2, rule, p);
   }
+  return 1;
+}
+
+/* Whether a point whose relax failed is not to be used (see hs_relax). */
+HS_INLINE int hs_drop_unrelaxed(const hs_geometry *geom, int relaxed) {
+  return !relaxed && geom->kind == HS_GEOMETRY_LABELS;
 }
 
 /* Laplacian target of a node of any kind: the mean of its neighbours on its entity (volume: all
@@ -83,7 +91,8 @@ HS_INLINE void hs_entity_laplace_target(HS_GLOBAL const double *x, HS_GLOBAL con
     hs_laplace_target(x, y, z, nn_offsets, nn_nodes, node, p);
   else
     hs_laplace_target(x, y, z, gn_offsets, gn_nodes, node, p);
-  hs_relax(geom, kind, sa, sb, hs_sqrt(edge2), p);
+  if (hs_drop_unrelaxed(geom, hs_relax(geom, kind, sa, sb, hs_sqrt(edge2), p)))
+    p[0] = x[node], p[1] = y[node], p[2] = z[node];  /* the node stays */
 }
 
 /* The unit directions a node may move in at p: x, y, z for a volume node; two orthogonal ones of
@@ -145,7 +154,7 @@ HS_INLINE int hs_entity_gradient(HS_NODE_MESH_PARAMS, const hs_geometry *geom, i
   double dir[3] = {0.0, 0.0, 0.0};
   for (int k = 0; k < m; ++k) {
     double q[3] = {p0[0] + eps * t[k][0], p0[1] + eps * t[k][1], p0[2] + eps * t[k][2]};
-    hs_relax(geom, kind, sa, sb, alpha_max, q);
+    if (hs_drop_unrelaxed(geom, hs_relax(geom, kind, sa, sb, alpha_max, q))) continue;
     int neg;
     const double gk =
         (hs_node_objective(HS_NODE_MESH_ARGS, node, q[0], q[1], q[2], s_t, mode, &neg) - *f0) / eps;
@@ -171,10 +180,11 @@ HS_INLINE int hs_entity_line_search(HS_NODE_MESH_PARAMS, const hs_geometry *geom
   double alpha = alpha_max;
   for (int s = 0; s < steps; ++s) {
     double q[3] = {x0 + alpha * d[0], y0 + alpha * d[1], z0 + alpha * d[2]};
-    hs_relax(geom, kind, sa, sb, alpha_max, q);
+    const int relaxed = hs_relax(geom, kind, sa, sb, alpha_max, q);
     int neg;
     const double f = hs_node_objective(HS_NODE_MESH_ARGS, node, q[0], q[1], q[2], s_t, mode, &neg);
-    if ((neg <= neg0 || mode == HS_OBJECTIVE_UNTANGLE) && f > best) {
+    if ((neg <= neg0 || mode == HS_OBJECTIVE_UNTANGLE) && f > best &&
+        !hs_drop_unrelaxed(geom, relaxed)) {
       best = f;
       p[0] = q[0], p[1] = q[1], p[2] = q[2];
       moved = 1;

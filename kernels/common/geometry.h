@@ -78,7 +78,11 @@ HS_INLINE double hs_geometry_face_function(const hs_geometry *g, int surface, co
  * had no solution. */
 HS_INLINE int hs_project_face_functions(const hs_geometry *g, const int *ids, int m,
                                         hs_projection_rule rule, double p[3]) {
+  const double p0[3] = {p[0], p[1], p[2]};
   for (int it = 0; it < rule.steps; ++it) {
+    /* An image's fields are flat far from their interfaces, where a step can go anywhere: a
+     * projection that strays beyond two voxels has lost its interface. */
+    if (g->kind == HS_GEOMETRY_LABELS && hs_label_strayed(g->reals, p0, p)) return 0;
     double f[3], J[3][3], y[3];
     int far = 0;
     for (int r = 0; r < m; ++r) {

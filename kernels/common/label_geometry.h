@@ -96,6 +96,12 @@ HS_INLINE double hs_label_face(HS_GLOBAL const double *reals, HS_GLOBAL const in
   return f / len;
 }
 
+/* Whether a projection from p0 has gone more than two voxels. */
+HS_INLINE int hs_label_strayed(HS_GLOBAL const double *reals, const double p0[3], const double p[3]) {
+  const double d[3] = {p[0] - p0[0], p[1] - p0[1], p[2] - p0[2]};
+  return !(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= 4.0 * reals[6] * reals[6]);
+}
+
 /* The surface between regions a and b, -1 for none. */
 HS_INLINE int hs_label_surface_between(HS_GLOBAL const int *ints, int a, int b) {
   const int slots = ints[3];
@@ -130,6 +136,8 @@ HS_INLINE int hs_label_worst_violation(HS_GLOBAL const double *reals, HS_GLOBAL 
     if (v > own_value) own_value = v, own = regions[q], own_grad[0] = g[0], own_grad[1] = g[1], own_grad[2] = g[2];
   }
   if (own < 0) return -1;
+  /* A box side runs on across every material: a node on it only leaves it past another side. */
+  const int one_side = m == 1 && regions[0] < slots && regions[1] >= slots;
   for (int side = 0; side < 6; ++side) { /* beyond the box's sides */
     int mine = 0;
     for (int q = 0; q < nr; ++q) mine |= regions[q] == slots + side;
@@ -137,7 +145,7 @@ HS_INLINE int hs_label_worst_violation(HS_GLOBAL const double *reals, HS_GLOBAL 
     const double beyond = (side & 1) ? p[a] - reals[3 + a] : reals[a] - p[a];
     if (!mine && beyond > most) most = beyond, worst = hs_label_surface_between(ints, own, slots + side);
   }
-  for (int c = 0; c < slots; ++c) { /* in a third material */
+  for (int c = 0; c < slots && !one_side; ++c) { /* in a third material */
     int mine = 0;
     for (int q = 0; q < nr; ++q) mine |= regions[q] == c;
     if (mine) continue;

@@ -331,16 +331,19 @@ TEST(Decisions, ACurvePointWithinAQuarterCellOfANearerOneIsCrowded) {
 TEST(Decisions, TheMiddleOfThreeCornersOnOneCurveBecomesASurfaceNode) {
   CurveQuad quad;
   quad.face_gid = 6;
+  quad.surface = 4;
   quad.corners = {QuadCorner{100, 2, {0, 1}}, QuadCorner{101, 2, {0, 1}},
                   QuadCorner{102, 2, {0, 1}}, QuadCorner{103, 1, {-1, -1}}};
   CurveQuad other = quad;  // a quad whose curve nodes are on two different curves
   other.face_gid = 12;
+  other.surface = 5;
   other.corners = {QuadCorner{200, 2, {0, 1}}, QuadCorner{201, 2, {0, 3}},
                    QuadCorner{202, 2, {0, 1}}, QuadCorner{203, 1, {-1, -1}}};
-  const std::map<int64_t, int> lv = unwrap_quads({quad, other});
+  const Unwrapped u = unwrap_quads({quad, other});
   const std::map<int64_t, int> want = {{100, 2}, {101, 1}, {102, 2}, {103, 1},
                                        {200, 2}, {201, 2}, {202, 2}, {203, 1}};
-  EXPECT_EQ(lv, want);
+  EXPECT_EQ(u.level, want);
+  EXPECT_EQ(u.surface, (std::map<int64_t, int32_t>{{101, 4}}));  // the quad that made it
 }
 
 // A second rank whose records are fixed bytes, after ours.
@@ -367,7 +370,7 @@ struct TwoRanks final : Communicator {
 TEST(Decisions, RecordsGatherInRankOrderAndReadBackWhole) {
   TwoRanks comm;
   BytePacker theirs;
-  CurveQuad q{18,
+  CurveQuad q{18, 7,
               {QuadCorner{1, 2, {3, 4}}, QuadCorner{5, 1, {-1, -1}}, QuadCorner{6, 3, {3, 4}},
                QuadCorner{7, 2, {4, 5}}}};
   q.put(theirs);
