@@ -32,7 +32,7 @@ hexsmooth_add_test(test_backend backend/opencl_test.cpp backend/sub_passes_test.
 hexsmooth_add_test(test_geometry geometry/geometry_test.cpp)
 hexsmooth_add_test(test_stl geometry/stl_reader_test.cpp geometry/triangle_geometry_test.cpp
                    geometry/triangle_surface_test.cpp geometry/triangle_opencl_test.cpp)
-hexsmooth_add_test(test_generate generate/generate_test.cpp generate/stages_test.cpp
+hexsmooth_add_test(test_generate generate/generate_test.cpp generate/stages_test.cpp generate/image_test.cpp
                    io/exodus_test.cpp io/pieces_test.cpp)
 hexsmooth_add_test(test_geometry_smoothing smooth/geometry_smoothing_test.cpp)
 hexsmooth_add_test(test_blocks io/blocks_test.cpp)

@@ -88,11 +88,17 @@ int run_quality(const QualityArgs& a) {
   if (!a.histogram_svg.empty()) TempOutput(a.histogram_svg).discard();
   if (!a.metrics.empty()) check_metrics_path(a.metrics);
   const HexMesh mesh = read_mesh(a.mesh);
-  const QualitySummary q = summarize(mesh, hex_scaled_jacobians(mesh), a.threshold);
-  if (a.json)
-    std::printf("%s\n", quality_json(q).c_str());
-  else
-    std::printf("%s: %s", a.mesh.c_str(), format_quality_table(q).c_str());
+  const std::vector<double> js = hex_scaled_jacobians(mesh);
+  const QualitySummary q = summarize(mesh, js, a.threshold);
+  const std::vector<BlockSummary> blocks = block_summaries(mesh, js);
+  if (a.json) {
+    std::string out = quality_json(q);
+    if (!blocks.empty()) out.insert(out.size() - 1, ", \"blocks\": " + blocks_json(blocks));
+    std::printf("%s\n", out.c_str());
+  } else {
+    std::printf("%s: %s%s", a.mesh.c_str(), format_quality_table(q).c_str(),
+                format_blocks(blocks).c_str());
+  }
   if (!a.histogram_svg.empty())
     write_text_atomically(a.histogram_svg, histogram_svg(base_name(a.mesh), q, nullptr));
   if (!a.metrics.empty()) write_metrics(a.metrics, mesh);

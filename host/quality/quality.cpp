@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 
 extern "C" {
+#include "common/hex_metrics.h"
 #include "common/hex_quality.h"
 }
 
@@ -94,6 +96,42 @@ QualitySummary summarize(const std::vector<int64_t>& hex_gid, int64_t nodes,
   std::partial_sort(all.begin(), all.begin() + keep, all.end(), worse);
   q.worst.assign(all.begin(), all.begin() + keep);
   return q;
+}
+
+std::vector<BlockSummary> block_summaries(const HexMesh& mesh, const std::vector<double>& js) {
+  const std::vector<ElementBlock> blocks = element_blocks(mesh);
+  if (blocks.size() < 2) return {};
+  std::vector<BlockSummary> out(blocks.size());
+  for (size_t b = 0; b < blocks.size(); ++b)
+    out[b].id = blocks[b].id, out[b].name = blocks[b].name, out[b].min_js = 1;
+  for (int32_t h = 0; h < mesh.num_hexes(); ++h) {
+    BlockSummary& b = out[size_t(block_of(mesh, h))];
+    double c[24];
+    mesh.hex_coords(h, c);
+    ++b.hexes;
+    b.min_js = std::min(b.min_js, js[size_t(h)]);
+    b.volume += hs_hex_volume(c);
+  }
+  return out;
+}
+
+std::string format_blocks(const std::vector<BlockSummary>& blocks) {
+  std::string s = blocks.empty() ? "" : "block  name                 hexes    min Js      volume\n";
+  char line[160];
+  for (const BlockSummary& b : blocks) {
+    std::snprintf(line, sizeof line, "%5lld  %-18s %8lld  %8.4f  %10.6g\n", (long long)b.id,
+                  b.name.c_str(), (long long)b.hexes, b.min_js, b.volume);
+    s += line;
+  }
+  return s;
+}
+
+std::string blocks_json(const std::vector<BlockSummary>& blocks) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const BlockSummary& b : blocks)
+    out.push_back({{"id", b.id}, {"name", b.name}, {"hexes", b.hexes}, {"min_js", b.min_js},
+                   {"volume", b.volume}});
+  return out.dump();
 }
 
 std::string format_quality_table(const QualitySummary& q) {

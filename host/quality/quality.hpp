@@ -36,6 +36,19 @@ QualitySummary summarize(const std::vector<int64_t>& hex_gid, int64_t nodes,
 QualitySummary combine(const std::vector<QualitySummary>& parts, int worst_count = 10);
 std::string histogram_label(int bin);
 
+// Per element block of a mesh of several (a labelled image's materials): its hexes, min Js and
+// volume (kernels/common/hex_metrics.h's hex volumes summed in hex order). Empty for one block.
+struct BlockSummary {
+  int64_t id = 0;
+  std::string name;
+  int64_t hexes = 0;
+  double min_js = 0, volume = 0;
+};
+std::vector<BlockSummary> block_summaries(const HexMesh& mesh, const std::vector<double>& js);
+// A table, and a JSON array, of the blocks.
+std::string format_blocks(const std::vector<BlockSummary>& blocks);
+std::string blocks_json(const std::vector<BlockSummary>& blocks);
+
 std::string format_quality_table(const QualitySummary& q);
 std::string format_before_after(const QualitySummary& before, const QualitySummary& after);
 std::string quality_json(const QualitySummary& q);

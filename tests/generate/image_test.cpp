@@ -1,0 +1,214 @@
+// Labelled images: the regions and interfaces of an image (geometry/image_geometry.hpp), the
+// multi-material mesh generation makes of it (a node per material at each interface point, a
+// pillow layer on both sides, one block per label), and `hexsmooth mesh IMAGE.npy` end to end.
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+#include "generate/hex_generator.hpp"
+#include "generate/phantoms.hpp"
+#include "geometry/image_geometry.hpp"
+#include "test_support.hpp"
+#include "util/errors.hpp"
+
+extern "C" {
+#include "common/boundary_ops.h"
+#include "common/hex_topology.h"
+}
+
+namespace hexsmooth {
+namespace {
+
+using test::json_line;
+using test::run_cli;
+
+LabelVolume tiny(const std::vector<int32_t>& labels, int nx, int ny, int nz) {
+  LabelVolume v;
+  v.nx = nx, v.ny = ny, v.nz = nz;
+  v.labels = labels;
+  v.origin = "tiny.npy";
+  return v;
+}
+
+TEST(ImageGeometry, MaterialsVoidAndTheirInterfaces) {
+  ImageOptions o;
+  o.min_island = 0;
+  const Geometry g = image_geometry(tiny({0, 3, 7, 3, 0, 7, 7, 3}, 2, 2, 2), o);
+  ASSERT_TRUE(g.image);
+  EXPECT_EQ(g.image->labels, (std::vector<int32_t>{3, 7}));
+  EXPECT_EQ(g.image->void_slot, 2);
+  // 3|7, 3|void, 3|six sides, 7|void, 7|six sides.
+  EXPECT_EQ(g.surfaces(), 1 + 1 + 6 + 1 + 6);
+  EXPECT_EQ(g.surface_names[0], "material_3|material_7");
+  EXPECT_EQ(g.surface_names[1], "material_3|void");
+  EXPECT_EQ(g.surface_names[2], "material_3|xmin");
+  EXPECT_EQ(g.image->surface(1, 0), 0);  // either order
+  EXPECT_EQ(g.volume, 6.0);
+
+  o.has_void = false;  // --void none: label 0 is a material
+  EXPECT_EQ(image_geometry(tiny({0, 3, 7, 3, 0, 7, 7, 3}, 2, 2, 2), o).image->labels,
+            (std::vector<int32_t>{0, 3, 7}));
+  o.has_void = true;
+  o.remove = {7};
+  const Geometry removed = image_geometry(tiny({0, 3, 7, 3, 0, 7, 7, 3}, 2, 2, 2), o);
+  EXPECT_EQ(removed.image->labels, (std::vector<int32_t>{3}));
+  EXPECT_EQ(removed.volume, 3.0);
+}
+
+TEST(ImageGeometry, NoMaterialOrABadVoxelSizeIsRefused) {
+  EXPECT_THROW_MSG(image_geometry(tiny({0, 0}, 2, 1, 1), {}), InputError, "tiny.npy: no material");
+  ImageOptions o;
+  o.remove = {5};
+  EXPECT_THROW_MSG(image_geometry(tiny({5, 0}, 2, 1, 1), o), InputError, "or removed");
+  o = {};
+  o.voxel_size = std::nan("");
+  EXPECT_THROW_MSG(image_geometry(tiny({1, 1}, 2, 1, 1), o), InputError, "--voxel-size");
+}
+
+TEST(ImageGeometry, SmallIslandsJoinWhatSurroundsThem) {
+  std::vector<int32_t> labels(27, 1);
+  labels[13] = 2;  // the centre voxel
+  ImageOptions o;
+  o.min_island = 2;
+  EXPECT_EQ(image_geometry(tiny(labels, 3, 3, 3), o).image->labels, (std::vector<int32_t>{1}));
+  o.min_island = 1;
+  EXPECT_EQ(image_geometry(tiny(labels, 3, 3, 3), o).image->labels,
+            (std::vector<int32_t>{1, 2}));
+}
+
+TEST(ImageGeometry, AVoxelPlaneIsItsInterfaceAndTheBoxBoundsIt) {
+  const LabelVolume v = test::phantom(12, [](double x, double, double) { return x < 6 ? 1 : 2; });
+  const Geometry g = image_geometry(v, {});
+  const hs_geometry view = g.buffers.view();
+  const int between = g.image->surface(0, 1);
+  for (double y : {0.3, 4.5, 7.25, 11.9}) {
+    const double p[3] = {6.0, y, 0.5 * y};
+    double grad[3];
+    EXPECT_NEAR(hs_geometry_face_function(&view, between, p, grad), 0.0, 1e-12);
+    EXPECT_NEAR(grad[0], 1.0, 1e-12);  // towards material 2, a unit vector
+  }
+  // A point of the interface's plane beyond the box's top slides onto the box's top.
+  double p[3] = {6.3, 5.0, 12.4};
+  ASSERT_TRUE(hs_geometry_relax_surface(&view, between, hs_relax_rule(1.0), p));
+  EXPECT_NEAR(p[2], 12.0, 1e-12);
+  // A curve node (the interface on the top) stays on both.
+  double q[3] = {6.3, 5.0, 12.4};
+  const int ids[2] = {between, g.image->surface(0, g.image->side_region(5))};
+  ASSERT_TRUE(hs_geometry_project(&view, ids, 2, hs_relax_rule(1.0), q));
+  EXPECT_NEAR(q[0], 6.0, 1e-9);
+  EXPECT_NEAR(q[2], 12.0, 1e-12);
+}
+
+// Faces of the mesh's hexes, by their sorted nodes: how many hexes and of which blocks.
+std::map<std::array<int32_t, 4>, std::vector<int32_t>> faces_of(const HexMesh& m) {
+  std::map<std::array<int32_t, 4>, std::vector<int32_t>> faces;
+  for (int32_t h = 0; h < m.num_hexes(); ++h)
+    for (int f = 0; f < 6; ++f) {
+      std::array<int32_t, 4> key;
+      for (int c = 0; c < 4; ++c) key[c] = m.hex_nodes[8 * h + hs_hex_faces[f][c]];
+      std::sort(key.begin(), key.end());
+      faces[key].push_back(block_of(m, h));
+    }
+  return faces;
+}
+
+TEST(ImageGeneration, OneBlockPerLabelConformalAcrossInterfaces) {
+  const Geometry g = image_geometry(test::ball_and_rod(14), {});
+  const GridSize size = size_grid(g, 1.0, 0);
+  const GeneratedMesh gen = generate_hex_mesh(g, size);
+  const HexMesh& m = gen.mesh;
+  ASSERT_EQ(m.sets.blocks.size(), 3u);
+  EXPECT_EQ(m.sets.blocks[1].id, 2);
+  EXPECT_EQ(m.sets.blocks[1].name, "material_2");
+  check_blocks(m);
+  int interface_faces = 0, outer_faces = 0;
+  for (const auto& [key, blocks] : faces_of(m)) {
+    ASSERT_LE(blocks.size(), 2u);  // no face of three hexes
+    if (blocks.size() == 2 && blocks[0] != blocks[1]) ++interface_faces;
+    if (blocks.size() == 1) ++outer_faces;
+  }
+  EXPECT_GT(interface_faces, 0);
+  // The only faces of one hex are on the box: 6 sides of 14 x 14 cells.
+  EXPECT_EQ(outer_faces, 6 * 14 * 14);
+  std::set<std::string> sets;
+  for (const SideSet& s : m.sets.side_sets) sets.insert(s.name);
+  EXPECT_TRUE(sets.count("material_1|material_2"));
+  EXPECT_TRUE(sets.count("material_1|material_3"));
+  EXPECT_TRUE(sets.count("material_3|zmax"));
+  EXPECT_FALSE(sets.count("material_2|zmax"));  // the ball is inside
+}
+
+TEST(ImageGeneration, TheVoidIsNotMeshed) {
+  const LabelVolume v = test::nested_spheres(16);
+  const Geometry g = image_geometry(v, {});
+  const GeneratedMesh gen = generate_hex_mesh(g, size_grid(g, 1.0, 0));
+  EXPECT_EQ(gen.mesh.sets.blocks.size(), 2u);
+  for (const SideSet& s : gen.mesh.sets.side_sets) EXPECT_EQ(s.name.find("min"), std::string::npos);
+  EXPECT_EQ(gen.kept_cells, std::count_if(v.labels.begin(), v.labels.end(),
+                                          [](int32_t l) { return l != 0; }));
+}
+
+// ---- End to end ------------------------------------------------------------------------------
+
+struct Phantom {
+  std::string name;
+  LabelVolume (*make)(int);
+  int n;
+};
+
+class ImageMesh : public ::testing::TestWithParam<Phantom> {};
+
+// Valid (no inverted hex, min Js >= 0.2: the default bar, so exit 0) and each block's volume
+// within 3% of its voxels'.
+TEST_P(ImageMesh, PassesTheBarWithTheVoxelsVolumes) {
+  const Phantom& p = GetParam();
+  const std::string d = test::fresh_dir("image_" + p.name);
+  const LabelVolume v = p.make(p.n);
+  test::write_npy(v, d + "/in.npy");
+  const auto r = run_cli("mesh " + d + "/in.npy -o " + d + "/out.exo --json --backend reference");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = json_line(r.output);
+  EXPECT_EQ(j["inverted"], 0);
+  EXPECT_GE(j["min_js"].get<double>(), 0.2);
+  const auto b = json_line(run_cli("quality " + d + "/out.exo --json").output);
+  ASSERT_TRUE(b.contains("blocks")) << b.dump();
+  std::map<int, int64_t> voxels;
+  for (int32_t l : v.labels) ++voxels[l];
+  for (const auto& block : b["blocks"]) {
+    const int id = block["id"];
+    EXPECT_NEAR(block["volume"].get<double>(), double(voxels[id]), 0.03 * voxels[id])
+        << "block " << id;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Phantoms, ImageMesh,
+                         ::testing::Values(Phantom{"nested_spheres", test::nested_spheres, 30},
+                                           Phantom{"three_sectors", test::three_sectors, 20},
+                                           Phantom{"ball_and_rod", test::ball_and_rod, 30}),
+                         [](const auto& info) { return info.param.name; });
+
+TEST(ImageMesh, OpenclWritesTheReferenceBytes) {
+  const std::string d = test::fresh_dir("image_backends");
+  test::write_npy(test::three_sectors(12), d + "/in.npy");
+  for (const char* backend : {"reference", "opencl"}) {
+    const auto r = run_cli("mesh " + d + "/in.npy -q -o " + d + "/" + backend +
+                           ".vtk --backend " + backend);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+  }
+  EXPECT_EQ(test::slurp(d + "/reference.vtk"), test::slurp(d + "/opencl.vtk"));
+}
+
+TEST(ImageMesh, BadImageOptionsExitTwoWithOneLine) {
+  const std::string d = test::fresh_dir("image_options");
+  test::write_npy(test::nested_spheres(8), d + "/in.npy");
+  for (const std::string& opts : {"--void zero", "--voxel-size -1", "--remove 1 2",
+                                  "--min-island -3", "--origin 1 2"}) {
+    const auto r = run_cli("mesh " + d + "/in.npy -q -o " + d + "/x.vtk " + opts);
+    EXPECT_EQ(r.exit_code, 2) << opts << ": " << r.output;
+    EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << opts << ": " << r.output;
+  }
+}
+
+}  // namespace
+}  // namespace hexsmooth
