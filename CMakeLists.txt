@@ -59,6 +59,7 @@ add_library(hexsmooth_core STATIC
   host/io/vtu_reader.cpp
   host/io/mesh_pieces.cpp
   host/io/stl_reader.cpp
+  host/io/npy_reader.cpp
   host/geometry/geometry.cpp
   host/geometry/triangle_surface.cpp
   host/geometry/stl_geometry.cpp

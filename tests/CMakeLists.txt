@@ -21,7 +21,7 @@ hexsmooth_add_test(test_quality quality/metric_test.cpp quality/summary_test.cpp
                    quality/hex_metrics_test.cpp)
 hexsmooth_add_test(test_mesh mesh/adjacency_test.cpp)
 hexsmooth_add_test(test_io io/vtk_reader_test.cpp io/writer_test.cpp io/netcdf_header_test.cpp
-                   io/vtu_reader_test.cpp)
+                   io/vtu_reader_test.cpp io/npy_reader_test.cpp)
 hexsmooth_add_test(test_smooth smooth/smooth_test.cpp smooth/colouring_test.cpp
                    smooth/smooth_plan_test.cpp)
 hexsmooth_add_test(test_cli cli/cli_test.cpp cli/devices_test.cpp cli/mesh_cli_test.cpp
