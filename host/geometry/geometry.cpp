@@ -7,6 +7,7 @@
 #include <set>
 
 #include "geometry/stl_geometry.hpp"
+#include "io/npy_reader.hpp"
 #include "util/errors.hpp"
 #include "util/input_file.hpp"
 
@@ -621,6 +622,10 @@ Geometry load_geometry(const std::string& path, const GeometryOptions& options) 
     TriangleSurfaceOptions surface;
     surface.feature_angle = options.feature_angle;
     return stl_geometry(read_stl(path), surface);
+  }
+  if (ext == ".npy" || ext == ".NPY") {
+    const LabelVolume image = read_npy_labels(path);
+    throw InputError(image.origin + ": labelled images are not meshed yet");
   }
   return parse_geometry(read_input_file(path, kMaxSpecBytes), path);
 }

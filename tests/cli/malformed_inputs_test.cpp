@@ -3,7 +3,7 @@
 // left behind, within a time limit. One test case per file, so a failure names the file.
 //
 // KIND picks the command: mesh files (vtk, vtu, exodus) go to `quality`, spec files to `mesh` (with
-// `--cells 8` unless NAME.args gives the size, plus NAME.args), stl to `mesh` as specs do.
+// `--cells 8` unless NAME.args gives the size, plus NAME.args), stl and npy to `mesh` as specs do.
 #include <dirent.h>
 #include <gtest/gtest.h>
 
@@ -52,7 +52,7 @@ std::string first_line(const std::string& path) {
 // The command line for one file; outputs go to out_dir.
 std::string command_for(const Malformed& m, const std::string& path, const std::string& out_dir) {
   const std::string args = test::path_exists(path + ".args") ? first_line(path + ".args") : "";
-  if (m.kind != "spec" && m.kind != "stl") return "quality " + path + " " + args;
+  if (m.kind != "spec" && m.kind != "stl" && m.kind != "npy") return "quality " + path + " " + args;
   const bool sized =
       args.find("--cells") != std::string::npos || args.find("--cell-size") != std::string::npos;
   return "mesh " + path + " --no-smooth -q --backend reference -o " + out_dir + "/out.vtk " +
