@@ -12,7 +12,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 runs=${RUNS:-1000000}
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(vtk vtu exodus spec stl)
+[ ${#targets[@]} -eq 0 ] && targets=(vtk vtu exodus spec stl npy)
 
 if ! command -v clang++-14 >/dev/null || [ ! -e /usr/lib/llvm-14/lib/clang/14.0.6/lib/linux/libclang_rt.fuzzer-x86_64.a ]; then
   sudo=""; [ "$(id -u)" -ne 0 ] && sudo="sudo"
@@ -29,6 +29,7 @@ declare -A seeds=(
   [exodus]="tests/fuzz/seeds/exodus tests/malformed/exodus"
   [spec]="examples tests/malformed/spec"
   [stl]="tests/data/stl tests/malformed/stl"
+  [npy]="tests/data/images tests/malformed/npy"
 )
 export ASAN_OPTIONS=detect_leaks=0:allocator_may_return_null=0
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

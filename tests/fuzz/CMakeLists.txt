@@ -12,15 +12,17 @@ set(HEXSMOOTH_FUZZ_SEEDS_spec ${PROJECT_SOURCE_DIR}/examples
     ${PROJECT_SOURCE_DIR}/tests/malformed/spec)
 set(HEXSMOOTH_FUZZ_SEEDS_stl ${PROJECT_SOURCE_DIR}/tests/data/stl
     ${PROJECT_SOURCE_DIR}/tests/malformed/stl)
+set(HEXSMOOTH_FUZZ_SEEDS_npy ${PROJECT_SOURCE_DIR}/tests/data/images
+    ${PROJECT_SOURCE_DIR}/tests/malformed/npy)
 
 # The mesh readers share one target source, the file extension picking the reader.
 set(HEXSMOOTH_FUZZ_EXT_vtk .vtk)
 set(HEXSMOOTH_FUZZ_EXT_vtu .vtu)
 set(HEXSMOOTH_FUZZ_EXT_exodus .exo)
 
-foreach(target vtk vtu exodus spec stl)
+foreach(target vtk vtu exodus spec stl npy)
   set(exe fuzz_${target})
-  if(target STREQUAL "spec" OR target STREQUAL "stl")
+  if(target STREQUAL "spec" OR target STREQUAL "stl" OR target STREQUAL "npy")
     set(source fuzz_${target}.cpp)
   else()
     set(source fuzz_mesh_file.cpp)
