@@ -18,6 +18,7 @@ constexpr size_t kMagicBytes = 6;
 constexpr uint64_t kMaxVoxels = INT32_MAX;  // voxel ids are int
 constexpr uint64_t kMaxLabel = INT32_MAX;   // labels are int32
 constexpr int kMaxNesting = 16;  // tuples and lists in a structured descr; deeper: refused
+constexpr uint64_t kMaxHeaderBytes = 10000;  // numpy.load's own default limit (max_header_size)
 
 // A value as numpy's header writes them: a string, an integer, True/False, a tuple or a list.
 struct Literal {
@@ -264,6 +265,9 @@ LabelVolume parse_npy_labels(const std::string& bytes, const std::string& origin
                      std::to_string(header_bytes) + " runs past the end of the file (" +
                      std::to_string(bytes.size()) + " bytes)");
 
+  if (header_bytes > kMaxHeaderBytes)
+    throw InputError(origin + ": .npy header of " + std::to_string(header_bytes) +
+                     " bytes, longer than the 10000 numpy.load reads by default");
   const std::string_view header(bytes.data() + prefix, static_cast<size_t>(header_bytes));
   HeaderParser parser(header, origin);
   const Literal* descr = nullptr;

@@ -9,15 +9,17 @@
 // extent at least 1.
 //
 // Refused with one InputError line naming the file and the problem (with the offending value): not
-// an .npy file, an unsupported version, a malformed header (with its column), an unsupported dtype
-// (float, bool, complex, object, string, structured), a shape that is not 3-D or has an extent 0,
-// more than 2^31-1 voxels, data bytes other than the voxel count times the item size (truncated,
-// or trailing bytes), a negative label or one above 2^31-1 (with its voxel). Every count is
-// checked, overflow included, against the bytes the file holds before anything is allocated.
+// an .npy file (an .npz said so), an unsupported version, a header over 10000 bytes or malformed
+// (with its column), an unsupported dtype (float, bool, complex, object, string, structured), a
+// shape that is not 3-D or has an extent 0, more than 2^31-1 voxels, data bytes other than the
+// voxel count times the item size (truncated, or trailing bytes), a negative label or one above
+// 2^31-1 (with its voxel). Every count is checked, overflow included, against the bytes the file
+// holds before anything is allocated.
 //
-// Size: no limit of its own beyond the 2^31-1 voxels; util/input_file reads the file whole, by its
-// size, without a cap, so an image needs its file size plus 4 bytes per voxel of memory (a 1000^3
-// uint8 image: 1 GB file, 4 GB of labels).
+// Size: at most 2^31-1 voxels and a header of at most 10000 bytes (numpy.load's own default
+// limit); no file-size limit of its own: util/input_file reads the file whole, by its size,
+// without a cap (as for STL), so an image needs its file size plus 4 bytes per voxel of memory (a
+// 1000^3 uint8 image: a 1 GB file and 4 GB of labels).
 #pragma once
 
 #include <cstdint>

@@ -221,6 +221,10 @@ TEST(NpyReader, BadPrefixAndVersion) {
   EXPECT_THROW_MSG(parse_npy_labels(long_header + "{}", "long.npy"), InputError,
                    "long.npy: truncated .npy file: its header length 4294967295 runs past the "
                    "end of the file (14 bytes)");
+  const std::string huge = npy("{" + std::string(10000, ' ') + "}", std::string(24, '\0'));
+  EXPECT_THROW_MSG(parse_npy_labels(huge, "huge.npy"), InputError,
+                   "huge.npy: .npy header of 10038 bytes, longer than the 10000 numpy.load reads "
+                   "by default");
 }
 
 TEST(NpyReader, MalformedHeaders) {

@@ -49,6 +49,9 @@ write("header-length-past-end.npy", npy(dict_text(), bytes(64), header_length=0x
       "its header length 65535 runs past the end of the file")
 write("header-length-4-billion-v2.npy", npy(dict_text(), bytes(64), 2, header_length=0xFFFFFFFF),
       "its header length 4294967295 runs past the end of the file")
+write("header-longer-than-numpy-reads.npy",
+      npy("{'descr': '|u1', 'fortran_order': False, 'shape': (4, 4, 4), }" + " " * 10000, bytes(64)),
+      ".npy header of 10102 bytes, longer than the 10000 numpy.load reads by default")
 write("header-not-a-dict.npy", npy("[('descr', '|u1')]", bytes(64)),
       "malformed .npy header at column 1: expected '{'")
 write("header-no-shape.npy", npy("{'descr': '|u1', 'fortran_order': False, }", bytes(64)),
