@@ -12,7 +12,7 @@ and its label is the material at its centre (i + 1/2, j + 1/2, k + 1/2).
   ball_rod_N        label 1 fills the box, 2 a ball of radius 0.2 N centred at (0.35, 0.5, 0.5) N,
                     3 a rod: the cylinder of radius 0.12 N along z through (0.7, 0.5) N, full height
   voronoi_N         12 grains, label 1 + the index of the nearest seed (seeds from
-                    numpy.random.default_rng(2024), uniform in the unit cube, times N): every
+                    numpy.random.default_rng(0), uniform in the unit cube, times N): every
                     interface is part of a bisector plane, the whole box filled
 
 The JSON gives the exact geometry (what each material is, each pairwise interface as a surface, the
@@ -27,7 +27,7 @@ import os
 import numpy as np
 
 GRAINS = 12
-VORONOI_SEED = 2024
+VORONOI_SEED = 0  # of seeds 0-15, one with no near-degenerate Voronoi vertex (see voronoi())
 
 
 def centres(n):
@@ -100,6 +100,10 @@ def voronoi_seeds(n):
 
 
 def voronoi(n):
+    """Seed 0: the voxel mesh's interface nodes lie within 1.6 voxels of their exact faces at N =
+    30, 50 and 100. The first choice, 2024, had two grains whose cells come within a fraction of
+    a voxel of each other along a thin wedge of two others: they touched in the voxels 4, 7 and
+    10 voxels (N = 30, 50, 100) from their exact face, a maximum that says nothing of a mesher."""
     seeds = voronoi_seeds(n)
     x, y, z = grid(n)
     best = np.full((n, n, n), np.inf)

@@ -9,7 +9,7 @@
 - the voxel mesh of each N=30 phantom in tests/data/images, written as .vtu (cell array
   "material") and as Exodus (one block per label): hex counts and block volumes equal the voxel
   counts, Js 1, both files give the same line, every interface node of the voxel mesh lies within
-  sqrt(3)/2 of its interface in the sphere phantoms;
+  sqrt(3)/2 of its interface in the sphere phantoms, within 1.6 of its faces in the Voronoi one;
 - two hexes whose shared face lies on the nested spheres' inner sphere: interface distance 0.
 Prints "measure.py: all checks pass" or stops at the first failure.
 """
@@ -110,6 +110,8 @@ def voxel_meshes(tmp):
         assert a["min_js"] == 1.0 and a["mean_js"] == 1.0 and a["inverted"] == 0, name
         if name != "voronoi_30":  # a voxel's corner is within sqrt(3)/2 of its centre
             assert a["distance_max"] <= math.sqrt(3) / 2 + 1e-9, (name, a["distance_max"])
+        else:  # three or more grains at a node: the largest of the pairwise distances
+            assert a["distance_max"] <= 1.6, (name, a["distance_max"])
         assert a["interface"]["nodes"] > 0, name
         assert (a["exterior"]["nodes"] > 0) == (name == "nested_spheres_30"), name
         print("voxel mesh %s: %s" % (name, json.dumps(
