@@ -111,7 +111,10 @@ class HeaderParser {
     Literal l;
     l.kind = Literal::kInteger;
     const size_t start = pos_;
-    if (peek() == '-') l.negative = true, ++pos_;
+    if (peek() == '-') {
+      l.negative = true;
+      ++pos_;
+    }
     if (!std::isdigit(static_cast<unsigned char>(peek()))) fail("a digit");
     while (std::isdigit(static_cast<unsigned char>(peek()))) {
       const uint64_t d = static_cast<uint64_t>(text_[pos_++] - '0');
@@ -237,9 +240,8 @@ void convert(const char* data, const Dtype& t, bool fortran, LabelVolume& v) {
       }
 }
 
-}  // namespace
-
-LabelVolume parse_npy_labels(const std::string& bytes, const std::string& origin) {
+// The header text after magic, version and length, each checked against the file.
+std::string_view header_of(const std::string& bytes, const std::string& origin) {
   if (bytes.compare(0, 4, "PK\x03\x04") == 0)
     throw InputError(origin +
                      ": not an .npy file but a zip archive (an .npz? numpy.save writes "
@@ -248,12 +250,12 @@ LabelVolume parse_npy_labels(const std::string& bytes, const std::string& origin
     throw InputError(origin + ": not an .npy file (it does not start with \\x93NUMPY)");
   if (bytes.size() < kMagicBytes + 2)
     throw InputError(origin + ": truncated .npy file: it ends inside the version");
-  const int major = static_cast<unsigned char>(bytes[6]),
-            minor = static_cast<unsigned char>(bytes[7]);
+  const int major = static_cast<unsigned char>(bytes[6]);
+  const int minor = static_cast<unsigned char>(bytes[7]);
   if (major < 1 || major > 3 || minor != 0)
     throw InputError(origin + ": .npy format version " + std::to_string(major) + "." +
                      std::to_string(minor) + " is not supported (1.0, 2.0 or 3.0)");
-  const size_t length_bytes = major == 1 ? 2 : 4;
+  const size_t length_bytes = major == 1 ? 2 : 4;  // uint16 in 1.0, uint32 after
   const size_t prefix = kMagicBytes + 2 + length_bytes;
   if (bytes.size() < prefix)
     throw InputError(origin + ": truncated .npy file: it ends inside the header length");
@@ -264,16 +266,25 @@ LabelVolume parse_npy_labels(const std::string& bytes, const std::string& origin
     throw InputError(origin + ": truncated .npy file: its header length " +
                      std::to_string(header_bytes) + " runs past the end of the file (" +
                      std::to_string(bytes.size()) + " bytes)");
-
   if (header_bytes > kMaxHeaderBytes)
     throw InputError(origin + ": .npy header of " + std::to_string(header_bytes) +
                      " bytes, longer than the 10000 numpy.load reads by default");
-  const std::string_view header(bytes.data() + prefix, static_cast<size_t>(header_bytes));
-  HeaderParser parser(header, origin);
+  return std::string_view(bytes.data() + prefix, static_cast<size_t>(header_bytes));
+}
+
+struct Header {
+  std::string descr;
+  Dtype type;
+  bool fortran = false;
+  std::vector<Literal> extents;  // integers that fit in 64 bits, none negative
+};
+
+// The header dict's three keys, each of the kind numpy writes.
+Header fields_of(std::string_view text, const std::string& origin) {
+  const auto entries = HeaderParser(text, origin).dict();
   const Literal* descr = nullptr;
   const Literal* fortran = nullptr;
   const Literal* shape = nullptr;
-  const auto entries = parser.dict();
   for (const auto& [key, v] : entries) {
     if (key == "descr")
       descr = &v;
@@ -302,13 +313,24 @@ LabelVolume parse_npy_labels(const std::string& bytes, const std::string& origin
       throw InputError(origin + ": shape " + shape_text(shape->items) + " has an extent " +
                        shown(extent.text) + " that does not fit in 64 bits");
   }
-  const Dtype type = dtype_of(*descr, origin);
+  Header h;
+  h.type = dtype_of(*descr, origin);
+  h.descr = descr->text;
+  h.fortran = fortran->truth;
+  h.extents = shape->items;
+  return h;
+}
 
-  const std::string dims = shape_text(shape->items);
-  if (shape->items.size() != 3)
+}  // namespace
+
+LabelVolume parse_npy_labels(const std::string& bytes, const std::string& origin) {
+  const std::string_view text = header_of(bytes, origin);
+  const Header h = fields_of(text, origin);
+  const std::string dims = shape_text(h.extents);
+  if (h.extents.size() != 3)
     throw InputError(origin + ": shape " + dims + " is not 3-D (labels are an array [x][y][z])");
   uint64_t voxels = 1;
-  for (const Literal& extent : shape->items) {
+  for (const Literal& extent : h.extents) {
     if (extent.magnitude == 0)
       throw InputError(origin + ": shape " + dims + " has an extent 0 (each must be at least 1)");
     if (!checked_mul<uint64_t>(voxels, extent.magnitude, &voxels))
@@ -317,33 +339,33 @@ LabelVolume parse_npy_labels(const std::string& bytes, const std::string& origin
   if (voxels > kMaxVoxels)
     throw InputError(origin + ": shape " + dims + " has " + std::to_string(voxels) +
                      " voxels, more than 2147483647");
-  const uint64_t data_bytes = voxels * static_cast<uint64_t>(type.bytes);  // at most 2^34
-  const uint64_t file_data = bytes.size() - prefix - header_bytes;
+  const uint64_t data_bytes = voxels * static_cast<uint64_t>(h.type.bytes);  // at most 2^34
+  const char* data = text.data() + text.size();
+  const uint64_t file_data = static_cast<uint64_t>(bytes.data() + bytes.size() - data);
   if (data_bytes != file_data)
-    throw InputError(origin + ": shape " + dims + " of '" + descr->text + "' needs " +
+    throw InputError(origin + ": shape " + dims + " of '" + shown(h.descr) + "' needs " +
                      std::to_string(data_bytes) + " data bytes, the file has " +
                      std::to_string(file_data) + " after its header (" +
                      (file_data < data_bytes ? "truncated" : "trailing bytes") + ")");
 
   LabelVolume v;
   v.origin = origin;
-  v.nx = static_cast<int>(shape->items[0].magnitude);
-  v.ny = static_cast<int>(shape->items[1].magnitude);
-  v.nz = static_cast<int>(shape->items[2].magnitude);
+  v.nx = static_cast<int>(h.extents[0].magnitude);
+  v.ny = static_cast<int>(h.extents[1].magnitude);
+  v.nz = static_cast<int>(h.extents[2].magnitude);
   v.labels.resize(static_cast<size_t>(voxels));  // the file holds voxels * item size bytes
-  const char* data = bytes.data() + prefix + header_bytes;
-  switch (type.bytes) {
+  switch (h.type.bytes) {
     case 1:
-      convert<1>(data, type, fortran->truth, v);
+      convert<1>(data, h.type, h.fortran, v);
       break;
     case 2:
-      convert<2>(data, type, fortran->truth, v);
+      convert<2>(data, h.type, h.fortran, v);
       break;
     case 4:
-      convert<4>(data, type, fortran->truth, v);
+      convert<4>(data, h.type, h.fortran, v);
       break;
     default:
-      convert<8>(data, type, fortran->truth, v);
+      convert<8>(data, h.type, h.fortran, v);
       break;
   }
   return v;
