@@ -28,7 +28,7 @@
  * corner and lowers another changes nothing, so the minimum stalls on a tangle; the sum sees
  * both. Moves may trade one corner's negativity for another's (no negative-count guard). */
 #define HS_OBJECTIVE_UNTANGLE 2
-#define HS_UNTANGLE_MARGIN 0.1
+#define HS_UNTANGLE_MARGIN 0.2
 
 /* Nodal objective at trial position p: the minimum corner objective (S_f * det, eq. 4) over the
  * chosen corners of every hex around the node, with the node moved to p and all others at their old

@@ -24,7 +24,8 @@ list() {
     no-halo-disagrees mesh-tube-32-np3 mesh-sphere-no-smooth-np3 mesh-rimmed-hole-16-4x1x1 \
     mesh-rimmed-hole-16-1x3x2 per-rank-bracket-np2 per-rank-bracket-np3 per-rank-bracket-np4 \
     per-rank-pave2.e-np3 merge-missing-piece hex_5_tangled-np11 node-in-no-hex failing-rank \
-    bad-input smooth-three-blocks-np3 mesh-release-np3 mesh-stl-bunny-np2 mesh-stl-bunny-np4
+    bad-input smooth-three-blocks-np3 mesh-release-np3 mesh-stl-bunny-np2 mesh-stl-bunny-np4 \
+    mesh-image-np2 mesh-image-np3 mesh-image-np4
 }
 
 if [ "${1:-}" = --list ]; then
@@ -195,6 +196,10 @@ case $name in
       > "$work/bad.txt" 2>&1
     rc=$?
     [ $rc != 0 ] && grep -q "/nonexistent.vtk: cannot open file" "$work/bad.txt" || fail "exit $rc" ;;
+  mesh-image-np*)  # a labelled image (three blocks, interfaces on the device), generated per rank
+    image=$(dirname "$0")/../data/images/ball_rod_30.npy
+    serial mesh "$image" --cells 20 --backend reference
+    same_as_serial "${name##*-np}" mesh "$image" --cells 20 ;;
   mesh-stl-bunny-np*)  # an STL part (triangle geometry on the device), generated per rank
     bunny=$(dirname "$0")/../data/stl/bunny_3K.stl
     serial mesh "$bunny" --cells 20 --backend reference
