@@ -68,7 +68,7 @@ std::unique_ptr<SmoothBackend> backend_for(BenchMesh& m, BackendKind kind) {
   const BoundaryModel none;
   in.model = complete_model(&none, m.mesh.num_nodes());
   in.entity = entity_neighbours(in.model, m.adj);
-  return make_backend({kind}, std::move(in), nullptr);
+  return make_backend({kind}, std::move(in));
 }
 
 void report(benchmark::State& state, const bench::PassSize& size, double seconds, int passes,

@@ -8,6 +8,7 @@
 #include "backend/sub_passes.hpp"
 #include "mesh/boundary_model.hpp"
 #include "mesh/hex_mesh.hpp"
+#include "parallel/communicator.hpp"
 #include "parallel/ghost_exchange.hpp"
 #include "smooth/smooth_plan.hpp"
 
@@ -91,27 +92,57 @@ class SmoothBackend {
 };
 
 enum class BackendKind {
-  kAuto,       // opencl where a device has fp64, else reference with a notice
-  kReference,  // plain C++ loops
+  kAuto,       // the faster one for the device and the mesh size (opencl_pays_off)
+  kReference,  // plain C++ loops on the worker pool (HEXSMOOTH_THREADS)
   kOpenCl,     // kernels on an OpenCL device
 };
 
 struct BackendChoice {
   BackendKind kind = BackendKind::kAuto;
-  int device = -1;          // -1: HEXSMOOTH_DEVICE or the first fp64 device
+  int device = -1;          // -1: HEXSMOOTH_DEVICE or the first fp64 device (auto: fp64 GPU)
   int work_group_size = 0;  // 0: chosen from the device limits
 };
 
 bool parse_backend(const std::string& name, BackendKind& out);
+const char* backend_name(BackendKind kind);
+
+// The hex count from which --backend auto runs OpenCL on a GPU (bench/README.md, "backend auto",
+// the default part at 8-96 cells on the 2-core VM): before any work OpenCL costs its start-up
+// (0.06-0.19 s: context and kernel build) and 0.5-2 ms of launches and reads per pass, 0.3-0.9 s
+// over the 280-370 passes of a run. The whole reference run (2 threads) took less than that up to
+// 4,200 hexes, 1-2x that at 9,164 and 16,496 hexes, and 3-8x from 21,660 hexes up: below the
+// threshold a device could gain little even if its kernels cost nothing.
+constexpr int64_t kAutoOpenClMinHexes = 20000;
+
+// --backend auto's rule, decided here and nowhere else: OpenCL only when a GPU OpenCL device with
+// double precision exists (CL_DEVICE_TYPE_GPU with cl_khr_fp64) and the mesh has at least
+// kAutoOpenClMinHexes hexes; otherwise the reference backend. On CPU devices (PoCL) the threaded
+// reference backend was faster at every size measured, so there auto means reference. Both
+// backends give the same bits: the rule decides the speed only.
+bool opencl_pays_off(bool fp64_gpu, int64_t hexes);
+
+// A choice made concrete for one run (never kAuto), and for auto why, in the summary's words
+// ("auto: no OpenCL GPU with fp64").
+struct ResolvedBackend {
+  BackendChoice choice;
+  std::string reason;  // empty unless auto decided
+};
+
+// Applies opencl_pays_off to a mesh of `hexes` hexes (over every rank) the same way on every rank
+// of comm: the GPU test is "every rank has a GPU with fp64" (its named device, --device or
+// HEXSMOOTH_DEVICE, or else any of its devices). OpenCL then runs on that GPU, the ranks of one
+// machine spread over its GPUs. The size is tested first, so a small run never starts OpenCL.
+// Other kinds come back as given. Collective for kAuto (every rank calls it).
+ResolvedBackend resolve_backend(const BackendChoice& asked, int64_t hexes, Communicator& comm);
 
 // Each node's mean squared edge length at the given positions (the shared hs_node_mean_edge2):
 // the scale of the Laplacian convergence measure, computed once from the input by every backend.
 std::vector<double> mean_edge2(const HexMesh& mesh, const MeshAdjacency& adj);
 
-// Builds the chosen backend, which keeps what it needs of the input; for kAuto without an fp64
-// device, the reference one, and *notice says so.
-std::unique_ptr<SmoothBackend> make_backend(const BackendChoice& choice, BackendInput input,
-                                            std::string* notice);
+// Builds the chosen backend, which keeps what it needs of the input. kAuto is resolved here for
+// this one mesh on one rank (resolve_backend with one_rank()); a distributed run resolves it
+// before, over its ranks.
+std::unique_ptr<SmoothBackend> make_backend(const BackendChoice& choice, BackendInput input);
 
 std::unique_ptr<SmoothBackend> make_opencl_backend(int device, int work_group_size,
                                                    const BackendInput& input);
@@ -119,4 +150,3 @@ std::unique_ptr<SmoothBackend> make_opencl_backend(int device, int work_group_si
 std::unique_ptr<SmoothBackend> make_reference_backend(BackendInput input);
 
 }  // namespace hexsmooth
-

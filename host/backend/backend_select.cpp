@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdlib>
 
 #include "backend/backend.hpp"
@@ -15,6 +16,12 @@ std::vector<double> mean_edge2(const HexMesh& mesh, const MeshAdjacency& adj) {
     e[n] = hs_node_mean_edge2(mesh.x.data(), mesh.y.data(), mesh.z.data(), adj.nn_offsets.data(),
                               adj.nn_nodes.data(), n);
   return e;
+}
+
+const char* backend_name(BackendKind kind) {
+  return kind == BackendKind::kAuto     ? "auto"
+         : kind == BackendKind::kOpenCl ? "opencl"
+                                        : "reference";
 }
 
 bool parse_backend(const std::string& name, BackendKind& out) {
@@ -66,17 +73,50 @@ EntityNeighbours entity_neighbours(const BoundaryModel& m, const MeshAdjacency& 
   return gn;
 }
 
-std::unique_ptr<SmoothBackend> make_backend(const BackendChoice& choice, BackendInput input,
-                                            std::string* notice) {
-  BackendKind kind = choice.kind;
-  if (kind == BackendKind::kAuto) {
-    const bool device_asked = choice.device >= 0 || std::getenv("HEXSMOOTH_DEVICE");
-    kind = device_asked || have_fp64_device() ? BackendKind::kOpenCl : BackendKind::kReference;
-    if (kind == BackendKind::kReference && notice)
-      *notice = "no OpenCL device with double precision found; using the reference backend";
+bool opencl_pays_off(bool fp64_gpu, int64_t hexes) {
+  return fp64_gpu && hexes >= kAutoOpenClMinHexes;
+}
+
+ResolvedBackend resolve_backend(const BackendChoice& asked, int64_t hexes, Communicator& comm) {
+  ResolvedBackend r{asked, ""};
+  if (asked.kind != BackendKind::kAuto) return r;
+  r.choice.kind = BackendKind::kReference;
+  // A named device is checked whatever the size (a wrong index is bad input); otherwise the size
+  // comes first, the same on every rank, so that a small run never loads an OpenCL platform.
+  const bool named = asked.device >= 0 || std::getenv("HEXSMOOTH_DEVICE");
+  std::vector<DeviceInfo> devices;
+  int index = -1;
+  if (named) devices = list_devices(), index = named_device(asked.device, devices);
+  if (!opencl_pays_off(true, hexes)) {
+    r.reason = "auto: " + std::to_string(hexes) + " hexes, OpenCL only from " +
+               std::to_string(kAutoOpenClMinHexes) + " on a GPU";
+    return r;
   }
-  if (kind == BackendKind::kReference) return make_reference_backend(std::move(input));
-  return make_opencl_backend(choice.device, choice.work_group_size, input);
+  if (!named) devices = list_devices();
+  std::vector<int> gpus = fp64_gpus(devices);
+  if (named)
+    gpus =
+        std::count(gpus.begin(), gpus.end(), index) ? std::vector<int>{index} : std::vector<int>{};
+  const bool here = !gpus.empty();
+  if (!opencl_pays_off(comm.all(here), hexes)) {
+    r.reason = here    ? "auto: a rank has no OpenCL GPU with fp64"
+               : named ? "auto: device " + std::to_string(index) + " is not a GPU with fp64"
+                       : "auto: no OpenCL GPU with fp64";
+    return r;
+  }
+  // The ranks of one machine spread over its GPUs (rank_on_machine is collective: every rank).
+  const size_t pick = comm.distributed() ? size_t(comm.rank_on_machine()) % gpus.size() : 0;
+  r.choice.kind = BackendKind::kOpenCl;
+  r.choice.device = gpus[pick];
+  r.reason = "auto: " + std::to_string(hexes) + " hexes on a GPU";
+  return r;
+}
+
+std::unique_ptr<SmoothBackend> make_backend(const BackendChoice& choice, BackendInput input) {
+  const BackendChoice c =
+      resolve_backend(choice, int64_t(input.mesh.num_hexes()), one_rank()).choice;
+  if (c.kind == BackendKind::kReference) return make_reference_backend(std::move(input));
+  return make_opencl_backend(c.device, c.work_group_size, input);
 }
 
 }  // namespace hexsmooth

@@ -39,6 +39,10 @@ void print_phases(const std::vector<std::pair<std::string, double>>& before,
   for (const auto& [name, s] : after) std::printf("%-15s %7s %9s %9.4f\n", name.c_str(), "", "", s);
 }
 
+std::string backend_words(const SmoothReport& rep) {
+  return rep.backend_reason.empty() ? rep.backend : rep.backend + " (" + rep.backend_reason + ")";
+}
+
 SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothPlan& plan, const SmoothArgs& a,
                                   const BoundaryModel* model, const ParallelSetup* parallel,
                                   bool speaker) {
@@ -52,7 +56,6 @@ SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothPlan& plan, const S
   };
   const SmoothReport rep = smooth_mesh(mesh, plan, on_pass, a.choice, model, parallel);
   progress.finish();
-  if (!rep.notice.empty() && speaker) std::fprintf(stderr, "hexsmooth: %s\n", rep.notice.c_str());
   if (!rep.guards_intact)
     throw std::runtime_error("a kernel wrote past the end of a device buffer");
   return rep;

@@ -71,7 +71,10 @@ void resolve_mesh_args(MeshArgs& a, const Communicator& comm);
 // blocks are fixed, whatever the file's fixed array says, unless a.move_interfaces. Returns the
 // summary's words for them ("" for a mesh of one block).
 std::string fix_block_interfaces(HexMesh& mesh, const SmoothArgs& a);
-// In a distributed run (parallel set) only the speaker (rank 0) shows progress and notices.
+// The backend that ran, in the summary's words: "opencl", or "reference (auto: ...)" where
+// --backend auto chose it.
+std::string backend_words(const SmoothReport& rep);
+// In a distributed run (parallel set) only the speaker (rank 0) shows progress.
 SmoothReport smooth_with_progress(HexMesh& mesh, const SmoothPlan& plan, const SmoothArgs& a,
                                   const BoundaryModel* model = nullptr,
                                   const ParallelSetup* parallel = nullptr, bool speaker = true);

@@ -152,11 +152,14 @@ void add_smooth_options(CLI::App* cmd, SmoothArgs& a) {
                   "1: size factor S_f in the objective, 0: not (paper: 1; guarded: 0)")
       ->check(CLI::Range(0, 1));
   cmd->add_option("--backend", a.backend,
-                  "opencl, reference, or auto (opencl where a device has fp64, else reference)")
+                  "auto (opencl on a GPU with fp64 for meshes of " +
+                      std::to_string(kAutoOpenClMinHexes) +
+                      " hexes or more, else reference; the summary says which ran), opencl or "
+                      "reference (same bits)")
       ->capture_default_str();
   cmd->add_option("--device", a.choice.device,
                   "OpenCL device index from `hexsmooth devices` (default: $HEXSMOOTH_DEVICE, else "
-                  "the first with fp64)")
+                  "the first with fp64; auto: the first GPU with fp64)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--work-group-size", a.choice.work_group_size,
                   "OpenCL work-group size (default: from the device limits)")

@@ -48,6 +48,9 @@ void print_generation(const Geometry& g, const GridSize& size, const GeneratedMe
 
 void print_serial_run(const RankRun& run, const Geometry& g, const OutputChoice& output,
                       const Phases& before, const Phases& after) {
+  if (!run.report.backend.empty())
+    std::printf("smoothing: backend %s, %d colours\n", backend_words(run.report).c_str(),
+                run.report.colours);
   std::printf("%s", format_before_after(run.before, run.after).c_str());
   print_phases(before, run.report, after);
   for (const std::string& out : output.paths) std::printf("wrote %s\n", out.c_str());
@@ -114,11 +117,13 @@ void print_json(const Geometry& g, const GridSize& size, const RankRun& run, con
       "{\"geometry\": \"%s\", \"cells\": [%d, %d, %d], \"cell_size\": %.17g, \"hexes\": %lld, "
       "\"min_js\": %.17g, \"mean_js\": %.17g, \"inverted\": %lld, \"min_quality\": %.17g, "
       "\"below_min_quality\": %lld, \"passed\": %s, \"released_nodes\": %lld, "
-      "\"release_distance_cells\": %.6g, \"seconds\": %.4f, \"worst\": [%s]}\n",
+      "\"release_distance_cells\": %.6g, \"backend\": \"%s\", \"backend_reason\": \"%s\", "
+      "\"seconds\": %.4f, \"worst\": [%s]}\n",
       g.name.c_str(), size.nx, size.ny, size.nz, size.h, (long long)run.after.hexes,
       run.after.min_js, run.after.mean_js, (long long)run.after.inverted, bar.min_quality,
       (long long)bar.below, bar.met() ? "true" : "false", (long long)run.report.released_nodes,
-      run.report.release_distance, seconds, worst.c_str());
+      run.report.release_distance, run.report.backend.empty() ? "none" : run.report.backend.c_str(),
+      run.report.backend_reason.c_str(), seconds, worst.c_str());
 }
 
 void print_releases(const SmoothReport& rep) {

@@ -46,8 +46,8 @@ void print_serial_run(const RankRun& run, const SmoothArgs& a, const SmoothPlan&
   const long long fixed = std::count(mesh.fixed.begin(), mesh.fixed.end(), 1);
   std::printf("%s -> %s  (method %s, backend %s, %d colours, %lld fixed of %lld nodes%s)\n",
               a.input.c_str(), a.output.c_str(), method_name(plan.method),
-              run.report.backend.c_str(), run.report.colours, fixed, (long long)mesh.num_nodes(),
-              interfaces.c_str());
+              backend_words(run.report).c_str(), run.report.colours, fixed,
+              (long long)mesh.num_nodes(), interfaces.c_str());
   std::printf("%s", format_before_after(run.before, run.after).c_str());
   print_phases(before, run.report, after);
   if (a.checksum) std::printf("checksum %s\n", checksum_hex(coordinate_checksum(mesh)).c_str());

@@ -107,7 +107,7 @@ void print_distributed_run(const RankRun& run, const std::string& source, const 
                            const std::string& decomposition, const std::string& interfaces,
                            int ranks) {
   const std::string backend =
-      run.report.backend.empty() ? "not smoothed" : "backend " + run.report.backend;
+      run.report.backend.empty() ? "not smoothed" : "backend " + backend_words(run.report);
   std::printf("%s -> %s  (method %s, %d ranks, %s decomposition, %s%s)\n", source.c_str(),
               output.paths[0].c_str(), method_name(plan.method), ranks, decomposition.c_str(),
               backend.c_str(), interfaces.c_str());

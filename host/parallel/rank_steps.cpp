@@ -109,7 +109,9 @@ QualitySummary global_summary(const HexMesh& local, const LocalPart& lp, double 
 }
 
 void one_device_per_rank(BackendChoice& choice, Communicator& comm) {
-  if (!comm.distributed() || choice.device >= 0 || std::getenv("HEXSMOOTH_DEVICE")) return;
+  if (choice.kind != BackendKind::kOpenCl || !comm.distributed() || choice.device >= 0 ||
+      std::getenv("HEXSMOOTH_DEVICE"))
+    return;
   const int local_rank = comm.rank_on_machine();
   const size_t devices = list_devices().size();
   if (devices > 1) choice.device = int(size_t(local_rank) % devices);

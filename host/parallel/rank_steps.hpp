@@ -27,8 +27,9 @@ BoundaryModel local_model(const BoundaryModel& model, const LocalPart& lp);
 QualitySummary global_summary(const HexMesh& local, const LocalPart& lp, double threshold,
                               Communicator& comm);
 
-// Under mpirun, one OpenCL device per rank where a machine has several (the rank's index among
-// the ranks on its machine, modulo the device count), unless a device was asked for.
+// Under mpirun with --backend opencl, one OpenCL device per rank where a machine has several (the
+// rank's index among the ranks on its machine, modulo the device count), unless a device was
+// asked for. (--backend auto spreads the ranks over the GPUs itself: resolve_backend.)
 void one_device_per_rank(BackendChoice& choice, Communicator& comm);
 
 // Fault injection for the tests: HEXSMOOTH_FAIL_RANK=R makes rank R fail here.

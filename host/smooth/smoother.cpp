@@ -3,6 +3,7 @@
 // optimization. Every setting comes from the SmoothPlan; the backend runs the passes.
 #include "smooth/smoother.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -94,6 +95,10 @@ BackendInput backend_input(const HexMesh& mesh, const MeshAdjacency& adj, const 
     par->exchange->define_sets(in.sub_passes.sets());
   }
   return in;
+}
+
+int64_t owned_count(const std::vector<uint8_t>& owned) {
+  return std::count(owned.begin(), owned.end(), 1);
 }
 
 bool has_boundary_nodes(const BoundaryModel& model) {
@@ -207,7 +212,7 @@ struct Rebuild {
   std::unique_ptr<SmoothBackend>& backend;
   void operator()(const SmoothPlan& plan, const BoundaryModel& model) {
     backend->download(mesh);
-    backend = make_backend(choice, backend_input(mesh, adj, plan, &model, par, colours), nullptr);
+    backend = make_backend(choice, backend_input(mesh, adj, plan, &model, par, colours));
   }
 };
 
@@ -276,21 +281,28 @@ void untangle_and_release(Rebuild& rebuild, const SmoothPlan& plan, const Parall
 }  // namespace
 
 SmoothReport smooth_mesh(HexMesh& mesh, const SmoothPlan& plan, const ProgressFn& progress,
-                         const BackendChoice& choice, const BoundaryModel* model,
+                         const BackendChoice& asked, const BoundaryModel* model,
                          const ParallelSetup* par) {
   SmoothReport rep;
   const auto t0 = Clock::now();
+  Communicator& comm = par ? par->exchange->comm() : one_rank();
+  const Global global(comm);
+  // --backend auto decided once for the run, from the whole mesh's size, alike on every rank.
+  const bool owned = par && !par->owned_hex.empty();
+  const int64_t hexes = global.count(owned ? owned_count(par->owned_hex) : mesh.num_hexes());
+  const ResolvedBackend resolved = resolve_backend(asked, hexes, comm);
+  const BackendChoice& choice = resolved.choice;
+  rep.backend_reason = resolved.reason;
   const MeshAdjacency adj = MeshAdjacency::build(mesh);
   const std::vector<std::vector<int32_t>> colours = free_node_colours(mesh, adj, plan, par);
   rep.colours = static_cast<int>(colours.size());
   BackendInput input = backend_input(mesh, adj, plan, model, par, colours);
   const bool boundary_nodes = has_boundary_nodes(input.model);
   BoundaryModel working = input.model;  // what constraint release changes
-  std::unique_ptr<SmoothBackend> backend = make_backend(choice, std::move(input), &rep.notice);
+  std::unique_ptr<SmoothBackend> backend = make_backend(choice, std::move(input));
   rep.backend = backend->name();
   rep.phases.push_back({"setup", 0, 0, seconds_since(t0)});
 
-  const Global global(par ? par->exchange->comm() : one_rank());
   LaplacePhases lap;
   if (plan.guarded_laplace)
     guarded_laplace(*backend, plan, global, progress, lap);

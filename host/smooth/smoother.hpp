@@ -21,9 +21,9 @@ struct PhaseReport {
 struct SmoothReport {
   std::vector<PhaseReport> phases;
   int colours = 0;
-  std::string backend;        // which backend ran
-  std::string notice;         // one line for the user (e.g. the fallback to the reference backend)
-  bool guards_intact = true;  // no kernel wrote past a buffer
+  std::string backend;         // which backend ran
+  std::string backend_reason;  // what --backend auto decided by ("auto: ..."); empty otherwise
+  bool guards_intact = true;   // no kernel wrote past a buffer
   // Constraint release (smooth/constraint_release.hpp): per local node its ReleaseLevel (empty
   // when nothing was released), how many nodes left their entity (owned ones, over every rank)
   // and the largest distance from it, in cell sizes.
@@ -43,7 +43,8 @@ struct ParallelSetup {
 };
 
 // Runs the schedule of paper Fig. 2 (fixed nodes never move) on the mesh in place. The backend
-// defaults to the reference one; the CLI passes the user's choice.
+// defaults to the reference one; the CLI passes the user's choice. kAuto is decided once, from
+// the hexes over every rank (resolve_backend), and the report says what it chose and why.
 // With a model (a generated mesh's geometry), curve and surface nodes slide on their entities.
 // With a parallel setup, the mesh is a rank's local part; only owned nodes move.
 SmoothReport smooth_mesh(HexMesh& mesh, const SmoothPlan& plan, const ProgressFn& progress = {},

@@ -24,7 +24,8 @@ list() {
     no-halo-disagrees mesh-tube-32-np3 mesh-sphere-no-smooth-np3 mesh-rimmed-hole-16-4x1x1 \
     mesh-rimmed-hole-16-1x3x2 per-rank-bracket-np2 per-rank-bracket-np3 per-rank-bracket-np4 \
     per-rank-pave2.e-np3 merge-missing-piece hex_5_tangled-np11 node-in-no-hex failing-rank \
-    bad-input smooth-three-blocks-np3 mesh-release-np3 mesh-stl-bunny-np2 mesh-stl-bunny-np4
+    bad-input smooth-three-blocks-np3 mesh-release-np3 mesh-stl-bunny-np2 mesh-stl-bunny-np4 \
+    auto-global-count-np2
 }
 
 if [ "${1:-}" = --list ]; then
@@ -111,7 +112,7 @@ case $name in
     if [ "$variant" = opencl ]; then
       serial smooth "$data/$mesh.vtk" --backend reference
       same_as_serial "$np" smooth "$data/$mesh.vtk" --backend opencl
-    else  # a method, METIS decomposition, default backend
+    else  # a method, METIS decomposition, the default backend (auto)
       serial smooth "$data/$mesh.vtk" --backend reference --method "$variant"
       same_as_serial "$np" smooth "$data/$mesh.vtk" --method "$variant"
     fi ;;
@@ -119,7 +120,7 @@ case $name in
     geometry=${name#mesh-}
     geometry=${geometry%-16-np*}
     serial mesh "$examples/$geometry.json" --cells 16 --backend reference
-    same_as_serial "${name##*-np}" mesh "$examples/$geometry.json" --cells 16 ;;
+    same_as_serial "${name##*-np}" mesh "$examples/$geometry.json" --cells 16 --backend opencl ;;
   mesh-rimmed-hole-metis-np*)
     serial mesh "$examples/rimmed-hole.json" --cells 16 --backend reference
     same_as_serial "${name##*-np}" mesh "$examples/rimmed-hole.json" --cells 16 --decomp metis ;;
@@ -128,7 +129,8 @@ case $name in
     same_as_serial "${name##*-np}" mesh "$examples/sphere.json" --cells 16 --backend reference ;;
   mesh-rimmed-hole-40-4x1x1)  # each rank generates only its block and a halo
     serial mesh "$examples/rimmed-hole.json" --cells 40 --backend reference
-    same_as_serial 4 mesh "$examples/rimmed-hole.json" --cells 40 --procs-i 4 --procs-j 1 --procs-k 1
+    same_as_serial 4 mesh "$examples/rimmed-hole.json" --cells 40 --procs-i 4 --procs-j 1 --procs-k 1 \
+      --backend opencl
     pct=$(grep -o "hexes ([0-9]*%)" "$work/mpi.txt" | grep -o "[0-9]*")
     [ -n "$pct" ] && [ "$pct" -lt 80 ] || fail "the largest rank generated ${pct:-?}% of the hexes" ;;
   mesh-rimmed-hole-40-2x2x1-reference)
@@ -198,7 +200,7 @@ case $name in
   mesh-stl-bunny-np*)  # an STL part (triangle geometry on the device), generated per rank
     bunny=$(dirname "$0")/../data/stl/bunny_3K.stl
     serial mesh "$bunny" --cells 20 --backend reference
-    same_as_serial "${name##*-np}" mesh "$bunny" --cells 20 ;;
+    same_as_serial "${name##*-np}" mesh "$bunny" --cells 20 --backend opencl ;;
   mesh-release-np3)  # constraint release (exit 3: below the bar) decided on owners' flags
     part=$(dirname "$0")/../data/parts/cone-plate.json
     "$exe" mesh "$part" --cells 24 --backend reference -o "$work/serial.vtk" -q --checksum \
@@ -206,13 +208,22 @@ case $name in
     rc=$?
     [ $rc = 3 ] && grep -q "released_constraint" "$work/serial.vtk" || fail "serial exit $rc"
     timeout 300 mpirun --oversubscribe -np 3 "$exe" mesh "$part" --cells 24 -o "$work/mpi.vtk" -q \
-      --checksum > "$work/mpi.txt" 2>&1
+      --checksum --backend opencl > "$work/mpi.txt" 2>&1
     rc=$?
     [ $rc = 3 ] || fail "mpirun exited $rc"
     [ "$(sum_of "$work/serial.txt")" = "$(sum_of "$work/mpi.txt")" ] ||
       fail "checksum $(sum_of "$work/mpi.txt"), serial $(sum_of "$work/serial.txt")"
     cmp -s "$work/serial.vtk" "$work/mpi.vtk" || fail "merged file differs from the serial one"
     no_temporaries ;;
+  auto-global-count-np2)  # --backend auto decides from the whole mesh's hexes, not a rank's part
+    "$exe" mesh --cells 48 --no-smooth -q -o "$work/big.vtk" > "$work/gen.txt" || fail "generation"
+    grep -q "^27392 hexes" "$work/gen.txt" || fail "not the 27392-hex mesh"
+    quick=(--method paper --laplace-iters 1 --opt-iters 1)
+    serial smooth "$work/big.vtk" "${quick[@]}" --backend reference
+    same_as_serial 2 smooth "$work/big.vtk" "${quick[@]}"
+    # Each rank holds about 13,700 hexes, under the threshold; the whole mesh is over it.
+    grep -q "(auto: no OpenCL GPU with fp64)\|(auto: 27392 hexes on a GPU)" "$work/mpi.txt" ||
+      fail "auto did not decide from the 27392 hexes of the whole mesh" ;;
   *) fail "unknown scenario" ;;
 esac
 echo "ok $name"

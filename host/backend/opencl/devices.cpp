@@ -77,31 +77,44 @@ bool have_fp64_device() {
   return false;
 }
 
+std::vector<int> fp64_gpus(const std::vector<DeviceInfo>& devices) {
+  std::vector<int> out;
+  for (const DeviceInfo& d : devices)
+    if (d.type == "GPU" && d.fp64) out.push_back(d.index);
+  return out;
+}
+
+int named_device(int index, const std::vector<DeviceInfo>& devices) {
+  if (index < 0) {
+    const char* env = std::getenv("HEXSMOOTH_DEVICE");
+    if (!env) return -1;
+    char* end = nullptr;
+    const long v = std::strtol(env, &end, 10);
+    if (!*env || *end || v < 0)
+      throw InputError(std::string("HEXSMOOTH_DEVICE=") + env + ": not a device index");
+    index = static_cast<int>(v);
+  }
+  if (index >= static_cast<int>(devices.size()))
+    throw InputError("device " + std::to_string(index) + " does not exist: there are " +
+                     std::to_string(devices.size()) + " OpenCL device(s) (see hexsmooth devices)");
+  return index;
+}
+
 std::shared_ptr<ClRuntime> open_device(int index) {
   static std::mutex mutex;
   static std::map<int, std::shared_ptr<ClRuntime>> cache;
   const std::vector<DeviceInfo> devices = list_devices();
   if (devices.empty())
     throw InputError("no OpenCL device found (no platform; see hexsmooth devices)");
+  index = named_device(index, devices);
   if (index < 0) {
-    if (const char* env = std::getenv("HEXSMOOTH_DEVICE")) {
-      char* end = nullptr;
-      const long v = std::strtol(env, &end, 10);
-      if (!*env || *end || v < 0)
-        throw InputError(std::string("HEXSMOOTH_DEVICE=") + env + ": not a device index");
-      index = static_cast<int>(v);
-    } else {
-      for (const DeviceInfo& d : devices)
-        if (d.fp64) {
-          index = d.index;
-          break;
-        }
-      if (index < 0) throw InputError("no OpenCL device supports double precision (cl_khr_fp64)");
-    }
+    for (const DeviceInfo& d : devices)
+      if (d.fp64) {
+        index = d.index;
+        break;
+      }
+    if (index < 0) throw InputError("no OpenCL device supports double precision (cl_khr_fp64)");
   }
-  if (index >= static_cast<int>(devices.size()))
-    throw InputError("device " + std::to_string(index) + " does not exist: there are " +
-                     std::to_string(devices.size()) + " OpenCL device(s) (see hexsmooth devices)");
   const DeviceInfo& info = devices[index];
   if (!info.fp64)
     throw InputError("device " + std::to_string(index) + " (" + info.name +

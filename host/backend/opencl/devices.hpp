@@ -38,7 +38,15 @@ struct ClRuntime {
 // and its status) where OpenCL fails.
 std::shared_ptr<ClRuntime> open_device(int index);
 
-// True when some device has fp64 (what the default backend choice asks).
+// True when some device has fp64 (what the OpenCL tests and the kernel benchmark ask).
 bool have_fp64_device();
+
+// The indices of the GPUs (CL_DEVICE_TYPE_GPU) with cl_khr_fp64 among `devices`, in list order:
+// the devices --backend auto would run OpenCL on.
+std::vector<int> fp64_gpus(const std::vector<DeviceInfo>& devices);
+
+// The device the user named: `index` (--device) when >= 0, else HEXSMOOTH_DEVICE, else -1.
+// InputError for a HEXSMOOTH_DEVICE that is not an index, or an index beyond `devices`.
+int named_device(int index, const std::vector<DeviceInfo>& devices);
 
 }  // namespace hexsmooth
