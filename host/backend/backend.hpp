@@ -106,12 +106,12 @@ struct BackendChoice {
 bool parse_backend(const std::string& name, BackendKind& out);
 const char* backend_name(BackendKind kind);
 
-// The hex count from which --backend auto runs OpenCL on a GPU (bench/README.md, "backend auto",
-// the default part at 8-96 cells on the 2-core VM): before any work OpenCL costs its start-up
-// (0.06-0.19 s: context and kernel build) and 0.5-2 ms of launches and reads per pass, 0.3-0.9 s
-// over the 280-370 passes of a run. The whole reference run (2 threads) took less than that up to
-// 4,200 hexes, 1-2x that at 9,164 and 16,496 hexes, and 3-8x from 21,660 hexes up: below the
-// threshold a device could gain little even if its kernels cost nothing.
+// The hex count from which --backend auto runs OpenCL on a GPU (bench/README.md, "backend auto":
+// the default part at 8-96 cells, 2-core VM). OpenCL's cost before any work, its start-up
+// (0.06-0.19 s) and about 1 ms of launches and reads per pass, came to 0.26-0.74 s; the whole
+// reference run (2 threads) took under half of that up to 4,200 hexes, 1.6-3.2x it at 9,164 and
+// 16,496 hexes and 4-9x from 21,660 hexes up. Below the threshold even free kernels would gain
+// little.
 constexpr int64_t kAutoOpenClMinHexes = 20000;
 
 // --backend auto's rule, decided here and nowhere else: OpenCL only when a GPU OpenCL device with
