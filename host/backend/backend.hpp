@@ -104,7 +104,6 @@ struct BackendChoice {
 };
 
 bool parse_backend(const std::string& name, BackendKind& out);
-const char* backend_name(BackendKind kind);
 
 // The hex count from which --backend auto runs OpenCL on a GPU (bench/README.md, "backend auto":
 // the default part at 8-96 cells, 2-core VM). OpenCL's cost before any work, its start-up

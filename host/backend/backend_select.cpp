@@ -18,12 +18,6 @@ std::vector<double> mean_edge2(const HexMesh& mesh, const MeshAdjacency& adj) {
   return e;
 }
 
-const char* backend_name(BackendKind kind) {
-  return kind == BackendKind::kAuto     ? "auto"
-         : kind == BackendKind::kOpenCl ? "opencl"
-                                        : "reference";
-}
-
 bool parse_backend(const std::string& name, BackendKind& out) {
   if (name == "auto")
     out = BackendKind::kAuto;
