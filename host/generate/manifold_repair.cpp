@@ -1,11 +1,16 @@
 // Manifold repair (docs/mesh-generation.md, step 3): cells are added until the boundary of the
-// kept cells is a closed manifold, and only the largest face-connected part stays.
+// kept cells is a closed manifold; face-connected parts much smaller than the largest go.
 #include <algorithm>
 
 #include "generate/overlay_grid.hpp"
 
 namespace hexsmooth {
 namespace {
+
+// A face-connected part of the kept cells stays when it has at least this many cells and this
+// share of the largest part's (1/20).
+constexpr int64_t kMinPartCells = 64;
+constexpr int64_t kMinPartShareOfLargest = 20;
 
 bool kept(const OverlayGrid& g, int i, int j, int k) {
   const GridSize& s = g.size;
@@ -87,7 +92,7 @@ bool fix_non_manifold_once(OverlayGrid& g) {
   return g.manifold_fixes != before;
 }
 
-void keep_largest_component(OverlayGrid& g) {
+void keep_substantial_components(OverlayGrid& g) {
   const GridSize& s = g.size;
   std::vector<int32_t> label(s.cells(), -1);
   std::vector<int64_t> sizes, stack;
@@ -113,8 +118,12 @@ void keep_largest_component(OverlayGrid& g) {
     sizes.push_back(count);
   }
   if (sizes.size() <= 1) return;
-  const int32_t best = int32_t(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
-  for (int64_t c = 0; c < s.cells(); ++c) g.keep[c] = g.keep[c] && label[c] == best;
+  // A part of several solids keeps each (an STL of two bodies); what is much smaller than the
+  // largest is a fragment the grid cut off a thin feature, too small to mesh well.
+  const int64_t largest = *std::max_element(sizes.begin(), sizes.end());
+  const int64_t least =
+      std::min(largest, std::max<int64_t>(kMinPartCells, largest / kMinPartShareOfLargest));
+  for (int64_t c = 0; c < s.cells(); ++c) g.keep[c] = g.keep[c] && sizes[label[c]] >= least;
 }
 
 }  // namespace
@@ -122,7 +131,7 @@ void keep_largest_component(OverlayGrid& g) {
 void repair_manifold(OverlayGrid& grid) {
   for (int round = 0; round < 100 && fix_non_manifold_once(grid); ++round) {
   }
-  keep_largest_component(grid);
+  keep_substantial_components(grid);
   for (int round = 0; round < 100 && fix_non_manifold_once(grid); ++round) {
   }
 }

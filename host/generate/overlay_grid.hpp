@@ -84,8 +84,8 @@ OverlayGrid kept_cells(const Geometry& g, const GridSize& size, Communicator& co
 // Manifold repair (step 3): around every grid point the kept and the empty cells must each be
 // face-connected and no two kept (or empty) cells may meet only along an edge; where that fails,
 // the empty cell of the configuration with the largest fraction is added (manifold_fixes counts
-// them), in sweeps until nothing changes (at most 100); then only the largest face-connected part
-// stays, and the sweeps run again.
+// them), in sweeps until nothing changes (at most 100); then face-connected parts much smaller
+// than the largest go (manifold_repair.cpp says how much), and the sweeps run again.
 void repair_manifold(OverlayGrid& grid);
 
 // A labelled image's cells (geometry/image_geometry.hpp): each takes the region most of its 4x4x4

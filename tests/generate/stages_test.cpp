@@ -84,7 +84,7 @@ TEST(ManifoldRepair, CellsMeetingOnlyAlongAnEdgeGetTheFullerCellBetweenThem) {
   EXPECT_EQ(grid.keep[grid.size.cell(2, 3, 2)], 0);
 }
 
-TEST(ManifoldRepair, OnlyTheLargestFaceConnectedPartStays) {
+TEST(ManifoldRepair, AFragmentOfTheLargestPartGoes) {
   std::vector<std::array<int, 3>> cells = block({1, 1, 1}, {3, 3, 3});
   cells.push_back({4, 4, 4});
   OverlayGrid grid = hand_grid(6, cells);
@@ -92,6 +92,16 @@ TEST(ManifoldRepair, OnlyTheLargestFaceConnectedPartStays) {
   EXPECT_EQ(kept_count(grid), 8);
   EXPECT_EQ(grid.keep[grid.size.cell(4, 4, 4)], 0);
   EXPECT_EQ(grid.keep[grid.size.cell(1, 1, 1)], 1);
+}
+
+TEST(ManifoldRepair, EverySolidOfSeveralStaysAndFragmentsGo) {
+  std::vector<std::array<int, 3>> cells = block({1, 1, 1}, {5, 5, 5});  // 64 cells each
+  for (const auto& c : block({7, 7, 7}, {11, 11, 11})) cells.push_back(c);
+  cells.push_back({1, 9, 1});  // a fragment
+  OverlayGrid grid = hand_grid(12, cells);
+  repair_manifold(grid);
+  EXPECT_EQ(kept_count(grid), 128);
+  EXPECT_EQ(grid.keep[grid.size.cell(1, 9, 1)], 0);
 }
 
 TEST(GridHexes, NodesInGlobalIdOrderAndOutwardBoundaryFaces) {
