@@ -191,7 +191,11 @@ Geometry image_geometry(const LabelVolume& v, const ImageOptions& o) {
   im->slot = slots_of_labels(merged, o, im->labels);
   if (im->labels.empty())
     throw InputError(v.origin + ": no material voxel (every voxel is void" +
-                     std::string(o.remove.empty() ? "" : " or removed") + ")");
+                     std::string(o.remove.empty() ? "" : " or removed") +
+                     (islands ? ", after merging pieces smaller than --min-island " +
+                                    std::to_string(o.min_island) + " voxels"
+                              : std::string()) +
+                     ")");
   const bool any_void = std::count(im->slot.begin(), im->slot.end(), LabelImage::kVoid) > 0;
   im->void_slot = any_void ? im->materials() : -1;
   im->slots = im->materials() + (any_void ? 1 : 0);
