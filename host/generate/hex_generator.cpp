@@ -71,7 +71,7 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size,
 
   name_entities(number_curves_and_vertices(scope, pillow, projected), pillow, projected, out);
   place_outer_nodes(pillow, projected, out.mesh);
-  set_pillow_thickness(size.h, faces, pillow, out.mesh);
+  set_pillow_thickness(size, g.image != nullptr, faces, pillow, out.mesh);
   out.boundary_surface = std::move(c.face_surface);
   out.mesh.sets = boundary_sets(g, *scope.comm, faces, pillow, out);
   if (g.image) name_material_blocks(*g.image, hexes.hex_material, faces, out.mesh);

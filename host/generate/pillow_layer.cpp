@@ -2,6 +2,7 @@
 // that no hex has more than one face on it.
 #include <algorithm>
 #include <cmath>
+#include <unordered_set>
 #include <utility>
 
 #include "generate/stages.hpp"
@@ -57,23 +58,36 @@ PillowLayer add_pillow_layer(const GridSize& s, const CellBox& owned, int slots,
   return out;
 }
 
-void set_pillow_thickness(double h, const BoundaryFaces& faces, const PillowLayer& pillow,
-                          HexMesh& m) {
+void set_pillow_thickness(const GridSize& s, bool thin_layers, const BoundaryFaces& faces,
+                          const PillowLayer& pillow, HexMesh& m) {
+  const double h = s.h;
   std::vector<std::array<double, 3>> normal(pillow.grid_nodes, {0.0, 0.0, 0.0});
   for (size_t b = 0; b < faces.size(); ++b) {
     const int f = int(faces.gid[b] % 6);
     for (int32_t n : faces.nodes[b])
       for (int a = 0; a < 3; ++a) normal[n][a] += kFaceDir[f][a];
   }
+  std::unordered_set<int64_t> on_boundary;  // global ids of the boundary grid nodes
+  if (thin_layers)
+    for (int32_t n = 0; n < pillow.grid_nodes; ++n)
+      if (pillow.outer[n] >= 0) on_boundary.insert(m.node_gid[n]);
+  const int64_t stride[3] = {1, int64_t(s.nx) + 1, (int64_t(s.nx) + 1) * (int64_t(s.ny) + 1)};
   for (int32_t n = 0; n < pillow.grid_nodes; ++n) {
     if (pillow.outer[n] < 0) continue;
     const double* v = normal[n].data();
     const double len = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
     if (!(len > 0)) continue;  // faces whose normals cancel: leave the node where it is
+    // A layer one cell thick (the node a cell inwards along the normal's main axis is a boundary
+    // node of the same material too) would collapse with half a cell from both sides: a third.
+    int axis = 0;
+    for (int a = 1; a < 3; ++a)
+      if (std::fabs(v[a]) > std::fabs(v[axis])) axis = a;
+    const int64_t inward = m.node_gid[n] - (v[axis] > 0 ? stride[axis] : -stride[axis]);
+    const double depth = thin_layers && on_boundary.count(inward) ? h / 3 : 0.5 * h;
     const int32_t o = pillow.outer[n];
-    m.x[n] = m.x[o] - 0.5 * h * v[0] / len;
-    m.y[n] = m.y[o] - 0.5 * h * v[1] / len;
-    m.z[n] = m.z[o] - 0.5 * h * v[2] / len;
+    m.x[n] = m.x[o] - depth * v[0] / len;
+    m.y[n] = m.y[o] - depth * v[1] / len;
+    m.z[n] = m.z[o] - depth * v[2] / len;
   }
 }
 

@@ -109,9 +109,11 @@ PillowLayer add_pillow_layer(const GridSize& s, const CellBox& owned, int slots,
 
 // Pillow thickness: each inner node (an old boundary grid node) goes half a cell below its outer
 // copy, against the mean outward normal of its grid faces; left at its grid position it would
-// coincide with its copy wherever the surface runs along a grid plane (zero-length edges).
-void set_pillow_thickness(double h, const BoundaryFaces& faces, const PillowLayer& pillow,
-                          HexMesh& mesh);
+// coincide with its copy wherever the surface runs along a grid plane (zero-length edges). With
+// thin_layers (an image's materials, pillowed on both sides), a third of a cell where the
+// material is one cell thick there, so that its two layers do not meet.
+void set_pillow_thickness(const GridSize& s, bool thin_layers, const BoundaryFaces& faces,
+                          const PillowLayer& pillow, HexMesh& mesh);
 
 // ---- Classification ----------------------------------------------------------------------------
 

@@ -200,7 +200,7 @@ TEST(PillowLayer, ThicknessPutsInnerNodesHalfACellBelowTheirCopies) {
   PillowedBlock p;
   HexMesh& m = p.hexes.mesh;
   const HexMesh before = m;
-  set_pillow_thickness(1.0, p.hexes.faces, p.pillow, m);
+  set_pillow_thickness(p.grid.size, false, p.hexes.faces, p.pillow, m);
   for (int32_t n = 0; n < p.pillow.grid_nodes; ++n) {
     const int32_t o = p.pillow.outer[n];
     if (o < 0) {
