@@ -150,6 +150,51 @@ void append_surface_table(const LabelImage& im, std::vector<int32_t>& ints) {
     }
 }
 
+// label_geometry.h's slot lists: per block of HS_LABEL_BLOCK^3 voxels, the slots with a voxel
+// within kReach voxels of it, in slot order.
+void append_slot_lists(const LabelImage& im, const Voxels& vox, std::vector<int32_t>& ints) {
+  constexpr int kReach = 6;  // >= 5: where a slot's field can be non-zero
+  int nb[3];
+  for (int a = 0; a < 3; ++a) nb[a] = (vox.n[a] + HS_LABEL_BLOCK - 1) / HS_LABEL_BLOCK;
+  const int64_t blocks = int64_t(nb[0]) * nb[1] * nb[2];
+  std::vector<std::vector<uint8_t>> in_block(static_cast<size_t>(blocks));  // slots in each block
+  for (int k = 0; k < vox.n[2]; ++k)
+    for (int j = 0; j < vox.n[1]; ++j)
+      for (int i = 0; i < vox.n[0]; ++i) {
+        const int32_t s = im.slot[vox.at(i, j, k)];
+        const int slot = s >= 0 ? s : im.void_slot;
+        auto& present = in_block[size_t(i / HS_LABEL_BLOCK +
+                                        nb[0] * (j / HS_LABEL_BLOCK + int64_t(nb[1]) * (k / HS_LABEL_BLOCK)))];
+        if (present.empty()) present.assign(size_t(im.slots), 0);
+        present[size_t(slot)] = 1;
+      }
+  const int r = (kReach + HS_LABEL_BLOCK - 1) / HS_LABEL_BLOCK;  // blocks around
+  ints.insert(ints.end(), {nb[0], nb[1], nb[2]});
+  const size_t first = ints.size();
+  ints.resize(first + size_t(blocks) + 1, 0);
+  std::vector<uint8_t> near(size_t(im.slots));
+  std::vector<int32_t> entries;
+  for (int bk = 0; bk < nb[2]; ++bk)
+    for (int bj = 0; bj < nb[1]; ++bj)
+      for (int bi = 0; bi < nb[0]; ++bi) {
+        std::fill(near.begin(), near.end(), 0);
+        for (int k = std::max(0, bk - r); k <= std::min(nb[2] - 1, bk + r); ++k)
+          for (int j = std::max(0, bj - r); j <= std::min(nb[1] - 1, bj + r); ++j)
+            for (int i = std::max(0, bi - r); i <= std::min(nb[0] - 1, bi + r); ++i) {
+              const auto& present = in_block[size_t(i + nb[0] * (j + int64_t(nb[1]) * k))];
+              for (size_t s = 0; s < present.size(); ++s) near[s] |= present[s];
+            }
+        std::vector<int32_t> list;
+        for (size_t s = 0; s < near.size(); ++s)
+          if (near[s]) list.push_back(int32_t(s));
+        const size_t b = size_t(bi + nb[0] * (bj + int64_t(nb[1]) * bk));
+        ints[first + b + 1] = int32_t(list.size());
+        entries.insert(entries.end(), list.begin(), list.end());
+      }
+  for (size_t b = 0; b < size_t(blocks); ++b) ints[first + b + 1] += ints[first + b];
+  ints.insert(ints.end(), entries.begin(), entries.end());
+}
+
 }  // namespace
 
 int LabelImage::region_at(const double p[3]) const {
@@ -206,10 +251,12 @@ Geometry image_geometry(const LabelVolume& v, const ImageOptions& o) {
   g.name = v.origin;
   g.lo = im->lo, g.hi = im->hi;
   g.buffers.kind = HS_GEOMETRY_LABELS;
-  g.buffers.ints = {vox.n[0], vox.n[1], vox.n[2], im->slots, 0};
+  g.buffers.ints = {vox.n[0], vox.n[1], vox.n[2], im->slots, 0, 0};
   number_surfaces(*im, g);
   g.buffers.ints[4] = g.surfaces();
   append_surface_table(*im, g.buffers.ints);
+  g.buffers.ints[5] = int32_t(g.buffers.ints.size());
+  append_slot_lists(*im, vox, g.buffers.ints);
   g.buffers.count = g.surfaces();
   auto& r = g.buffers.reals;
   r = {im->lo[0], im->lo[1], im->lo[2], im->hi[0], im->hi[1], im->hi[2], im->voxel};

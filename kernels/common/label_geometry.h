@@ -17,8 +17,12 @@
  * (hs_label_worst_violation says which, geometry.h does it).
  *
  * ints:  [0..2] lattice points along x, y, z (the image's voxels)  [3] slots  [4] surfaces
- *        then per surface its two regions, then the surface between each slot and each region
- *        (slots x (slots + 6), -1 for none)
+ *        [5] where the slot lists start; then per surface its two regions, then the surface
+ *        between each slot and each region (slots x (slots + 6), -1 for none), then the slot
+ *        lists: blocks along x, y, z, each block's first entry (+ the end), and per block of
+ *        HS_LABEL_BLOCK^3 voxels the slots whose fields are not zero in it (a slot's field
+ *        reaches 5 voxels beyond its voxels: 4 for the two blurs, 1 for the interpolation), so a
+ *        point asks only those whether it lies in them
  * reals: [0..2] the image box's low corner  [3..5] its high corner  [6] voxel size
  *        then per slot its lattice, x fastest */
 #ifndef HEXSMOOTH_LABEL_GEOMETRY_H
@@ -26,7 +30,8 @@
 
 #include "csg_geometry.h"
 
-#define HS_LABEL_HEADER_INTS 5
+#define HS_LABEL_HEADER_INTS 6
+#define HS_LABEL_BLOCK 4 /* voxels per side of a block of the slot lists */
 #define HS_LABEL_HEADER_REALS 7
 
 HS_INLINE int hs_label_slots(HS_GLOBAL const int *ints) { return ints[3]; }
@@ -145,7 +150,21 @@ HS_INLINE int hs_label_worst_violation(HS_GLOBAL const double *reals, HS_GLOBAL 
     const double beyond = (side & 1) ? p[a] - reals[3 + a] : reals[a] - p[a];
     if (!mine && beyond > most) most = beyond, worst = hs_label_surface_between(ints, own, slots + side);
   }
-  for (int c = 0; c < slots && !one_side; ++c) { /* in a third material */
+  /* The slots present in p's block (clamped into the image). */
+  HS_GLOBAL const int *lists = ints + ints[5];
+  int b[3];
+  for (int a = 0; a < 3; ++a) {
+    int cell;
+    double t;
+    hs_label_axis(reals, ints, a, p, &cell, &t);
+    b[a] = (cell + (t > 0.5 ? 1 : 0)) / HS_LABEL_BLOCK;
+    if (b[a] >= lists[a]) b[a] = lists[a] - 1;
+  }
+  const int block = b[0] + lists[0] * (b[1] + lists[1] * b[2]);
+  HS_GLOBAL const int *first = lists + 3;
+  const int nblocks = lists[0] * lists[1] * lists[2];
+  for (int e = first[block]; e < first[block + 1] && !one_side; ++e) { /* in a third material */
+    const int c = first[nblocks + 1 + e];
     int mine = 0;
     for (int q = 0; q < nr; ++q) mine |= regions[q] == c;
     if (mine) continue;
