@@ -65,15 +65,12 @@ void for_each_projected_node(const BoundaryView& b, const Classification& c, int
 // the curve beside the node that kept it. A node that two materials share belongs on an interface
 // between materials (on the box's side or the void's, it would leave their interface).
 int nearest_surface(const BoundaryView& b, const SurfaceCounts& around, int32_t n) {
-  const int32_t* pairs = b.g.buffers.ints.data() + HS_LABEL_HEADER_INTS;
-  const int materials = b.g.image->materials();
-  auto between_materials = [&](int s) { return pairs[2 * s + 1] < materials; };
   const bool shared = std::any_of(around.begin(), around.end(),
-                                  [&](const auto& e) { return between_materials(e.first); });
+                                  [&](const auto& e) { return between_materials(b.g, e.first); });
   int best = around.begin()->first;
   double best_d2 = -1;
   for (const auto& [surface, count] : around) {
-    if (shared && !between_materials(surface)) continue;
+    if (shared && !between_materials(b.g, surface)) continue;
     double p[3] = {b.mesh.x[n], b.mesh.y[n], b.mesh.z[n]};
     const double p0[3] = {p[0], p[1], p[2]};
     if (!project_onto_faces(b.g, b.h, &surface, 1, p)) continue;

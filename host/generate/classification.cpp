@@ -46,10 +46,9 @@ std::vector<int32_t> interface_surfaces(const LabelImage& im, const BoundaryFace
 // region and each other one (the regions less one of them: the level), each with the faces of the
 // interfaces that other region has around the node.
 void canonical_interfaces(const Geometry& g, SurfaceCounts& around) {
-  const int32_t* pairs = g.buffers.ints.data() + HS_LABEL_HEADER_INTS;
   std::map<int, int> faces_of_region;  // region -> faces around the node that it has
   for (const auto& [surface, count] : around)
-    for (int e = 0; e < 2; ++e) faces_of_region[pairs[2 * surface + e]] += count;
+    for (int region : interface_regions(g, surface)) faces_of_region[region] += count;
   if (faces_of_region.size() <= 2) return;
   const int lowest = faces_of_region.begin()->first;
   SurfaceCounts canonical;

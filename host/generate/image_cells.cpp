@@ -95,27 +95,6 @@ struct Repair {
   }
 };
 
-// Face-connected groups of the cells of a 2x2x2 block with value v.
-int groups_of(const int block[8], int v) {
-  int label[8], groups = 0;
-  for (int c = 0; c < 8; ++c) label[c] = -1;
-  for (int c = 0; c < 8; ++c) {
-    if (block[c] != v || label[c] >= 0) continue;
-    int stack[8], top = 0;
-    stack[top++] = c;
-    label[c] = groups;
-    while (top) {
-      const int u = stack[--top];
-      for (int bit = 1; bit < 8; bit <<= 1) {
-        const int w = u ^ bit;
-        if (block[w] == v && label[w] < 0) label[w] = groups, stack[top++] = w;
-      }
-    }
-    ++groups;
-  }
-  return groups;
-}
-
 bool repair_once(Repair& r) {
   const GridSize& s = r.g.size;
   const int before = r.g.manifold_fixes;
@@ -130,7 +109,7 @@ bool repair_once(Repair& r) {
         }
         for (int c = 0; c < 8; ++c) {
           if (std::find(block, block + c, block[c]) != block + c) continue;  // seen
-          if (groups_of(block, block[c]) > 1) {
+          if (groups_in_block(block, block[c]) > 1) {
             r.join(cells, 8, block[c]);
             break;
           }

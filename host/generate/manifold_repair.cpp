@@ -35,27 +35,6 @@ void fill_best(OverlayGrid& g, const int (*cells)[3], int count) {
   }
 }
 
-// Number of face-connected groups among the cells of a 2x2x2 block with keep == want.
-int groups_in_block(const uint8_t block[8], uint8_t want) {
-  int label[8], groups = 0;
-  for (int c = 0; c < 8; ++c) label[c] = -1;
-  for (int c = 0; c < 8; ++c) {
-    if (block[c] != want || label[c] >= 0) continue;
-    int stack[8], top = 0;
-    stack[top++] = c;
-    label[c] = groups;
-    while (top) {
-      const int u = stack[--top];
-      for (int bit = 1; bit < 8; bit <<= 1) {  // face neighbours differ in one index bit
-        const int v = u ^ bit;
-        if (block[v] == want && label[v] < 0) label[v] = groups, stack[top++] = v;
-      }
-    }
-    ++groups;
-  }
-  return groups;
-}
-
 // One sweep over grid edges and points; returns whether anything was added.
 bool fix_non_manifold_once(OverlayGrid& g) {
   const GridSize& s = g.size;
@@ -64,7 +43,7 @@ bool fix_non_manifold_once(OverlayGrid& g) {
   for (int k = 0; k <= s.nz; ++k)
     for (int j = 0; j <= s.ny; ++j)
       for (int i = 0; i <= s.nx; ++i) {
-        uint8_t block[8];
+        int block[8];
         int cells[8][3];
         for (int c = 0; c < 8; ++c) {
           cells[c][0] = i - 1 + (c & 1), cells[c][1] = j - 1 + ((c >> 1) & 1),
@@ -127,6 +106,26 @@ void keep_substantial_components(OverlayGrid& g) {
 }
 
 }  // namespace
+
+int groups_in_block(const int block[8], int want) {
+  int label[8], groups = 0;
+  for (int c = 0; c < 8; ++c) label[c] = -1;
+  for (int c = 0; c < 8; ++c) {
+    if (block[c] != want || label[c] >= 0) continue;
+    int stack[8], top = 0;
+    stack[top++] = c;
+    label[c] = groups;
+    while (top) {
+      const int u = stack[--top];
+      for (int bit = 1; bit < 8; bit <<= 1) {  // face neighbours differ in one index bit
+        const int v = u ^ bit;
+        if (block[v] == want && label[v] < 0) label[v] = groups, stack[top++] = v;
+      }
+    }
+    ++groups;
+  }
+  return groups;
+}
 
 void repair_manifold(OverlayGrid& grid) {
   for (int round = 0; round < 100 && fix_non_manifold_once(grid); ++round) {

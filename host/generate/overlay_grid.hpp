@@ -96,6 +96,10 @@ void repair_manifold(OverlayGrid& grid);
 // region that falls apart joins it.
 OverlayGrid image_cells(const Geometry& g, const GridSize& size);
 
+// The face-connected groups among the cells of a 2x2x2 block (bit 0 of the index: x, 1: y,
+// 2: z) whose value is `want`: more than one, and that value falls apart at the block's point.
+int groups_in_block(const int block[8], int want);
+
 // kept_cells, then repair_manifold; for a labelled image, image_cells (docs/mesh-generation.md).
 OverlayGrid build_overlay_grid(const Geometry& g, const GridSize& size,
                                Communicator& comm = one_rank());

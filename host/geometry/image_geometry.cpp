@@ -207,6 +207,15 @@ int LabelImage::region_at(const double p[3]) const {
   return slot[q[0] + int64_t(n[0]) * (q[1] + int64_t(n[1]) * q[2])];
 }
 
+std::array<int, 2> interface_regions(const Geometry& g, int surface) {
+  const int32_t* pairs = g.buffers.ints.data() + HS_LABEL_HEADER_INTS;
+  return {pairs[2 * surface], pairs[2 * surface + 1]};
+}
+
+bool between_materials(const Geometry& g, int surface) {
+  return interface_regions(g, surface)[1] < g.image->materials();
+}
+
 int LabelImage::surface(int material, int region) const {
   const int width = slots + 6;
   if (material < 0 || material >= materials() || region < 0 || region >= width) return -1;

@@ -38,6 +38,11 @@ struct LabelImage {
   int surface(int material, int region) const;
 };
 
+// An image geometry's surface: its two regions (label_geometry.h's table in the buffers), and
+// whether both are materials (an interface inside the part, not against the void or the box).
+std::array<int, 2> interface_regions(const Geometry& g, int surface);
+bool between_materials(const Geometry& g, int surface);
+
 // Refused with one InputError line naming the file: no material voxel (all void, or everything
 // removed), a voxel size or origin that is not finite and positive, more lattice memory than a
 // run may use.
