@@ -80,6 +80,18 @@ int nearest_surface(const BoundaryView& b, const SurfaceCounts& around, int32_t 
   return best;
 }
 
+// For an image's node that leaves a curve for `surface`: the curve's other surface (its two main
+// surfaces `key`), which with `surface` makes the curve again; an interface between materials
+// first, never a side coplanar with `surface`.
+int near_curve_surface(const BoundaryView& b, const std::array<int, 2>& key, int surface) {
+  if (key[0] < 0) return -1;
+  if (key[0] == surface) return key[1];
+  if (key[1] == surface) return key[0];
+  if (between_materials(b.g, key[0])) return key[0];
+  if (between_materials(b.g, key[1])) return key[1];
+  return -1;
+}
+
 }  // namespace
 
 std::vector<VertexCandidate> vertex_candidates(const BoundaryView& b, const Classification& c) {
@@ -162,8 +174,12 @@ int keep_one_node_per_curve_point(const GenerationScope& scope, const BoundaryVi
   int changed = 0;
   for (int32_t n = b.pillow.grid_nodes; n < b.mesh.num_nodes(); ++n) {
     if (c.level[n] != 2 || !crowded.count(b.mesh.node_gid[n])) continue;
+    const std::array<int, 2> key = curve_key(c, n);
     c.level[n] = 1, ++changed;
-    if (b.g.image) c.around[n] = {{nearest_surface(b, c.around[n], n), 1}};
+    if (!b.g.image) continue;
+    const int surface = nearest_surface(b, c.around[n], n);
+    c.around[n] = {{surface, 1}};
+    c.near_surface[n] = near_curve_surface(b, key, surface);
   }
   return changed;
 }
@@ -241,9 +257,12 @@ int unwrap_quads_around_curves(const GenerationScope& scope, const BoundaryView&
     const int64_t gid = b.mesh.node_gid[n];
     const auto it = u.level.find(gid);
     if (it == u.level.end() || it->second == c.level[n]) continue;
+    const std::array<int, 2> key = curve_key(c, n);
     c.level[n] = it->second, ++changed;
     const auto s = u.surface.find(gid);
-    if (b.g.image && s != u.surface.end()) c.around[n] = {{s->second, 1}};
+    if (!b.g.image || s == u.surface.end()) continue;
+    c.around[n] = {{s->second, 1}};
+    c.near_surface[n] = near_curve_surface(b, key, s->second);
   }
   return changed;
 }

@@ -70,6 +70,7 @@ Classification classify_boundary(const Geometry& g, double h, const HexMesh& mes
   for (size_t b = 0; b < faces.size(); ++b)
     for (int32_t n : faces.nodes[b]) ++c.around[pillow.outer[n]][c.face_surface[b]];
   c.level.assign(mesh.num_nodes(), 0);
+  c.near_surface.assign(mesh.num_nodes(), -1);
   for (int32_t n = pillow.grid_nodes; n < mesh.num_nodes(); ++n) {
     if (g.image) canonical_interfaces(g, c.around[n]);
     c.level[n] = std::min<int>(3, int(c.around[n].size()));

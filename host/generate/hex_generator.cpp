@@ -92,6 +92,7 @@ BoundaryModel boundary_model(const Geometry& g, GeneratedMesh& gen, bool fix_bou
         break;
       case NodeKind::kSurface:
         model.kind[n] = HS_KIND_SURFACE, model.sa[n] = gen.entity[n];
+        if (!gen.near_surface.empty()) model.sb[n] = gen.near_surface[n];
         break;
       case NodeKind::kCurve:
         model.kind[n] = HS_KIND_CURVE;

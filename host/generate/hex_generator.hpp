@@ -18,6 +18,7 @@ struct GeneratedMesh {
   HexMesh mesh;                 // grid hexes then pillow hexes; outer pillow nodes fixed
   std::vector<NodeKind> kind;   // per node
   std::vector<int32_t> entity;  // surface id, curve id or vertex id (-1 for volume nodes)
+  std::vector<int32_t> near_surface;  // per surface node kept near a curve: its other surface
   std::vector<std::array<int, 2>> curves;    // curve id -> its two surfaces
   std::vector<std::array<int, 3>> vertices;  // vertex id -> its three surfaces
   std::vector<int32_t> boundary_hex;         // per boundary face: its pillow hex

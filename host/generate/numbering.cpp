@@ -33,6 +33,7 @@ void name_entities(const EntityNumbering& ids, const PillowLayer& pillow, const 
                    GeneratedMesh& gen) {
   gen.kind = p.kind;
   gen.entity.assign(p.kind.size(), -1);
+  gen.near_surface.assign(p.kind.size(), -1);
   for (int32_t n = pillow.grid_nodes; n < int32_t(p.kind.size()); ++n) {
     const auto& k = p.entity_key[n];
     const auto curve = ids.curve_ids.find({k[0], k[1]});
@@ -42,7 +43,7 @@ void name_entities(const EntityNumbering& ids, const PillowLayer& pillow, const 
     else if (gen.kind[n] == NodeKind::kVertex && vertex != ids.vertex_ids.end())
       gen.entity[n] = vertex->second;
     else
-      gen.kind[n] = NodeKind::kSurface, gen.entity[n] = k[0];
+      gen.kind[n] = NodeKind::kSurface, gen.entity[n] = k[0], gen.near_surface[n] = p.near_surface[n];
   }
   gen.curves.resize(ids.curve_ids.size());
   for (const auto& [key, id] : ids.curve_ids) gen.curves[id] = key;

@@ -94,6 +94,7 @@ ProjectedNodes project_outer_nodes(const BoundaryView& b, const Classification& 
   out.placed.resize(m.num_nodes());
   out.kind.assign(m.num_nodes(), NodeKind::kVolume);
   out.entity_key.assign(m.num_nodes(), {-1, -1, -1});
+  out.near_surface.assign(m.num_nodes(), -1);
   for (int32_t n = b.pillow.grid_nodes; n < m.num_nodes(); ++n) {
     const double p0[3] = {m.x[n], m.y[n], m.z[n]};
     double p[3];
@@ -104,6 +105,7 @@ ProjectedNodes project_outer_nodes(const BoundaryView& b, const Classification& 
     out.kind[n] = lv <= 1 ? NodeKind::kSurface : lv == 2 ? NodeKind::kCurve : NodeKind::kVertex;
     out.entity_key[n] = {ids[0], lv >= 2 ? ids[1] : -1, lv >= 3 ? ids[2] : -1};
     out.placed[n] = {p[0], p[1], p[2]};
+    if (lv <= 1 && c.near_surface[n] != ids[0]) out.near_surface[n] = c.near_surface[n];
   }
   return out;
 }

@@ -123,6 +123,9 @@ struct Classification {
   std::vector<int32_t> face_surface;  // per boundary face: the surface active at its centre
   std::vector<SurfaceCounts> around;  // per node (empty for grid nodes)
   std::vector<int> level;             // per node: 3 vertex, 2 curve, 1 surface; 0 for grid nodes
+  // Per node: for an image's node taken off a curve, the curve's other surface (it stays near the
+  // curve, HS_NEAR_CURVE_BOUND); -1 otherwise.
+  std::vector<int32_t> near_surface;
 };
 
 // Each face's surface (the active one at its centre projected onto the geometry), and each outer
@@ -161,6 +164,7 @@ struct ProjectedNodes {
   std::vector<NodeKind> kind;                  // per node (volume for grid nodes)
   std::vector<std::array<int, 3>> entity_key;  // surfaces of its entity: {a, -1, -1} surface,
                                                // {a, b, -1} curve, {a, b, c} vertex
+  std::vector<int32_t> near_surface;           // per node: Classification's, for surface nodes
   int fallbacks = 0;                           // nodes projected a level lower than decided
 };
 

@@ -2,7 +2,8 @@
  * to the geometry; optimization of surface nodes in the tangent plane), shared verbatim by the
  * reference backend and the kernels, for any kind of geometry (geometry.h). Every node has a kind
  * and up to two surface ids:
- *   HS_KIND_VOLUME   moves freely            HS_KIND_SURFACE  on surface a
+ *   HS_KIND_VOLUME   moves freely            HS_KIND_SURFACE  on surface a (with b >= 0:
+ *                                                              and near its curve with b)
  *   HS_KIND_CURVE    on surfaces a and b     HS_KIND_VERTEX   never moves
  *   HS_KIND_FREED    a boundary node whose constraint was released (host/smooth/
  *                    constraint_release.cpp): moves as a volume node, but within
@@ -24,6 +25,11 @@
 #define HS_KIND_VERTEX 3
 #define HS_KIND_FREED 4
 #define HS_FREED_BOUND 0.5
+/* A staircase node that generation took off a curve (an image's interface meeting a box side or
+ * another interface, host/generate/boundary_decisions.cpp) stays on its surface within this many
+ * of its length scale of that curve: far enough to keep its quads from folding flat, near enough
+ * that the interface it also bounds stays on the material boundary. */
+#define HS_NEAR_CURVE_BOUND 0.25
 
 /* The smoother's rule: 40 steps, a tolerance of 1e-13 of the node's length scale, stopping only
  * where J J^T is not positive, the step as one sum. */
@@ -52,6 +58,22 @@ HS_INLINE int hs_bound_to_surface(const hs_geometry *geom, int sa, hs_projection
   return 1;
 }
 
+/* Pulls p (on surface sa) to within HS_NEAR_CURVE_BOUND * scale of the curve where sa meets sb,
+ * back on sa; where the curve has no point near p, the surface alone holds it. */
+HS_INLINE int hs_bound_to_curve(const hs_geometry *geom, int sa, int sb, hs_projection_rule rule,
+                                double scale, double p[3]) {
+  double q[3] = {p[0], p[1], p[2]};
+  const int ids[2] = {sa, sb};
+  if (!hs_geometry_project(geom, ids, 2, rule, q)) return 1;
+  const double d[3] = {p[0] - q[0], p[1] - q[1], p[2] - q[2]};
+  const double len = hs_sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]),
+               bound = HS_NEAR_CURVE_BOUND * scale;
+  if (!(len > bound)) return 1;
+  const double t = bound / len;
+  p[0] = q[0] + t * d[0], p[1] = q[1] + t * d[1], p[2] = q[2] + t * d[2];
+  return hs_geometry_relax_surface(geom, sa, rule, p);
+}
+
 /* Puts p back on a surface node's surface or a curve node's curve (a freed node within its bound);
  * other kinds stay where they are. Returns 0 where the projection failed. The caller drops such a point only for an image's
  * interfaces, whose fields are flat far from them (label_geometry.h); the other kinds keep what
@@ -60,7 +82,10 @@ HS_INLINE int hs_relax(const hs_geometry *geom, int kind, int sa, int sb, double
                        double p[3]) {
   const hs_projection_rule rule = hs_relax_rule(scale);
   if (kind == HS_KIND_FREED) return hs_bound_to_surface(geom, sa, rule, scale, p);
-  if (kind == HS_KIND_SURFACE) return hs_geometry_relax_surface(geom, sa, rule, p);
+  if (kind == HS_KIND_SURFACE) {
+    const int on = hs_geometry_relax_surface(geom, sa, rule, p);
+    return on && sb >= 0 ? hs_bound_to_curve(geom, sa, sb, rule, scale, p) : on;
+  }
   if (kind == HS_KIND_CURVE) {
     const int ids[2] = {sa, sb};
     return hs_geometry_project(geom, ids, 2, rule, p);

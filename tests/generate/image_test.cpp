@@ -100,6 +100,27 @@ TEST(ImageGeometry, AVoxelPlaneIsItsInterfaceAndTheBoxBoundsIt) {
   EXPECT_NEAR(q[2], 12.0, 1e-12);
 }
 
+TEST(ImageGeometry, ANodeTakenOffACurveStaysNearIt) {
+  const LabelVolume v = test::phantom(12, [](double x, double, double) { return x < 6 ? 1 : 2; });
+  const Geometry g = image_geometry(v, {});
+  const hs_geometry view = g.buffers.view();
+  const int between = g.image->surface(0, 1), top = g.image->surface(0, g.image->side_region(5));
+  // On the top, a cell from the curve x = 6: pulled to HS_NEAR_CURVE_BOUND of it, still on the
+  // top (the interface's field is flat a few cells away; there the top alone would hold it).
+  double p[3] = {5.0, 5.0, 12.0};
+  ASSERT_TRUE(hs_relax(&view, HS_KIND_SURFACE, top, between, 1.0, p));
+  EXPECT_NEAR(p[0], 6.0 - HS_NEAR_CURVE_BOUND, 1e-9);
+  EXPECT_EQ(p[1], 5.0);
+  EXPECT_NEAR(p[2], 12.0, 1e-12);
+  // Within the bound it stays where it is; without a curve (sb = -1) the top alone holds it.
+  double q[3] = {5.9, 5.0, 12.0};
+  ASSERT_TRUE(hs_relax(&view, HS_KIND_SURFACE, top, between, 1.0, q));
+  EXPECT_EQ(q[0], 5.9);
+  double r[3] = {5.0, 5.0, 12.0};
+  ASSERT_TRUE(hs_relax(&view, HS_KIND_SURFACE, top, -1, 1.0, r));
+  EXPECT_EQ(r[0], 5.0);
+}
+
 // Faces of the mesh's hexes, by their sorted nodes: how many hexes and of which blocks.
 std::map<std::array<int32_t, 4>, std::vector<int32_t>> faces_of(const HexMesh& m) {
   std::map<std::array<int32_t, 4>, std::vector<int32_t>> faces;
@@ -116,12 +137,22 @@ std::map<std::array<int32_t, 4>, std::vector<int32_t>> faces_of(const HexMesh& m
 TEST(ImageGeneration, OneBlockPerLabelConformalAcrossInterfaces) {
   const Geometry g = image_geometry(test::ball_and_rod(14), {});
   const GridSize size = size_grid(g, 1.0, 0);
-  const GeneratedMesh gen = generate_hex_mesh(g, size);
+  GeneratedMesh gen = generate_hex_mesh(g, size);
   const HexMesh& m = gen.mesh;
   ASSERT_EQ(m.sets.blocks.size(), 3u);
   EXPECT_EQ(m.sets.blocks[1].id, 2);
   EXPECT_EQ(m.sets.blocks[1].name, "material_2");
   check_blocks(m);
+  // The staircase nodes taken off the rod's and the ball's curves stay near them: each keeps the
+  // curve's other surface, never its own.
+  const BoundaryModel model = boundary_model(g, gen, false);
+  int near_curve = 0;
+  for (int32_t n = 0; n < m.num_nodes(); ++n)
+    if (model.kind[n] == HS_KIND_SURFACE && model.sb[n] >= 0) {
+      ++near_curve;
+      EXPECT_NE(model.sb[n], model.sa[n]);
+    }
+  EXPECT_GT(near_curve, 0);
   int interface_faces = 0, outer_faces = 0;
   for (const auto& [key, blocks] : faces_of(m)) {
     ASSERT_LE(blocks.size(), 2u);  // no face of three hexes
