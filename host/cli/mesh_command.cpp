@@ -37,9 +37,16 @@ void print_generation(const Geometry& g, const GridSize& size, const GeneratedMe
   int64_t counts[4] = {0, 0, 0, 0};
   for (NodeKind k : gen.kind) ++counts[int(k)];
   const HexMesh& mesh = gen.mesh;
-  std::printf("%s: grid %dx%dx%d, cell %.4g, %lld cells kept (+%d for a manifold boundary)\n",
-              g.name.c_str(), size.nx, size.ny, size.nz, size.h, (long long)gen.kept_cells,
-              gen.manifold_fixes);
+  std::printf("%s: grid %dx%dx%d, cell %.4g, %lld cells kept ", g.name.c_str(), size.nx, size.ny,
+              size.nz, size.h, (long long)gen.kept_cells);
+  if (!g.image)
+    std::printf("(+%d for a manifold boundary)\n", gen.manifold_fixes);
+  else if (gen.non_manifold == 0)
+    std::printf("(%d changed material to make each material manifold)\n", gen.manifold_fixes);
+  else
+    std::printf("(%d changed material; %lld places stay non-manifold: labels too thin or "
+                "fragmented for this cell size)\n",
+                gen.manifold_fixes, (long long)gen.non_manifold);
   std::printf(
       "%d hexes (%zu in the pillow layer), %d nodes: %lld volume, %lld surface, %lld curve, "
       "%lld vertex; %zu curves, %zu vertices, %d surfaces\n",

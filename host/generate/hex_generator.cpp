@@ -51,6 +51,7 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size,
   GeneratedMesh out;
   out.grid = size;
   out.manifold_fixes = grid.manifold_fixes;
+  out.non_manifold = grid.non_manifold;
   out.kept_cells = std::count(grid.keep.begin(), grid.keep.end(), uint8_t(1));
   if (out.kept_cells == 0) refuse_empty(g, size);
 

@@ -26,6 +26,7 @@ struct GeneratedMesh {
   GridSize grid;
   int64_t kept_cells = 0;  // in the whole grid
   int manifold_fixes = 0;
+  int64_t non_manifold = 0;  // an image's configurations that stay non-manifold
   int projection_fallbacks = 0;  // curve/vertex nodes that had to be projected as less
 };
 

@@ -61,9 +61,17 @@ std::pair<int, int> majority(const int r[kSub * kSub * kSub]) {
   return best;
 }
 
+// A cell changes material at most this often: configurations that two materials' repairs undo in
+// turn (thin, fragmented labels) would otherwise trade cells for ever.
+constexpr uint8_t kMaxChanges = 2;
+
 struct Repair {
   OverlayGrid& g;
   const CellSampler& sampler;
+  std::vector<uint8_t> changes;  // per cell: how often it changed material
+  bool fix = true;               // false: count the configurations only
+  int64_t found = 0;             // configurations not manifold met in this sweep
+  int64_t made = 0;              // cells changed in this sweep
 
   int value(int i, int j, int k) const {
     const GridSize& s = g.size;
@@ -77,9 +85,12 @@ struct Repair {
   // The listed cell not of value v with the largest share of v joins v; a cell beyond the image
   // joins no material (the box's sides bound every material).
   void join(const int (*cells)[3], int count, int v) {
+    ++found;
+    if (!fix) return;
     int best = -1, most = -1;
     for (int c = 0; c < count; ++c) {
       if (!in_grid(cells[c]) || value(cells[c][0], cells[c][1], cells[c][2]) == v) continue;
+      if (changes[g.size.cell(cells[c][0], cells[c][1], cells[c][2])] >= kMaxChanges) continue;
       if (v >= 0 && g.material[g.size.cell(cells[c][0], cells[c][1], cells[c][2])] == kOutside)
         continue;
       const int share = sampler.share(cells[c][0], cells[c][1], cells[c][2], v);
@@ -91,13 +102,16 @@ struct Repair {
     if (v >= 0 || g.material[id] >= 0) g.material[id] = v;  // a cell beyond stays kOutside
     g.keep[id] = v >= 0;
     g.inside[id] = uint8_t(std::max(0, most));
-    ++g.manifold_fixes;
+    if (changes[id]++ == 0) ++g.manifold_fixes;
+    ++made;
   }
 };
 
-bool repair_once(Repair& r) {
+// One sweep over every grid point's and edge's cells: r.found configurations were not manifold,
+// r.made cells changed to fix them (where r.fix and a cell may still change).
+void repair_once(Repair& r) {
   const GridSize& s = r.g.size;
-  const int before = r.g.manifold_fixes;
+  r.found = r.made = 0;
   for (int k = 0; k <= s.nz; ++k)
     for (int j = 0; j <= s.ny; ++j)
       for (int i = 0; i <= s.nx; ++i) {
@@ -138,7 +152,6 @@ bool repair_once(Repair& r) {
             r.join(other, 2, v[1]);
           }
         }
-  return r.g.manifold_fixes != before;
 }
 
 }  // namespace
@@ -163,9 +176,14 @@ OverlayGrid image_cells(const Geometry& g, const GridSize& size) {
         grid.keep[c] = region >= 0;
         grid.inside[c] = uint8_t(count);
       }
-  Repair repair{grid, sampler};
-  for (int round = 0; round < 100 && repair_once(repair); ++round) {
+  Repair repair{grid, sampler, std::vector<uint8_t>(size_t(n), 0)};
+  for (int round = 0; round < 100; ++round) {
+    repair_once(repair);
+    if (repair.made == 0) break;
   }
+  repair.fix = false;
+  repair_once(repair);
+  grid.non_manifold = repair.found;
   return grid;
 }
 

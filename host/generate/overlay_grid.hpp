@@ -74,6 +74,7 @@ struct OverlayGrid {
   // for the others. Empty for a part of one material (keep says it all).
   std::vector<int32_t> material;
   int manifold_fixes = 0;       // cells added to make the boundary a manifold
+  int64_t non_manifold = 0;     // an image's configurations its repair could not fix
 };
 
 // Kept cells (step 2): volume fractions (4x4x4 sub-samples in cells near the surface, the

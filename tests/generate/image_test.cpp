@@ -170,6 +170,23 @@ TEST(ImageGeneration, OneBlockPerLabelConformalAcrossInterfaces) {
   EXPECT_FALSE(sets.count("material_2|zmax"));  // the ball is inside
 }
 
+TEST(ImageGeneration, ARepairThatCannotFinishStopsAndSaysSo) {
+  // Labels at random: every material is fragmented, the repairs of two materials undo each other.
+  uint64_t state = 12345;
+  const LabelVolume v = test::phantom(10, [&](double, double, double) {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return int(state >> 62);  // 0 (void) .. 3
+  });
+  ImageOptions o;
+  o.min_island = 0;
+  const Geometry g = image_geometry(v, o);
+  const GeneratedMesh gen = generate_hex_mesh(g, size_grid(g, 1.0, 0));
+  EXPECT_LE(gen.manifold_fixes, 1000);  // cells that changed, each counted once
+  EXPECT_GT(gen.non_manifold, 0);
+  const Geometry phantom = image_geometry(test::ball_and_rod(14), {});
+  EXPECT_EQ(generate_hex_mesh(phantom, size_grid(phantom, 1.0, 0)).non_manifold, 0);
+}
+
 TEST(ImageGeneration, TheVoidIsNotMeshed) {
   const LabelVolume v = test::nested_spheres(16);
   const Geometry g = image_geometry(v, {});
