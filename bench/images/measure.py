@@ -22,7 +22,9 @@ Prints one JSON line:
   distances to their own boundaries); exterior: every node on the mesh's outer boundary that is
   not on the image box, its distance to the exact exterior surface of the meshed materials (their
   interfaces with the materials left out of the mesh, and the box's faces where a meshed material
-  reaches them); distance_mean / distance_max over both sets; all distances in voxels.
+  reaches them); distance_mean / distance_max over both sets; all distances in voxels. A real
+  segmentation (JSON "kind": "real", bench/images/real_segmentation.py) has no exact interfaces:
+  its distances are null.
 """
 import argparse
 import itertools
@@ -278,6 +280,10 @@ def measure(mesh_path, phantom_path, scale=1.0, translate=(0.0, 0.0, 0.0)):
     masks = np.zeros(len(xyz), dtype=np.int64)
     for a in present:
         np.bitwise_or.at(masks, hexes[labels == a].ravel(), bit[a])
+    if doc.get("kind") == "real":  # a real segmentation: no exact interfaces to measure against
+        out["interface"] = out["exterior"] = stats([])
+        out["distance_mean"] = out["distance_max"] = None
+        return out
     interface = []
     for m in np.unique(masks):
         members = [a for a in present if m & bit[a]]

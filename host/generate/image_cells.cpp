@@ -63,7 +63,7 @@ std::pair<int, int> majority(const int r[kSub * kSub * kSub]) {
 
 // A cell changes material at most this often: configurations that two materials' repairs undo in
 // turn (thin, fragmented labels) would otherwise trade cells for ever.
-constexpr uint8_t kMaxChanges = 2;
+constexpr uint8_t kMaxChanges = 8;
 
 struct Repair {
   OverlayGrid& g;
