@@ -22,11 +22,24 @@ int64_t apply_release(const std::vector<uint8_t>& flags, int round, const HexMes
                       BoundaryModel& model, std::vector<uint8_t>& level,
                       const std::vector<uint8_t>& count) {
   if (!model.releasable) return 0;
+  const hs_geometry g = model.geometry.view();
+  auto box_side = [&](int s) {
+    return g.kind == HS_GEOMETRY_LABELS && s >= 0 && hs_label_is_side(g.ints, s);
+  };
   int64_t changed = 0;
   for (int32_t n = 0; n < mesh.num_nodes(); ++n) {
     const uint8_t k = model.kind[n];
     if (!flags[n] || mesh.fixed[n] || (k != HS_KIND_SURFACE && k != HS_KIND_CURVE)) continue;
     const bool to_volume = round > 0;
+    // An image's box sides stay flat: a node on one keeps it, letting go of a curve only.
+    const int side = box_side(model.sa[n]) ? model.sa[n] : box_side(model.sb[n]) ? model.sb[n] : -1;
+    if (side >= 0 && (to_volume || k == HS_KIND_CURVE)) {
+      if (k == HS_KIND_SURFACE && model.sa[n] == side && model.sb[n] < 0) continue;
+      model.kind[n] = HS_KIND_SURFACE, model.sa[n] = side, model.sb[n] = -1;
+      level[n] = std::max<uint8_t>(level[n], kToSurface);
+      changed += count.empty() || count[n];
+      continue;
+    }
     if (!to_volume && k == HS_KIND_SURFACE) continue;
     model.kind[n] = to_volume ? HS_KIND_FREED : HS_KIND_SURFACE;
     model.sb[n] = -1;  // sa: the surface it keeps, or stays near

@@ -107,6 +107,11 @@ HS_INLINE int hs_label_strayed(HS_GLOBAL const double *reals, const double p0[3]
   return !(d[0] * d[0] + d[1] * d[1] + d[2] * d[2] <= 4.0 * reals[6] * reals[6]);
 }
 
+/* Whether surface id is a side of the image's box (a plane beyond which lies no region). */
+HS_INLINE int hs_label_is_side(HS_GLOBAL const int *ints, int id) {
+  return ints[HS_LABEL_HEADER_INTS + 2 * id + 1] >= hs_label_slots(ints);
+}
+
 /* The surface between regions a and b, -1 for none. */
 HS_INLINE int hs_label_surface_between(HS_GLOBAL const int *ints, int a, int b) {
   const int slots = ints[3];

@@ -9,6 +9,7 @@
 #include "generate/hex_generator.hpp"
 #include "generate/phantoms.hpp"
 #include "geometry/image_geometry.hpp"
+#include "smooth/constraint_release.hpp"
 #include "test_support.hpp"
 #include "util/errors.hpp"
 
@@ -119,6 +120,35 @@ TEST(ImageGeometry, ANodeTakenOffACurveStaysNearIt) {
   double r[3] = {5.0, 5.0, 12.0};
   ASSERT_TRUE(hs_relax(&view, HS_KIND_SURFACE, top, -1, 1.0, r));
   EXPECT_EQ(r[0], 5.0);
+}
+
+TEST(ImageRelease, TheBoxSidesStayFlat) {
+  const LabelVolume v = test::phantom(12, [](double x, double, double) { return x < 6 ? 1 : 2; });
+  const Geometry g = image_geometry(v, {});
+  const int between = g.image->surface(0, 1), top = g.image->surface(0, g.image->side_region(5));
+  HexMesh mesh;
+  mesh.x.assign(4, 0.0), mesh.y.assign(4, 0.0), mesh.z.assign(4, 0.0), mesh.fixed.assign(4, 0);
+  BoundaryModel model;
+  model.geometry = g.buffers;
+  model.releasable = true;
+  model.kind = {HS_KIND_SURFACE, HS_KIND_CURVE, HS_KIND_SURFACE, HS_KIND_SURFACE};
+  model.sa = {top, between, between, top};
+  model.sb = {-1, top, -1, between};  // node 3: on the top, near its curve with the interface
+  std::vector<uint8_t> level(4, 0);
+  const std::vector<uint8_t> all(4, 1);
+  // Round 0: the curve node keeps the side, not the interface.
+  EXPECT_EQ(apply_release(all, 0, mesh, model, level, {}), 1);
+  EXPECT_EQ(model.kind[1], HS_KIND_SURFACE);
+  EXPECT_EQ(model.sa[1], top);
+  // Later rounds free the interface's node only; the one near a curve lets go of the curve.
+  EXPECT_EQ(apply_release(all, 1, mesh, model, level, {}), 2);
+  EXPECT_EQ(model.kind[0], HS_KIND_SURFACE);
+  EXPECT_EQ(model.kind[1], HS_KIND_SURFACE);
+  EXPECT_EQ(model.kind[2], HS_KIND_FREED);
+  EXPECT_EQ(model.kind[3], HS_KIND_SURFACE);
+  EXPECT_EQ(model.sa[3], top);
+  EXPECT_EQ(model.sb[3], -1);
+  EXPECT_EQ(level, (std::vector<uint8_t>{0, kToSurface, kToVolume, kToSurface}));
 }
 
 // Faces of the mesh's hexes, by their sorted nodes: how many hexes and of which blocks.
