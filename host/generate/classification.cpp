@@ -45,6 +45,8 @@ std::vector<int32_t> interface_surfaces(const LabelImage& im, const BoundaryFace
 // node of one curve or vertex names it alike, the node's surfaces become those between its lowest
 // region and each other one (the regions less one of them: the level), each with the faces of the
 // interfaces that other region has around the node.
+constexpr int kSideFirst = 1 << 20;  // more faces than any node has
+
 void canonical_interfaces(const Geometry& g, SurfaceCounts& around) {
   std::map<int, int> faces_of_region;  // region -> faces around the node that it has
   for (const auto& [surface, count] : around)
@@ -55,7 +57,8 @@ void canonical_interfaces(const Geometry& g, SurfaceCounts& around) {
   for (const auto& [region, count] : faces_of_region) {
     if (region == lowest) continue;
     const int surface = g.image->surface(lowest, region);
-    if (surface >= 0) canonical[surface] += count;
+    // The box's sides rank first: a node on one stays on it whatever it is demoted to.
+    if (surface >= 0) canonical[surface] += count + (region >= g.image->slots ? kSideFirst : 0);
   }
   around = std::move(canonical);
 }
