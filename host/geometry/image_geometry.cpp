@@ -223,6 +223,32 @@ int LabelImage::surface(int material, int region) const {
   return surface_table[size_t(material) * width + region];
 }
 
+namespace {
+
+// Each voxel takes the slot whose field is the largest at its centre (ties: the lower slot), not
+// its label: what the fields wash out (a fin or a pocket a voxel thick, a staircase's corner)
+// leaves the cells too, so each cell's material lies where the interfaces its nodes project onto
+// put it. Kept as labelled if no material voxel would remain. Returns how many voxels changed.
+int64_t label_voxels_by_fields(const double* lattices, LabelImage& im) {
+  const int64_t nv = int64_t(im.n[0]) * im.n[1] * im.n[2];
+  std::vector<int32_t> slot(static_cast<size_t>(nv));
+  bool any_material = false;
+  int64_t changed = 0;
+  for (int64_t c = 0; c < nv; ++c) {
+    int best = 0;
+    for (int s = 1; s < im.slots; ++s)
+      if (lattices[s * nv + c] > lattices[best * nv + c]) best = s;
+    slot[c] = best == im.void_slot ? LabelImage::kVoid : best;
+    any_material |= slot[c] >= 0;
+    changed += slot[c] != im.slot[c];
+  }
+  if (!any_material) return 0;
+  im.slot = std::move(slot);
+  return changed;
+}
+
+}  // namespace
+
 Geometry image_geometry(const LabelVolume& v, const ImageOptions& o) {
   if (!(o.voxel_size > 0) || !std::isfinite(o.voxel_size))
     throw InputError(v.origin + ": --voxel-size " + std::to_string(o.voxel_size) +
@@ -285,9 +311,13 @@ Geometry image_geometry(const LabelVolume& v, const ImageOptions& o) {
   int64_t material_voxels = 0;
   for (int32_t s : im->slot) material_voxels += s >= 0;
   g.volume = double(material_voxels) * o.voxel_size * o.voxel_size * o.voxel_size;
+  const int64_t relabelled = label_voxels_by_fields(r.data() + HS_LABEL_HEADER_REALS, *im);
   char buf[200];
-  std::snprintf(buf, sizeof buf, "%d materials, %s void, %lld small islands merged",
-                im->materials(), any_void ? "with" : "no", (long long)islands);
+  std::snprintf(buf, sizeof buf,
+                "%d materials, %s void, %lld small islands merged, %lld voxels relabelled by the "
+                "smoothed fields",
+                im->materials(), any_void ? "with" : "no", (long long)islands,
+                (long long)relabelled);
   g.report = buf;
   g.image = std::move(im);
   return g;

@@ -101,6 +101,24 @@ TEST(ImageGeometry, AVoxelPlaneIsItsInterfaceAndTheBoxBoundsIt) {
   EXPECT_NEAR(q[2], 12.0, 1e-12);
 }
 
+TEST(ImageGeometry, VoxelsTakeTheMaterialOfTheLargestField) {
+  // A fin of material 1 one voxel thick (x = 6, y = 6) reaching into material 2: the fields wash
+  // it out, so do the voxels the cells are made of; a fin three voxels thick stays.
+  const LabelVolume v = test::phantom(12, [](double x, double y, double) {
+    const bool thin = x > 6 && x < 7 && y > 6 && y < 7, thick = x > 6 && x < 9 && y > 1 && y < 4;
+    return x < 6 || thin || thick ? 1 : 2;
+  });
+  const Geometry g = image_geometry(v, {});
+  const LabelImage& im = *g.image;
+  auto slot_at = [&](int i, int j, int k) { return im.slot[i + 12 * (j + 12 * k)]; };
+  for (int k = 0; k < 12; ++k) {
+    EXPECT_EQ(slot_at(6, 6, k), 1) << k;  // washed out: material 2's slot
+    EXPECT_EQ(slot_at(7, 2, k), 0) << k;  // the thick fin's middle
+    EXPECT_EQ(slot_at(2, 6, k), 0) << k;
+    EXPECT_EQ(slot_at(10, 6, k), 1) << k;
+  }
+}
+
 TEST(ImageGeometry, ANodeTakenOffACurveStaysNearIt) {
   const LabelVolume v = test::phantom(12, [](double x, double, double) { return x < 6 ? 1 : 2; });
   const Geometry g = image_geometry(v, {});
