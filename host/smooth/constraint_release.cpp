@@ -57,17 +57,22 @@ double distance(const double a[3], const double b[3]) {
 }
 
 // How far p is from the curve or surface the node was on: the distance to its projection there.
+// An image's entity is measured as the zero set of its fields' differences where that projection
+// converges: the restricted one may slide on to other interfaces, or stop part way where it fails.
 double distance_from_entity(const hs_geometry& g, const BoundaryModel& original, int32_t n,
                             const double p[3]) {
   const int kind = original.kind[n];
   double q[3] = {p[0], p[1], p[2]};
   const hs_projection_rule rule = hs_relax_rule(original.cell_size);
-  if (kind == HS_KIND_CURVE) {
-    const int ids[2] = {original.sa[n], original.sb[n]};
+  const int ids[2] = {original.sa[n], original.sb[n]};
+  const int m = kind == HS_KIND_CURVE ? 2 : 1;
+  if (g.kind == HS_GEOMETRY_LABELS && hs_project_face_functions(&g, ids, m, rule, q))
+    return distance(p, q);
+  q[0] = p[0], q[1] = p[1], q[2] = p[2];
+  if (kind == HS_KIND_CURVE)
     hs_geometry_project(&g, ids, 2, rule, q);
-  } else {
+  else
     hs_geometry_relax_surface(&g, original.sa[n], rule, q);
-  }
   return distance(p, q);
 }
 

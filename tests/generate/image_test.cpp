@@ -3,6 +3,7 @@
 // pillow layer on both sides, one block per label), and `hexsmooth mesh IMAGE.npy` end to end.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -167,6 +168,23 @@ TEST(ImageRelease, TheBoxSidesStayFlat) {
   EXPECT_EQ(model.sa[3], top);
   EXPECT_EQ(model.sb[3], -1);
   EXPECT_EQ(level, (std::vector<uint8_t>{0, kToSurface, kToVolume, kToSurface}));
+}
+
+TEST(ImageRelease, DistancesAreFromTheNodesOwnInterface) {
+  const LabelVolume v = test::phantom(12, [](double x, double, double) { return x < 6 ? 1 : 2; });
+  const Geometry g = image_geometry(v, {});
+  const int between = g.image->surface(0, 1), top = g.image->surface(0, g.image->side_region(5));
+  HexMesh mesh;
+  mesh.x = {6.5, 5.8}, mesh.y = {5.0, 5.0}, mesh.z = {5.0, 11.6};
+  BoundaryModel original;
+  original.geometry = g.buffers;
+  original.cell_size = 1.0;
+  original.kind = {HS_KIND_SURFACE, HS_KIND_CURVE};
+  original.sa = {between, between}, original.sb = {-1, top};
+  const std::vector<uint8_t> level = {kToVolume, kToSurface};
+  EXPECT_NEAR(largest_release_distance(mesh, original, level, {1, 0}), 0.5, 1e-6);
+  // The curve x = 6, z = 12: (0.2, 0.4) away.
+  EXPECT_NEAR(largest_release_distance(mesh, original, level, {0, 1}), std::sqrt(0.2), 1e-6);
 }
 
 // Faces of the mesh's hexes, by their sorted nodes: how many hexes and of which blocks.
