@@ -90,9 +90,8 @@ struct Repair {
     int best = -1, most = -1;
     for (int c = 0; c < count; ++c) {
       if (!in_grid(cells[c]) || value(cells[c][0], cells[c][1], cells[c][2]) == v) continue;
-      if (changes[g.size.cell(cells[c][0], cells[c][1], cells[c][2])] >= kMaxChanges) continue;
-      if (v >= 0 && g.material[g.size.cell(cells[c][0], cells[c][1], cells[c][2])] == kOutside)
-        continue;
+      const int64_t id = g.size.cell(cells[c][0], cells[c][1], cells[c][2]);
+      if (changes[id] >= kMaxChanges || (v >= 0 && g.material[id] == kOutside)) continue;
       const int share = sampler.share(cells[c][0], cells[c][1], cells[c][2], v);
       if (share > most) most = share, best = c;
     }
@@ -177,12 +176,15 @@ OverlayGrid image_cells(const Geometry& g, const GridSize& size) {
         grid.inside[c] = uint8_t(count);
       }
   Repair repair{grid, sampler, std::vector<uint8_t>(size_t(n), 0)};
-  for (int round = 0; round < 100; ++round) {
+  bool settled = false;  // a sweep that changed nothing counted what stays non-manifold
+  for (int round = 0; round < 100 && !settled; ++round) {
     repair_once(repair);
-    if (repair.made == 0) break;
+    settled = repair.made == 0;
   }
-  repair.fix = false;
-  repair_once(repair);
+  if (!settled) {
+    repair.fix = false;
+    repair_once(repair);
+  }
   grid.non_manifold = repair.found;
   return grid;
 }

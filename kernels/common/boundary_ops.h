@@ -44,17 +44,24 @@ HS_INLINE hs_projection_rule hs_relax_rule(double scale) {
   return rule;
 }
 
+/* Moves p towards q until it is within `bound` of it (along the line from q); returns whether it
+ * moved. */
+HS_INLINE int hs_pull_within(const double q[3], double bound, double p[3]) {
+  const double d[3] = {p[0] - q[0], p[1] - q[1], p[2] - q[2]};
+  const double len = hs_sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  if (!(len > bound)) return 0;
+  const double t = bound / len;
+  p[0] = q[0] + t * d[0], p[1] = q[1] + t * d[1], p[2] = q[2] + t * d[2];
+  return 1;
+}
+
 /* Pulls p back to within HS_FREED_BOUND * scale of surface sa (a freed node); 0 where the
  * projection failed (p unbounded). */
 HS_INLINE int hs_bound_to_surface(const hs_geometry *geom, int sa, hs_projection_rule rule,
                                   double scale, double p[3]) {
   double q[3] = {p[0], p[1], p[2]};
   if (!hs_geometry_relax_surface(geom, sa, rule, q)) return 0;
-  const double d[3] = {p[0] - q[0], p[1] - q[1], p[2] - q[2]};
-  const double len = hs_sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), bound = HS_FREED_BOUND * scale;
-  if (!(len > bound)) return 1;
-  const double t = bound / len;
-  p[0] = q[0] + t * d[0], p[1] = q[1] + t * d[1], p[2] = q[2] + t * d[2];
+  hs_pull_within(q, HS_FREED_BOUND * scale, p);
   return 1;
 }
 
@@ -65,12 +72,7 @@ HS_INLINE int hs_bound_to_curve(const hs_geometry *geom, int sa, int sb, hs_proj
   double q[3] = {p[0], p[1], p[2]};
   const int ids[2] = {sa, sb};
   if (!hs_geometry_project(geom, ids, 2, rule, q)) return 1;
-  const double d[3] = {p[0] - q[0], p[1] - q[1], p[2] - q[2]};
-  const double len = hs_sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]),
-               bound = HS_NEAR_CURVE_BOUND * scale;
-  if (!(len > bound)) return 1;
-  const double t = bound / len;
-  p[0] = q[0] + t * d[0], p[1] = q[1] + t * d[1], p[2] = q[2] + t * d[2];
+  if (!hs_pull_within(q, HS_NEAR_CURVE_BOUND * scale, p)) return 1;
   return hs_geometry_relax_surface(geom, sa, rule, p);
 }
 
