@@ -157,12 +157,13 @@ HS_INLINE int hs_geometry_project(const hs_geometry *g, const int *ids, int m,
   return hs_project_face_functions(g, ids, m, rule, p);
 }
 
-/* CSG: Newton on the whole phi rather than on the surface's face function, so that a node near
- * where its face ends stays on the part's boundary. Triangles: the patch's closest point. Labels:
- * the interface's own function (there is no one phi of all interfaces). */
+/* CSG and triangles: the closest point of the whole boundary (Newton on the whole phi; closest
+ * point over all triangles) rather than of the node's own face or patch, so that a node near where
+ * its face ends stays on the part's boundary instead of being clamped onto the face's edge line
+ * (which made collinear quads and collapsed hexes on STL parts). Labels: the interface's own
+ * function (there is no one phi of all interfaces). */
 HS_INLINE int hs_geometry_relax_surface(const hs_geometry *g, int surface, hs_projection_rule rule,
                                         double p[3]) {
-  if (g->kind == HS_GEOMETRY_TRIANGLES) return hs_tri_project(g->reals, g->ints, &surface, 1, p);
   if (g->kind == HS_GEOMETRY_LABELS) return hs_label_project_restricted(g, &surface, 1, rule, p);
   return hs_geometry_project_boundary(g, rule, p);
 }
@@ -171,7 +172,7 @@ HS_INLINE void hs_geometry_surface_normal(const hs_geometry *g, int surface, con
                                           double n[3]) {
   int active;
   if (g->kind == HS_GEOMETRY_TRIANGLES) {
-    if (!hs_tri_normal(g->reals, g->ints, surface, p, n)) n[0] = n[1] = n[2] = 0.0;
+    if (!hs_tri_normal(g->reals, g->ints, -1, p, n)) n[0] = n[1] = n[2] = 0.0;
     return;
   }
   if (g->kind == HS_GEOMETRY_LABELS) {
