@@ -141,7 +141,11 @@ INSTANTIATE_TEST_SUITE_P(Examples, ReachesTheBar,
                                            Case{"sphere", 32}, Case{"tube", 32}, Case{"torus", 32},
                                            Case{"bracket", 32}, Case{"rimmed-hole", 32},
                                            Case{"bracket", 64},  // the benchmark's hardest
-                                           Case{"stl:bunny_3K", 20}, Case{"stl:bunny_3K", 32}),
+                                           Case{"stl:bunny_3K", 20}, Case{"stl:bunny_3K", 32},
+                                           // a CAD part with sharp edges and small flat faces;
+                                           // measured 0.301 at 32 and 0.447 at 64
+                                           Case{"stl:NO_PRINT_feeder_guide_arm", 32},
+                                           Case{"stl:NO_PRINT_feeder_guide_arm", 64}),
                          [](const auto& info) {
                            std::string n = info.param.name + "_" + std::to_string(info.param.cells);
                            std::replace(n.begin(), n.end(), '-', '_');
