@@ -32,13 +32,14 @@ std::array<int, 2> curve_key(const Classification& c, int32_t n) {
 }  // namespace
 
 void VertexCandidate::put(BytePacker& out) const {
-  out.put(surfaces), out.put(dist2), out.put(gid);
+  out.put(surfaces), out.put(dist2), out.put(gid), out.put(point);
 }
 
 VertexCandidate VertexCandidate::get(ByteUnpacker& in) {
   VertexCandidate v;
   v.surfaces = in.get<std::array<int, 3>>();
   v.dist2 = in.get<double>(), v.gid = in.get<int64_t>();
+  v.point = in.get<std::array<double, 3>>();
   return v;
 }
 
@@ -98,17 +99,34 @@ std::vector<VertexCandidate> vertex_candidates(const BoundaryView& b, const Clas
   std::vector<VertexCandidate> mine;
   for_each_projected_node(
       b, c, 3, [&](int32_t n, const double* p0, const double* p, const int* ids) {
-        mine.push_back({{ids[0], ids[1], ids[2]}, dist2(p, p0), b.mesh.node_gid[n]});
+        mine.push_back(
+            {{ids[0], ids[1], ids[2]}, dist2(p, p0), b.mesh.node_gid[n], {p[0], p[1], p[2]}});
       });
   return mine;
 }
 
-NearestToVertex nearest_to_each_vertex(const std::vector<VertexCandidate>& all) {
-  NearestToVertex nearest;
+NearestToVertex nearest_to_each_vertex(const std::vector<VertexCandidate>& all, double h) {
+  std::map<std::array<int, 3>, const VertexCandidate*> best;
   for (const VertexCandidate& v : all) {
-    const std::pair<double, int64_t> cand{v.dist2, v.gid};
-    const auto it = nearest.find(v.surfaces);
-    if (it == nearest.end() || cand < it->second) nearest[v.surfaces] = cand;
+    const auto it = best.find(v.surfaces);
+    if (it == best.end() || std::make_pair(v.dist2, v.gid) <
+                                std::make_pair(it->second->dist2, it->second->gid))
+      best[v.surfaces] = &v;
+  }
+  std::vector<const VertexCandidate*> winners;
+  for (const auto& [key, v] : best) winners.push_back(v);
+  std::sort(winners.begin(), winners.end(), [](const VertexCandidate* a, const VertexCandidate* b) {
+    return std::make_pair(a->dist2, a->gid) < std::make_pair(b->dist2, b->gid);
+  });
+  NearestToVertex nearest;
+  std::vector<const VertexCandidate*> kept;
+  for (const VertexCandidate* v : winners) {
+    const bool clash = std::any_of(kept.begin(), kept.end(), [&](const VertexCandidate* k) {
+      return dist2(v->point.data(), k->point.data()) < 0.0625 * h * h;
+    });
+    if (clash) continue;
+    kept.push_back(v);
+    nearest[v->surfaces] = {v->dist2, v->gid};
   }
   return nearest;
 }
@@ -116,7 +134,7 @@ NearestToVertex nearest_to_each_vertex(const std::vector<VertexCandidate>& all) 
 void keep_one_node_per_vertex(const GenerationScope& scope, const BoundaryView& b,
                               Classification& c) {
   const NearestToVertex nearest =
-      nearest_to_each_vertex(gather_records(scope, vertex_candidates(b, c)));
+      nearest_to_each_vertex(gather_records(scope, vertex_candidates(b, c)), b.h);
   for (int32_t n = b.pillow.grid_nodes; n < b.mesh.num_nodes(); ++n) {
     if (c.level[n] != 3) continue;
     const auto it = nearest.find(vertex_key(c.around[n]));

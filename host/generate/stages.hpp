@@ -179,14 +179,17 @@ struct VertexCandidate {
   std::array<int, 3> surfaces;
   double dist2;  // squared distance to the vertex
   int64_t gid;
+  std::array<double, 3> point;  // the vertex
   void put(BytePacker& out) const;
   static VertexCandidate get(ByteUnpacker& in);
 };
 using NearestToVertex = std::map<std::array<int, 3>, std::pair<double, int64_t>>;  // (dist2, gid)
 
 std::vector<VertexCandidate> vertex_candidates(const BoundaryView& b, const Classification& c);
-// Per vertex, the nearest candidate (ties: lower gid).
-NearestToVertex nearest_to_each_vertex(const std::vector<VertexCandidate>& all);
+// Per vertex, the nearest candidate (ties: lower gid). Where several surface triples meet at one
+// point (a vertex of four or more surfaces, common on STL parts), their winners would land on one
+// point: nearest first, a winner within a quarter cell of a kept one's vertex loses its vertex.
+NearestToVertex nearest_to_each_vertex(const std::vector<VertexCandidate>& all, double h);
 // Where several nodes touch the same three surfaces, the nearest keeps the vertex and the others
 // become curve nodes (else they would all land on one point).
 void keep_one_node_per_vertex(const GenerationScope& scope, const BoundaryView& b,

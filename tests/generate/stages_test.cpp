@@ -319,12 +319,26 @@ TEST(Projection, ScalingTheGeometryBy2PowKScalesTheMeshExactly) {
 }
 
 TEST(Decisions, NearestNodeKeepsTheVertexTiesToTheLowerGid) {
-  const std::vector<VertexCandidate> all = {
-      {{0, 2, 4}, 0.5, 40}, {{0, 2, 4}, 0.25, 41}, {{0, 2, 4}, 0.25, 12}, {{1, 2, 4}, 0.75, 7}};
-  const NearestToVertex nearest = nearest_to_each_vertex(all);
+  const std::vector<VertexCandidate> all = {{{0, 2, 4}, 0.5, 40, {0, 0, 0}},
+                                            {{0, 2, 4}, 0.25, 41, {0, 0, 0}},
+                                            {{0, 2, 4}, 0.25, 12, {0, 0, 0}},
+                                            {{1, 2, 4}, 0.75, 7, {1, 0, 0}}};
+  const NearestToVertex nearest = nearest_to_each_vertex(all, 1.0);
   ASSERT_EQ(nearest.size(), 2u);
   EXPECT_EQ(nearest.at({0, 2, 4}), std::make_pair(0.25, int64_t(12)));
   EXPECT_EQ(nearest.at({1, 2, 4}), std::make_pair(0.75, int64_t(7)));
+}
+
+// Five patches meeting at one point make several surface triples with one vertex: one node keeps
+// it (gears.stl at 32 cells had two fixed nodes on one point, a quad folded flat across them).
+TEST(Decisions, TwoTriplesWithOneVertexPointKeepOneNode) {
+  const std::vector<VertexCandidate> all = {{{1, 2, 3}, 0.5, 40, {0, 0, 0}},
+                                            {{1, 3, 4}, 0.25, 41, {0.1, 0, 0}},  // same point
+                                            {{1, 4, 5}, 0.75, 7, {0.4, 0, 0}}};  // 0.3 away
+  const NearestToVertex nearest = nearest_to_each_vertex(all, 1.0);
+  EXPECT_EQ(nearest.count({1, 2, 3}), 0u);  // 0.1 from the nearer gid 41's vertex
+  EXPECT_EQ(nearest.at({1, 3, 4}), std::make_pair(0.25, int64_t(41)));
+  EXPECT_EQ(nearest.at({1, 4, 5}), std::make_pair(0.75, int64_t(7)));
 }
 
 TEST(Decisions, ACurvePointWithinAQuarterCellOfANearerOneIsCrowded) {
