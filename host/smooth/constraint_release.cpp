@@ -42,7 +42,8 @@ int64_t apply_release(const std::vector<uint8_t>& flags, int round, const HexMes
     }
     if (!to_volume && k == HS_KIND_SURFACE) continue;
     model.kind[n] = to_volume ? HS_KIND_FREED : HS_KIND_SURFACE;
-    model.sb[n] = -1;  // sa: the surface it keeps, or stays near
+    // sa: the surface it keeps, or stays near; sb (a curve node's, or a surface node's near
+    // curve): the curve it stays near (hs_relax)
     level[n] = std::max<uint8_t>(level[n], to_volume ? kToVolume : kToSurface);
     changed += count.empty() || count[n];
   }

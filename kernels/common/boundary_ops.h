@@ -7,7 +7,8 @@
  *   HS_KIND_CURVE    on surfaces a and b     HS_KIND_VERTEX   never moves
  *   HS_KIND_FREED    a boundary node whose constraint was released (host/smooth/
  *                    constraint_release.cpp): moves as a volume node, but within
- *                    HS_FREED_BOUND of its length scale from surface a
+ *                    HS_FREED_BOUND of its length scale from surface a (with b >= 0:
+ *                    and within HS_FREED_CURVE_BOUND of its old curve with b)
  * A volume node's entity is the whole space: its tangents are x, y, z and its relax is the
  * identity, so the one gradient and line search below serve every kind. "Relaxing" a point puts it
  * back on its entity (hs_geometry_relax_surface, hs_geometry_project onto the curve) with a fixed
@@ -30,6 +31,9 @@
  * of its length scale of that curve: far enough to keep its quads from folding flat, near enough
  * that the interface it also bounds stays on the material boundary. */
 #define HS_NEAR_CURVE_BOUND 0.25
+/* A freed node that was a curve node (its sb kept) also stays within this many of its length
+ * scale of that curve: free enough to untangle, but it does not wander along its surfaces. */
+#define HS_FREED_CURVE_BOUND 1.0
 
 /* The smoother's rule: 40 steps, a tolerance of 1e-13 of the node's length scale, stopping only
  * where J J^T is not positive, the step as one sum. */
@@ -65,14 +69,20 @@ HS_INLINE int hs_bound_to_surface(const hs_geometry *geom, int sa, hs_projection
   return 1;
 }
 
+/* Pulls p to within `bound` of its closest point on the curve where sa meets sb; returns whether
+ * it moved (not where the curve has no point near p). */
+HS_INLINE int hs_pull_near_curve(const hs_geometry *geom, int sa, int sb, hs_projection_rule rule,
+                                 double bound, double p[3]) {
+  double q[3] = {p[0], p[1], p[2]};
+  const int ids[2] = {sa, sb};
+  return hs_geometry_project(geom, ids, 2, rule, q) && hs_pull_within(q, bound, p);
+}
+
 /* Pulls p (on surface sa) to within HS_NEAR_CURVE_BOUND * scale of the curve where sa meets sb,
  * back on sa; where the curve has no point near p, the surface alone holds it. */
 HS_INLINE int hs_bound_to_curve(const hs_geometry *geom, int sa, int sb, hs_projection_rule rule,
                                 double scale, double p[3]) {
-  double q[3] = {p[0], p[1], p[2]};
-  const int ids[2] = {sa, sb};
-  if (!hs_geometry_project(geom, ids, 2, rule, q)) return 1;
-  if (!hs_pull_within(q, HS_NEAR_CURVE_BOUND * scale, p)) return 1;
+  if (!hs_pull_near_curve(geom, sa, sb, rule, HS_NEAR_CURVE_BOUND * scale, p)) return 1;
   return hs_geometry_relax_surface(geom, sa, rule, p);
 }
 
@@ -83,7 +93,10 @@ HS_INLINE int hs_bound_to_curve(const hs_geometry *geom, int sa, int sb, hs_proj
 HS_INLINE int hs_relax(const hs_geometry *geom, int kind, int sa, int sb, double scale,
                        double p[3]) {
   const hs_projection_rule rule = hs_relax_rule(scale);
-  if (kind == HS_KIND_FREED) return hs_bound_to_surface(geom, sa, rule, scale, p);
+  if (kind == HS_KIND_FREED) {
+    if (sb >= 0) hs_pull_near_curve(geom, sa, sb, rule, HS_FREED_CURVE_BOUND * scale, p);
+    return hs_bound_to_surface(geom, sa, rule, scale, p);
+  }
   if (kind == HS_KIND_SURFACE) {
     const int on = hs_geometry_relax_surface(geom, sa, rule, p);
     return on && sb >= 0 ? hs_bound_to_curve(geom, sa, sb, rule, scale, p) : on;
