@@ -163,7 +163,9 @@ std::vector<CurveCandidate> curve_candidates(const BoundaryView& b, const Classi
   return mine;
 }
 
-std::set<int64_t> crowded_curve_nodes(const std::vector<CurveCandidate>& all, double h) {
+std::set<int64_t> crowded_curve_nodes(const std::vector<CurveCandidate>& all,
+                                      const std::vector<std::array<double, 3>>& vertices,
+                                      double h) {
   std::map<std::array<int, 2>, std::vector<const CurveCandidate*>> on_curve;
   for (const CurveCandidate& c : all) on_curve[c.surfaces].push_back(&c);
   std::set<int64_t> crowded;
@@ -174,6 +176,7 @@ std::set<int64_t> crowded_curve_nodes(const std::vector<CurveCandidate>& all, do
     std::vector<const CurveCandidate*> kept;
     for (const CurveCandidate* c : nodes) {
       bool clash = false;
+      for (const auto& v : vertices) clash |= dist2(c->point.data(), v.data()) < 0.0625 * h * h;
       for (const CurveCandidate* k : kept)
         clash |= dist2(c->point.data(), k->point.data()) < 0.0625 * h * h;
       if (clash)
@@ -187,8 +190,12 @@ std::set<int64_t> crowded_curve_nodes(const std::vector<CurveCandidate>& all, do
 
 int keep_one_node_per_curve_point(const GenerationScope& scope, const BoundaryView& b,
                                   Classification& c) {
+  // The vertices that keep_one_node_per_vertex gave a node: a curve point at one is taken.
+  std::vector<std::array<double, 3>> vertices;
+  for (const VertexCandidate& v : gather_records(scope, vertex_candidates(b, c)))
+    vertices.push_back(v.point);
   const std::set<int64_t> crowded =
-      crowded_curve_nodes(gather_records(scope, curve_candidates(b, c)), b.h);
+      crowded_curve_nodes(gather_records(scope, curve_candidates(b, c)), vertices, b.h);
   int changed = 0;
   for (int32_t n = b.pillow.grid_nodes; n < b.mesh.num_nodes(); ++n) {
     if (c.level[n] != 2 || !crowded.count(b.mesh.node_gid[n])) continue;

@@ -208,8 +208,11 @@ struct CurveCandidate {
 
 std::vector<CurveCandidate> curve_candidates(const BoundaryView& b, const Classification& c);
 // Per curve, nearest first (ties: lower gid), a candidate keeps the curve only where no kept one
-// landed within a quarter cell; returns the gids of the others.
-std::set<int64_t> crowded_curve_nodes(const std::vector<CurveCandidate>& all, double h);
+// and no vertex node (`vertices`: where they go) landed within a quarter cell; returns the gids of
+// the others. (A node past a curve's end projects onto the end, the vertex: STL polylines.)
+std::set<int64_t> crowded_curve_nodes(const std::vector<CurveCandidate>& all,
+                                      const std::vector<std::array<double, 3>>& vertices,
+                                      double h);
 // Staircase nodes stacked across a curve would land on one curve point: the crowded ones become
 // surface nodes. Returns how many of this rank's nodes did.
 int keep_one_node_per_curve_point(const GenerationScope& scope, const BoundaryView& b,

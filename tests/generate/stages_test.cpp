@@ -349,7 +349,15 @@ TEST(Decisions, ACurvePointWithinAQuarterCellOfANearerOneIsCrowded) {
       {{0, 1}, 0.2, 20, {0, 0, 0.2}},   // 0.2 from the nearest (< 0.25): crowded
       {{0, 3}, 0.9, 90, {0, 0, 0.1}},   // another curve: kept
       {{0, 1}, 0.2, 15, {0, 0, 1.1}}};  // before gid 20 (same distance), 1.1 from 50: kept
-  EXPECT_EQ(crowded_curve_nodes(all, h), (std::set<int64_t>{20, 30}));
+  EXPECT_EQ(crowded_curve_nodes(all, {}, h), (std::set<int64_t>{20, 30}));
+}
+
+// A curve node that lands on a vertex node's point (past its polyline's end) is crowded too.
+TEST(Decisions, ACurvePointAtAVertexNodeIsCrowded) {
+  const std::vector<CurveCandidate> all = {{{0, 1}, 0.1, 50, {0, 0, 0.0}},   // on the vertex
+                                           {{0, 1}, 0.2, 60, {0, 0, 0.3}},   // 0.3 away: kept
+                                           {{2, 3}, 0.3, 70, {0, 0.2, 0}}};  // another curve's
+  EXPECT_EQ(crowded_curve_nodes(all, {{0, 0, 0}}, 1.0), (std::set<int64_t>{50, 70}));
 }
 
 TEST(Decisions, TheMiddleOfThreeCornersOnOneCurveBecomesASurfaceNode) {
