@@ -67,8 +67,9 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size,
   keep_one_node_per_vertex(scope, view, c);
   out.projection_fallbacks += keep_one_node_per_curve_point(scope, view, c);
   out.projection_fallbacks += unwrap_quads_around_curves(scope, view, c);
-  const ProjectedNodes projected = project_outer_nodes(view, c);
+  ProjectedNodes projected = project_outer_nodes(view, c);
   out.projection_fallbacks += projected.fallbacks;
+  out.projection_fallbacks += spread_stacked_surface_nodes(scope, view, c, projected);
 
   name_entities(number_curves_and_vertices(scope, pillow, projected), pillow, projected, out);
   place_outer_nodes(pillow, projected, out.mesh);

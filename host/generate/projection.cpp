@@ -3,6 +3,7 @@
 // under generation's own rule.
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "generate/stages.hpp"
 
@@ -108,6 +109,77 @@ ProjectedNodes project_outer_nodes(const BoundaryView& b, const Classification& 
     if (lv <= 1 && c.near_surface[n] != ids[0]) out.near_surface[n] = c.near_surface[n];
   }
   return out;
+}
+
+void PlacedNode::put(BytePacker& out) const {
+  out.put(rank), out.put(dist2), out.put(gid), out.put(point);
+}
+
+PlacedNode PlacedNode::get(ByteUnpacker& in) {
+  PlacedNode v;
+  v.rank = in.get<int32_t>();
+  v.dist2 = in.get<double>(), v.gid = in.get<int64_t>();
+  v.point = in.get<std::array<double, 3>>();
+  return v;
+}
+
+std::set<int64_t> stacked_surface_nodes(std::vector<PlacedNode> all, double h) {
+  std::sort(all.begin(), all.end(), [](const PlacedNode& a, const PlacedNode& b) {
+    return std::tie(a.rank, a.dist2, a.gid) < std::tie(b.rank, b.dist2, b.gid);
+  });
+  const double r = 0.25 * h;
+  auto bin = [&](const std::array<double, 3>& p, int k) { return int64_t(std::floor(p[k] / r)); };
+  std::map<std::array<int64_t, 3>, std::vector<const PlacedNode*>> kept;
+  std::set<int64_t> stacked;
+  for (const PlacedNode& v : all) {
+    const std::array<int64_t, 3> c = {bin(v.point, 0), bin(v.point, 1), bin(v.point, 2)};
+    bool clash = false;
+    for (int64_t i = c[0] - 1; i <= c[0] + 1 && !clash; ++i)
+      for (int64_t j = c[1] - 1; j <= c[1] + 1 && !clash; ++j)
+        for (int64_t k = c[2] - 1; k <= c[2] + 1 && !clash; ++k) {
+          const auto it = kept.find({i, j, k});
+          if (it == kept.end()) continue;
+          for (const PlacedNode* o : it->second)
+            clash |= dist2(v.point.data(), o->point.data()) < r * r;
+        }
+    if (clash && v.rank == 1)
+      stacked.insert(v.gid);
+    else
+      kept[c].push_back(&v);
+  }
+  return stacked;
+}
+
+int spread_stacked_surface_nodes(const GenerationScope& scope, const BoundaryView& b,
+                                 const Classification& c, ProjectedNodes& projected) {
+  if (b.g.image) return 0;
+  const HexMesh& m = b.mesh;
+  std::vector<PlacedNode> mine;
+  for (int32_t n = b.pillow.grid_nodes; n < m.num_nodes(); ++n) {
+    if (!b.pillow.speaks_for(n)) continue;
+    const double p0[3] = {m.x[n], m.y[n], m.z[n]};
+    const auto& p = projected.placed[n];
+    mine.push_back({projected.kind[n] == NodeKind::kSurface ? 1 : 0, dist2(p.data(), p0),
+                    m.node_gid[n], p});
+  }
+  const std::set<int64_t> stacked = stacked_surface_nodes(gather_records(scope, mine), b.h);
+  int moved = 0;
+  for (int32_t n = b.pillow.grid_nodes; n < m.num_nodes(); ++n) {
+    if (projected.kind[n] != NodeKind::kSurface || !stacked.count(m.node_gid[n])) continue;
+    const double p0[3] = {m.x[n], m.y[n], m.z[n]};
+    for (const auto& [faces, surface] : ranked_surfaces(c.around[n])) {
+      if (surface == projected.entity_key[n][0]) continue;
+      double p[3] = {p0[0], p0[1], p0[2]};
+      if (!project_onto_faces(b.g, b.h, &surface, 1, p)) continue;
+      const Landing l = landing(b.g, p0, p);
+      if (l.jump2 > 4 * b.h * b.h || l.off > 1e-9 * b.h) continue;
+      projected.placed[n] = {p[0], p[1], p[2]};
+      projected.entity_key[n] = {surface, -1, -1};
+      moved += b.pillow.speaks_for(n);
+      break;
+    }
+  }
+  return moved;
 }
 
 }  // namespace hexsmooth

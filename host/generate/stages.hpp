@@ -248,6 +248,25 @@ Unwrapped unwrap_quads(const std::vector<CurveQuad>& all);
 int unwrap_quads_around_curves(const GenerationScope& scope, const BoundaryView& b,
                                Classification& c);
 
+// Where an outer node landed, for spread_stacked_surface_nodes: curve and vertex nodes first
+// (rank 0), then surface nodes (rank 1), nearest to their grid point first, ties by gid.
+struct PlacedNode {
+  int32_t rank;
+  double dist2;
+  int64_t gid;
+  std::array<double, 3> point;
+  void put(BytePacker& out) const;
+  static PlacedNode get(ByteUnpacker& in);
+};
+// The gids of the surface nodes that landed within a quarter cell of a node before them.
+std::set<int64_t> stacked_surface_nodes(std::vector<PlacedNode> all, double h);
+// Staircase nodes stacked across a face (two grid layers' outer nodes with one main surface) land
+// on one point of it, and a surface node past a triangle patch's edge lands on that edge's curve
+// node: such a surface node goes onto the next of its surfaces (by face count) where that lands
+// within two cells, else it stays. Not for images. Returns how many of this rank's nodes moved.
+int spread_stacked_surface_nodes(const GenerationScope& scope, const BoundaryView& b,
+                                 const Classification& c, ProjectedNodes& projected);
+
 // ---- Numbering ---------------------------------------------------------------------------------
 
 // A curve or vertex node's entity as three surfaces ({a, b, -1} for a curve).

@@ -360,6 +360,18 @@ TEST(Decisions, ACurvePointAtAVertexNodeIsCrowded) {
   EXPECT_EQ(crowded_curve_nodes(all, {{0, 0, 0}}, 1.0), (std::set<int64_t>{50, 70}));
 }
 
+// Two staircase layers' outer nodes with one main surface land on one point of it: the nearer
+// keeps it; a surface node on a curve node's point gives way whatever its distance.
+TEST(Decisions, ASurfaceNodeOnAPointTakenBeforeItIsStacked) {
+  const std::vector<PlacedNode> all = {{1, 0.9, 10, {0, 0, 0}},    // nearer 11 took the point
+                                       {1, 0.1, 11, {0, 0, 0.1}},  // kept
+                                       {1, 0.2, 12, {0, 0, 0.4}},  // 0.3 from 11: kept
+                                       {0, 0.5, 13, {2, 0, 0}},    // a curve node: kept
+                                       {1, 0.0, 14, {2.2, 0, 0}},  // on 13's point
+                                       {0, 0.6, 15, {2, 0, 0.1}}};  // curve nodes never are
+  EXPECT_EQ(stacked_surface_nodes(all, 1.0), (std::set<int64_t>{10, 14}));
+}
+
 TEST(Decisions, TheMiddleOfThreeCornersOnOneCurveBecomesASurfaceNode) {
   CurveQuad quad;
   quad.face_gid = 6;
