@@ -122,7 +122,7 @@ NearestToVertex nearest_to_each_vertex(const std::vector<VertexCandidate>& all, 
   std::vector<const VertexCandidate*> kept;
   for (const VertexCandidate* v : winners) {
     const bool clash = std::any_of(kept.begin(), kept.end(), [&](const VertexCandidate* k) {
-      return dist2(v->point.data(), k->point.data()) < 0.0625 * h * h;
+      return within_quarter_cell(v->point.data(), k->point.data(), h);
     });
     if (clash) continue;
     kept.push_back(v);
@@ -131,15 +131,22 @@ NearestToVertex nearest_to_each_vertex(const std::vector<VertexCandidate>& all, 
   return nearest;
 }
 
-void keep_one_node_per_vertex(const GenerationScope& scope, const BoundaryView& b,
-                              Classification& c) {
-  const NearestToVertex nearest =
-      nearest_to_each_vertex(gather_records(scope, vertex_candidates(b, c)), b.h);
+std::vector<std::array<double, 3>> keep_one_node_per_vertex(const GenerationScope& scope,
+                                                            const BoundaryView& b,
+                                                            Classification& c) {
+  const std::vector<VertexCandidate> all = gather_records(scope, vertex_candidates(b, c));
+  const NearestToVertex nearest = nearest_to_each_vertex(all, b.h);
   for (int32_t n = b.pillow.grid_nodes; n < b.mesh.num_nodes(); ++n) {
     if (c.level[n] != 3) continue;
     const auto it = nearest.find(vertex_key(c.around[n]));
     if (it == nearest.end() || it->second.second != b.mesh.node_gid[n]) c.level[n] = 2;
   }
+  std::vector<std::array<double, 3>> kept;
+  for (const VertexCandidate& v : all) {
+    const auto it = nearest.find(v.surfaces);
+    if (it != nearest.end() && it->second.second == v.gid) kept.push_back(v.point);
+  }
+  return kept;
 }
 
 void CurveCandidate::put(BytePacker& out) const {
@@ -176,9 +183,9 @@ std::set<int64_t> crowded_curve_nodes(const std::vector<CurveCandidate>& all,
     std::vector<const CurveCandidate*> kept;
     for (const CurveCandidate* c : nodes) {
       bool clash = false;
-      for (const auto& v : vertices) clash |= dist2(c->point.data(), v.data()) < 0.0625 * h * h;
+      for (const auto& v : vertices) clash |= within_quarter_cell(c->point.data(), v.data(), h);
       for (const CurveCandidate* k : kept)
-        clash |= dist2(c->point.data(), k->point.data()) < 0.0625 * h * h;
+        clash |= within_quarter_cell(c->point.data(), k->point.data(), h);
       if (clash)
         crowded.insert(c->gid);
       else
@@ -189,11 +196,8 @@ std::set<int64_t> crowded_curve_nodes(const std::vector<CurveCandidate>& all,
 }
 
 int keep_one_node_per_curve_point(const GenerationScope& scope, const BoundaryView& b,
+                                  const std::vector<std::array<double, 3>>& vertices,
                                   Classification& c) {
-  // The vertices that keep_one_node_per_vertex gave a node: a curve point at one is taken.
-  std::vector<std::array<double, 3>> vertices;
-  for (const VertexCandidate& v : gather_records(scope, vertex_candidates(b, c)))
-    vertices.push_back(v.point);
   const std::set<int64_t> crowded =
       crowded_curve_nodes(gather_records(scope, curve_candidates(b, c)), vertices, b.h);
   int changed = 0;

@@ -64,8 +64,8 @@ GeneratedMesh generate_hex_mesh(const Geometry& g, const GridSize& size,
 
   Classification c = classify_boundary(g, size.h, out.mesh, faces, pillow);
   const BoundaryView view{g, size.h, out.mesh, faces, pillow};
-  keep_one_node_per_vertex(scope, view, c);
-  out.projection_fallbacks += keep_one_node_per_curve_point(scope, view, c);
+  const auto vertices = keep_one_node_per_vertex(scope, view, c);
+  out.projection_fallbacks += keep_one_node_per_curve_point(scope, view, vertices, c);
   out.projection_fallbacks += unwrap_quads_around_curves(scope, view, c);
   ProjectedNodes projected = project_outer_nodes(view, c);
   out.projection_fallbacks += projected.fallbacks;

@@ -45,6 +45,8 @@ Landing landing(const Geometry& g, const double p0[3], const double p[3]) {
   int active;
   return {dist2(p, p0), std::fabs(g.phi(p, grad, &active))};
 }
+// Whether it landed: within two cells, on the boundary.
+bool landed(const Landing& l, double h) { return l.jump2 <= 4 * h * h && l.off <= 1e-9 * h; }
 
 // An image's interfaces have no one phi: a node goes onto its surfaces' own functions, failing
 // with a jump of more than two cells, and a surface node whose projection fails stays at its grid
@@ -76,7 +78,7 @@ bool project_node(const Geometry& g, double h, const SurfaceCounts& around, cons
   std::copy(p0, p0 + 3, p);
   const bool ok = project_onto_faces(g, h, ids, level, p);
   const Landing l = landing(g, p0, p);
-  if (level > 1) return ok && l.jump2 <= 4 * h * h && l.off <= 1e-9 * h;
+  if (level > 1) return ok && landed(l, h);
   // Onto the smooth face of the node's main surface, which cannot snap onto a neighbouring curve
   // the way a Newton walk on the CSG function (with its kinks) can; that walk only where the
   // face's point is not on the boundary.
@@ -140,7 +142,7 @@ std::set<int64_t> stacked_surface_nodes(std::vector<PlacedNode> all, double h) {
           const auto it = kept.find({i, j, k});
           if (it == kept.end()) continue;
           for (const PlacedNode* o : it->second)
-            clash |= dist2(v.point.data(), o->point.data()) < r * r;
+            clash |= within_quarter_cell(v.point.data(), o->point.data(), h);
         }
     if (clash && v.rank == 1)
       stacked.insert(v.gid);
@@ -171,8 +173,7 @@ int spread_stacked_surface_nodes(const GenerationScope& scope, const BoundaryVie
       if (surface == projected.entity_key[n][0]) continue;
       double p[3] = {p0[0], p0[1], p0[2]};
       if (!project_onto_faces(b.g, b.h, &surface, 1, p)) continue;
-      const Landing l = landing(b.g, p0, p);
-      if (l.jump2 > 4 * b.h * b.h || l.off > 1e-9 * b.h) continue;
+      if (!landed(landing(b.g, p0, p), b.h)) continue;
       projected.placed[n] = {p[0], p[1], p[2]};
       projected.entity_key[n] = {surface, -1, -1};
       moved += b.pillow.speaks_for(n);

@@ -173,6 +173,13 @@ ProjectedNodes project_outer_nodes(const BoundaryView& b, const Classification& 
 
 // ---- Boundary-wide decisions -------------------------------------------------------------------
 
+// Two outer nodes closer than a quarter cell would make a collapsed hex: the one crowding rule of
+// the decisions below.
+inline bool within_quarter_cell(const double a[3], const double b[3], double h) {
+  const double d[3] = {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
+  return d[0] * d[0] + d[1] * d[1] + d[2] * d[2] < 0.0625 * h * h;
+}
+
 // One node per geometric vertex: an outer node of level 3 that this rank speaks for and that
 // reaches its vertex.
 struct VertexCandidate {
@@ -191,9 +198,11 @@ std::vector<VertexCandidate> vertex_candidates(const BoundaryView& b, const Clas
 // point: nearest first, a winner within a quarter cell of a kept one's vertex loses its vertex.
 NearestToVertex nearest_to_each_vertex(const std::vector<VertexCandidate>& all, double h);
 // Where several nodes touch the same three surfaces, the nearest keeps the vertex and the others
-// become curve nodes (else they would all land on one point).
-void keep_one_node_per_vertex(const GenerationScope& scope, const BoundaryView& b,
-                              Classification& c);
+// become curve nodes (else they would all land on one point). Returns the kept vertices' points
+// (every rank's).
+std::vector<std::array<double, 3>> keep_one_node_per_vertex(const GenerationScope& scope,
+                                                            const BoundaryView& b,
+                                                            Classification& c);
 
 // One node per curve point: an outer node of level 2 that this rank speaks for and that reaches
 // its curve.
@@ -215,7 +224,9 @@ std::set<int64_t> crowded_curve_nodes(const std::vector<CurveCandidate>& all,
                                       double h);
 // Staircase nodes stacked across a curve would land on one curve point: the crowded ones become
 // surface nodes. Returns how many of this rank's nodes did.
+// `vertices`: keep_one_node_per_vertex's points.
 int keep_one_node_per_curve_point(const GenerationScope& scope, const BoundaryView& b,
+                                  const std::vector<std::array<double, 3>>& vertices,
                                   Classification& c);
 
 // A boundary quad with a curve node, as its outer nodes' gids, levels and main surface pairs.
