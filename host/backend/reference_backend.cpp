@@ -24,6 +24,33 @@ namespace {
       adj_.nh_hexes.data(), adj_.nh_corner.data()
 #define KIND_ARGS &geom_, in_.model.kind.data(), in_.model.sa.data(), in_.model.sb.data()
 
+// The ids (nodes or hexes) that changed since the last clear(), each once; past an eighth of
+// them, just "all" (a Laplacian pass moves nearly every node: a list would cost more than it
+// saves).
+class ChangeList {
+ public:
+  explicit ChangeList(int32_t ids) : listed_(size_t(ids), 0), limit_(size_t(ids) / 8) {}
+  void add(int32_t id) {
+    if (all || listed_[id]) return;
+    if (items.size() >= limit_) return set_all();
+    listed_[id] = 1, items.push_back(id);
+  }
+  void set_all() {
+    for (int32_t id : items) listed_[id] = 0;
+    items.clear(), all = true;
+  }
+  void clear() {
+    for (int32_t id : items) listed_[id] = 0;
+    items.clear(), all = false;
+  }
+  std::vector<int32_t> items;
+  bool all = false;
+
+ private:
+  std::vector<uint8_t> listed_;
+  size_t limit_;
+};
+
 class ReferenceBackend final : public SmoothBackend {
  public:
   explicit ReferenceBackend(BackendInput in)
@@ -43,7 +70,10 @@ class ReferenceBackend final : public SmoothBackend {
         last_moved_(mesh_.num_nodes(), 0),
         clock_(plan_.active_sets),
         js_(mesh_.num_hexes(), 0.0),
-        js_seen_(mesh_.num_hexes(), 0),
+        node_changes_(mesh_.num_nodes()),
+        js_changed_(mesh_.num_hexes()),
+        hex_listed_(mesh_.num_hexes(), 0),
+        touches_bad_(mesh_.num_nodes(), 0),
         geom_(in_.model.geometry.view()),
         pool_(WorkerPool::default_workers()),
         parts_(size_t(pool_.workers())) {}
@@ -74,23 +104,20 @@ class ReferenceBackend final : public SmoothBackend {
     });
   }
 
+  // The targets for (threshold, boundary_nodes): computed again only around the hexes whose Js
+  // changed since the last marking, where the marks were for the same settings; every node
+  // otherwise. Either way the same marks: touches_bad and marked are functions of the Js.
   int64_t mark_targets(double threshold, bool boundary_nodes) override {
     const std::vector<double>& js = current_js();
-    std::vector<uint8_t> touches_bad(mesh_.num_nodes());
-    for_each(size_t(mesh_.num_nodes()), [&](int, size_t n) {
-      touches_bad[n] = static_cast<uint8_t>(hs_node_touches_bad_hex(
-          adj_.nh_offsets.data(), adj_.nh_hexes.data(), js.data(), threshold, int(n)));
-    });
-    std::vector<int64_t> counts(parts_.size(), 0);
-    for_each(size_t(mesh_.num_nodes()), [&](int w, size_t n) {
-      marked_[n] = hs_node_is_target(mesh_.fixed.data(), in_.model.kind.data(), boundary_nodes,
-                                     mesh_.hex_nodes.data(), adj_.nh_offsets.data(),
-                                     adj_.nh_hexes.data(), touches_bad.data(), int(n));
-      counts[w] += marked_[n] && (in_.owned_node.empty() || in_.owned_node[n]);
-    });
-    int64_t count = 0;
-    for (int64_t c : counts) count += c;
-    return count;
+    const bool same = marks_.valid && marks_.threshold == threshold &&
+                      marks_.boundary_nodes == boundary_nodes && !js_changed_.all;
+    if (same)
+      mark_around_changed_hexes(js, threshold, boundary_nodes);
+    else
+      mark_every_node(js, threshold, boundary_nodes);
+    marks_.valid = true, marks_.threshold = threshold, marks_.boundary_nodes = boundary_nodes;
+    js_changed_.clear();
+    return marks_.count;
   }
 
   PassResult optimize_pass() override {
@@ -123,7 +150,7 @@ class ReferenceBackend final : public SmoothBackend {
   void restore_positions() override {
     x_ = saved_x_, y_ = saved_y_, z_ = saved_z_;
     clock_.invalidate();  // positions went back: no earlier evaluation stands
-    js_cached_ = false;
+    js_cached_ = false, marks_.valid = false;
   }
 
   void download(HexMesh& mesh) override { mesh.x = x_, mesh.y = y_, mesh.z = z_; }
@@ -150,20 +177,89 @@ class ReferenceBackend final : public SmoothBackend {
     });
   }
 
-  // Every hex's Js at the current positions: computed again only where a corner changed since
-  // (active_set.h), or everywhere without a valid cache.
+  // Every hex's Js at the current positions: computed again only for the hexes of the nodes
+  // whose bits changed since the last call (or every hex without a valid cache, or after passes
+  // that moved most nodes). The hexes whose Js changed are noted for mark_targets.
   const std::vector<double>& current_js() {
-    const bool all = !js_cached_ || !clock_.active();
-    const int tick = clock_.tick();
-    for_each(js_.size(), [&](int, size_t h) {
-      if (!all && !hs_hex_due(changed_.data(), mesh_.hex_nodes.data(), int(h), js_seen_[h]))
-        return;
-      js_[h] = hs_hex_js_at(x_.data(), y_.data(), z_.data(), mesh_.hex_nodes.data(), int(h));
-      js_seen_[h] = tick;
-    });
+    const bool all = !js_cached_ || !clock_.active() || node_changes_.all;
+    if (all) {
+      for_each(js_.size(), [&](int, size_t h) { js_[h] = js_now(int(h)); });
+      js_changed_.set_all();
+    } else {
+      recompute_js(hexes_of(node_changes_.items));
+    }
+    node_changes_.clear();
     js_cached_ = true;
     return js_;
   }
+
+  double js_now(int h) const {
+    return hs_hex_js_at(x_.data(), y_.data(), z_.data(), mesh_.hex_nodes.data(), h);
+  }
+
+  // The hexes around `nodes`, each once.
+  std::vector<int32_t> hexes_of(const std::vector<int32_t>& nodes) {
+    ++listing_;
+    std::vector<int32_t> hexes;
+    for (int32_t n : nodes)
+      for (int32_t i = adj_.nh_offsets[n]; i < adj_.nh_offsets[n + 1]; ++i) {
+        const int32_t h = adj_.nh_hexes[i];
+        if (hex_listed_[h] != listing_) hex_listed_[h] = listing_, hexes.push_back(h);
+      }
+    return hexes;
+  }
+
+  void recompute_js(const std::vector<int32_t>& hexes) {
+    std::vector<double> now(hexes.size());
+    for_each(hexes.size(), [&](int, size_t i) { now[i] = js_now(hexes[i]); });
+    for (size_t i = 0; i < hexes.size(); ++i) {
+      const int32_t h = hexes[i];
+      if (hs_bits_differ(js_[h], now[i])) js_[h] = now[i], js_changed_.add(h);
+    }
+  }
+
+  void mark_every_node(const std::vector<double>& js, double threshold, bool boundary_nodes) {
+    for_each(size_t(mesh_.num_nodes()), [&](int, size_t n) {
+      touches_bad_[n] = static_cast<uint8_t>(hs_node_touches_bad_hex(
+          adj_.nh_offsets.data(), adj_.nh_hexes.data(), js.data(), threshold, int(n)));
+    });
+    std::vector<int64_t> counts(parts_.size(), 0);
+    for_each(size_t(mesh_.num_nodes()), [&](int w, size_t n) {
+      marked_[n] = uint8_t(is_target(boundary_nodes, int32_t(n)));
+      counts[w] += marked_[n] && owned(int32_t(n));
+    });
+    marks_.count = 0;
+    for (int64_t c : counts) marks_.count += c;
+  }
+
+  // A node's mark can change only where touches_bad changed at a corner of one of its hexes, and
+  // touches_bad only at the corners of a hex whose Js changed.
+  void mark_around_changed_hexes(const std::vector<double>& js, double threshold,
+                                 bool boundary_nodes) {
+    std::vector<int32_t> flipped;
+    for (int32_t h : js_changed_.items)
+      for (int a = 0; a < HS_HEX_CORNERS; ++a) {
+        const int32_t n = mesh_.hex_nodes[size_t(HS_HEX_CORNERS) * h + a];
+        const uint8_t t = uint8_t(hs_node_touches_bad_hex(
+            adj_.nh_offsets.data(), adj_.nh_hexes.data(), js.data(), threshold, n));
+        if (t != touches_bad_[n]) touches_bad_[n] = t, flipped.push_back(n);
+      }
+    for (int32_t h : hexes_of(flipped))
+      for (int a = 0; a < HS_HEX_CORNERS; ++a) {
+        const int32_t n = mesh_.hex_nodes[size_t(HS_HEX_CORNERS) * h + a];
+        const uint8_t m = uint8_t(is_target(boundary_nodes, n));
+        if (m == marked_[n]) continue;
+        marked_[n] = m;
+        if (owned(n)) marks_.count += m ? 1 : -1;
+      }
+  }
+
+  bool is_target(bool boundary_nodes, int32_t n) const {
+    return hs_node_is_target(mesh_.fixed.data(), in_.model.kind.data(), boundary_nodes,
+                             mesh_.hex_nodes.data(), adj_.nh_offsets.data(), adj_.nh_hexes.data(),
+                             touches_bad_.data(), n);
+  }
+  bool owned(int32_t n) const { return in_.owned_node.empty() || in_.owned_node[n]; }
 
   void begin_sub_pass() {
     clock_.next_sub_pass();
@@ -249,11 +345,12 @@ class ReferenceBackend final : public SmoothBackend {
       for (const Move& m : part.moves) {
         x_[m.node] = m.p[0], y_[m.node] = m.p[1], z_[m.node] = m.p[2];
         changed_[m.node] = clock_.tick();
+        node_changes_.add(m.node);
       }
     }
     if (!in_.parallel) return;
     in_.parallel->exchange(x_, y_, z_, id);
-    for (int32_t n : in_.parallel->recv_nodes(id)) changed_[n] = clock_.tick();
+    for (int32_t n : in_.parallel->recv_nodes(id)) changed_[n] = clock_.tick(), node_changes_.add(n);
   }
 
   const BackendInput in_;
@@ -268,9 +365,18 @@ class ReferenceBackend final : public SmoothBackend {
   std::vector<int32_t> changed_, seen_;
   std::vector<uint8_t> last_moved_;
   ActiveClock clock_;
-  std::vector<double> js_;        // per hex: its Js at js_seen_ (current_js)
-  std::vector<int32_t> js_seen_;  // the tick it was computed at
-  bool js_cached_ = false;        // not after a restore
+  std::vector<double> js_;  // per hex: its Js (current_js)
+  bool js_cached_ = false;  // not before the first call, nor after a restore
+  ChangeList node_changes_;  // nodes whose bits changed since the last current_js
+  ChangeList js_changed_;    // hexes whose Js changed since the last mark_targets
+  std::vector<int32_t> hex_listed_;  // hexes_of: the listing that took the hex
+  int32_t listing_ = 0;
+  std::vector<uint8_t> touches_bad_;  // per node, for marks_'s settings
+  struct Marks {
+    bool valid = false, boundary_nodes = false;
+    double threshold = 0;
+    int64_t count = 0;  // owned marked nodes
+  } marks_;
   const hs_geometry geom_;  // a view of in_.model.geometry
   WorkerPool pool_;
   std::vector<Part> parts_;  // one per worker
