@@ -35,6 +35,8 @@ class ChangeList {
     if (items.size() >= limit_) return set_all();
     listed_[id] = 1, items.push_back(id);
   }
+  // Whether `more` ids could still be listed.
+  bool fits(size_t more) const { return !all && items.size() + more <= limit_; }
   void set_all() {
     for (int32_t id : items) listed_[id] = 0;
     items.clear(), all = true;
@@ -337,20 +339,38 @@ class ReferenceBackend final : public SmoothBackend {
   }
 
   // Ends the sub-pass of set `id` (Jacobi: every move at once), adding its parts to r; ghosts of
-  // its nodes then take their owners' new positions (and count as changed).
+  // its nodes then take their owners' new positions (and count as changed). Each part holds other
+  // nodes, so a large commit runs on every worker (the change list is "all" by then anyway).
   void end_sub_pass(int id, PassResult& r) {
+    size_t commits = 0;
     for (const Part& part : parts_) {
       r.moved += part.r.moved, r.visited += part.r.visited;
       r.max_rel_move2 = std::max(r.max_rel_move2, part.r.max_rel_move2);
-      for (const Move& m : part.moves) {
-        x_[m.node] = m.p[0], y_[m.node] = m.p[1], z_[m.node] = m.p[2];
-        changed_[m.node] = clock_.tick();
-        node_changes_.add(m.node);
-      }
+      commits += part.moves.size();
+    }
+    if (node_changes_.fits(commits)) {
+      for (const Part& part : parts_) commit(part, true);
+    } else {
+      node_changes_.set_all();
+      pool_.run(
+          parts_.size(),
+          [&](int, size_t begin, size_t end) {
+            for (size_t i = begin; i < end; ++i) commit(parts_[i], false);
+          },
+          1);
     }
     if (!in_.parallel) return;
     in_.parallel->exchange(x_, y_, z_, id);
     for (int32_t n : in_.parallel->recv_nodes(id)) changed_[n] = clock_.tick(), node_changes_.add(n);
+  }
+
+  void commit(const Part& part, bool list_changes) {
+    const int tick = clock_.tick();
+    for (const Move& m : part.moves) {
+      x_[m.node] = m.p[0], y_[m.node] = m.p[1], z_[m.node] = m.p[2];
+      changed_[m.node] = tick;
+      if (list_changes) node_changes_.add(m.node);
+    }
   }
 
   const BackendInput in_;
