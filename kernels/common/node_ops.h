@@ -30,11 +30,30 @@
 #define HS_OBJECTIVE_UNTANGLE 2
 #define HS_UNTANGLE_MARGIN 0.2
 
+/* When a caller may stop evaluating an objective early: the running value (a minimum, or minus
+ * a sum of shortfalls) only falls and the negative count only rises as corners are added, so once
+ * the rule holds no further corner can change the caller's verdict.
+ *   HS_STOP_NEVER         every corner (the value itself is used, e.g. in a difference)
+ *   HS_STOP_AT_OR_BELOW   the caller wants value > bound and count <= neg_cap (a line search)
+ *   HS_STOP_SHORT         the caller wants count < neg_cap, or count == neg_cap and value >= bound
+ *                         (the smart Laplacian's acceptance) */
+#define HS_STOP_NEVER 0
+#define HS_STOP_AT_OR_BELOW 1
+#define HS_STOP_SHORT 2
+
+HS_INLINE int hs_objective_settled(int rule, double value, int neg, double bound, int neg_cap) {
+  if (rule == HS_STOP_AT_OR_BELOW) return value <= bound || neg > neg_cap;
+  if (rule == HS_STOP_SHORT) return neg > neg_cap || (neg == neg_cap && value < bound);
+  return 0;
+}
+
 /* Nodal objective at trial position p: the minimum corner objective (S_f * det, eq. 4) over the
  * chosen corners of every hex around the node, with the node moved to p and all others at their old
- * positions. Counts the negative corners among them into *negatives. */
-HS_INLINE double hs_node_objective(HS_NODE_MESH_PARAMS, int node, double px, double py, double pz,
-                                   double s_t, int mode, int *negatives) {
+ * positions. Counts the negative corners among them into *negatives. Where `rule` settles the
+ * caller's verdict (hs_objective_settled) it returns early with the value and count so far. */
+HS_INLINE double hs_node_objective_until(HS_NODE_MESH_PARAMS, int node, double px, double py,
+                                         double pz, double s_t, int mode, int rule, double bound,
+                                         int neg_cap, int *negatives) {
   double worst = 2.0, shortfall = 0.0;
   int neg = 0;
   for (int i = nh_offsets[node]; i < nh_offsets[node + 1]; ++i) {
@@ -58,9 +77,18 @@ HS_INLINE double hs_node_objective(HS_NODE_MESH_PARAMS, int node, double px, dou
       if (q < worst) worst = q;
       if (q < HS_UNTANGLE_MARGIN) shortfall += HS_UNTANGLE_MARGIN - q;
     }
+    if (hs_objective_settled(rule, mode == HS_OBJECTIVE_UNTANGLE ? -shortfall : worst, neg, bound,
+                             neg_cap))
+      break;
   }
   *negatives = neg;
   return mode == HS_OBJECTIVE_UNTANGLE ? -shortfall : worst;
+}
+
+HS_INLINE double hs_node_objective(HS_NODE_MESH_PARAMS, int node, double px, double py, double pz,
+                                   double s_t, int mode, int *negatives) {
+  return hs_node_objective_until(HS_NODE_MESH_ARGS, node, px, py, pz, s_t, mode, HS_STOP_NEVER,
+                                 0.0, 0, negatives);
 }
 
 /* Mean length of the edges at a node, summed in canonical neighbour order: alpha_max of the line
@@ -132,7 +160,8 @@ HS_INLINE int hs_laplace_accept(HS_NODE_MESH_PARAMS, int node, const double p[3]
   int neg0, neg1;
   const double f0 =
       hs_node_objective(HS_NODE_MESH_ARGS, node, x[node], y[node], z[node], s_t, mode, &neg0);
-  const double f1 = hs_node_objective(HS_NODE_MESH_ARGS, node, p[0], p[1], p[2], s_t, mode, &neg1);
+  const double f1 = hs_node_objective_until(HS_NODE_MESH_ARGS, node, p[0], p[1], p[2], s_t, mode,
+                                            HS_STOP_SHORT, f0, neg0, &neg1);
   return neg1 < neg0 || (neg1 == neg0 && f1 >= f0);
 }
 
