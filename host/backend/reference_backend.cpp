@@ -53,6 +53,12 @@ class ChangeList {
   size_t limit_;
 };
 
+// Steps a worker must get before a loop is split (WorkerPool::run): a plain Laplacian step costs
+// tens of nanoseconds, a smart or optimization step (objectives over the node's hexes) 1-5 us,
+// against some 10-30 us to hand work to a thread.
+constexpr size_t kCheapStepsPerWorker = 2048;
+constexpr size_t kCostlyStepsPerWorker = 16;
+
 class ReferenceBackend final : public SmoothBackend {
  public:
   explicit ReferenceBackend(BackendInput in)
@@ -284,6 +290,7 @@ class ReferenceBackend final : public SmoothBackend {
     int32_t* seen = seen_.data();
     uint8_t* last_moved = last_moved_.data();
     const int mode = plan_.objective_mode, tick = clock_.tick(), epoch = clock_.epoch();
+    const size_t per_worker = kSmart ? kCostlyStepsPerWorker : kCheapStepsPerWorker;
     pool_.run(set.size(), [&](int w, size_t begin, size_t end) {
       Part& part = parts_[size_t(w)];
       for (size_t i = begin; i < end; ++i) {
@@ -302,18 +309,21 @@ class ReferenceBackend final : public SmoothBackend {
         }
         if (moved) record(part, n, p, rel2);
       }
-    });
+    }, per_worker);
   }
 
-  // One optimization sub-pass over the marked nodes of `set`.
+  // One optimization sub-pass over the marked nodes of `set`, gathered first: they cluster around
+  // the bad hexes, and chunks of the whole set would give one worker nearly all of them.
   void optimize_sub_pass(const std::vector<int32_t>& set) {
     begin_sub_pass();
     const int tick = clock_.tick(), epoch = clock_.epoch();
-    pool_.run(set.size(), [&](int w, size_t begin, size_t end) {
+    std::vector<int32_t> targets;
+    for (int32_t n : set)
+      if (marked_[n]) targets.push_back(n);
+    pool_.run(targets.size(), [&](int w, size_t begin, size_t end) {
       Part& part = parts_[size_t(w)];
       for (size_t i = begin; i < end; ++i) {
-        const int32_t n = set[i];
-        if (!marked_[n]) continue;
+        const int32_t n = targets[i];
         double p[3] = {0, 0, 0}, rel2 = 0.0;
         int moved;
         if (hs_optimize_due(changed_.data(), seen_.data(), epoch, mesh_.hex_nodes.data(),
@@ -327,7 +337,7 @@ class ReferenceBackend final : public SmoothBackend {
         }
         if (moved) record(part, n, p, 0.0);
       }
-    });
+    }, kCostlyStepsPerWorker);
   }
 
   // A move counts whatever it does; only one that changes bits needs committing.
