@@ -218,11 +218,11 @@ HS_INLINE int hs_entity_line_search(HS_NODE_MESH_PARAMS, const hs_geometry *geom
   double best = f0;
   int moved = 0;
   double alpha = alpha_max;
+  const int neg_cap = mode == HS_OBJECTIVE_UNTANGLE ? 0x7fffffff : neg0; /* untangling: any count */
   for (int s = 0; s < steps; ++s) {
     double q[3] = {x0 + alpha * d[0], y0 + alpha * d[1], z0 + alpha * d[2]};
     const int relaxed = hs_relax(geom, kind, sa, sb, alpha_max, q);
     int neg;
-    const int neg_cap = mode == HS_OBJECTIVE_UNTANGLE ? 0x7fffffff : neg0; /* untangling: any count */
     const double f = hs_node_objective_until(HS_NODE_MESH_ARGS, node, q[0], q[1], q[2], s_t, mode,
                                              HS_STOP_AT_OR_BELOW, best, neg_cap, &neg);
     if ((neg <= neg0 || mode == HS_OBJECTIVE_UNTANGLE) && f > best &&
