@@ -92,7 +92,7 @@ void bench_pass(benchmark::State& state, const std::string& mesh_name, BackendKi
   auto run = [&] {
     switch (pass) {
       case Pass::kLaplace:
-        benchmark::DoNotOptimize(backend->laplace_pass(false));
+        benchmark::DoNotOptimize(backend->laplace_pass(LaplaceStep::kPlain));
         break;
       case Pass::kOptimize:
         benchmark::DoNotOptimize(backend->optimize_pass());

@@ -10,6 +10,8 @@
  *          relative move, at entry group_base + group id. x, y, z must not alias nx, ny, nz.
  * hs_laplace_smart: the same, but a node keeps its old position where hs_laplace_accept refuses
  *   the move (it also reads the hex CSR). A separate kernel so that the plain sweep stays small.
+ *   guarded = 1: the acceptance only where hs_guarded_smart says (smart_at: the nodes marked
+ *   near bad hexes); the others move as in a plain step (host/backend/backend.hpp, LaplaceStep).
  *   Both run hs_laplace_step (common/node_steps.h) per work-item, as the reference backend does
  *   per node, where the node is due (common/active_set.h: changed, seen, last_moved, tick,
  *   epoch; a node that is not due writes its old position and its last moved flag);
@@ -69,7 +71,8 @@ __kernel void hs_laplace_smart(
     __global const int *hex_nodes, __global const int *nh_offsets, __global const int *nh_hexes,
     __global const unsigned char *nh_corner, int mode, __global const int *gn_offsets,
     __global const int *gn_nodes, HS_GEOMETRY_KERNEL_PARAMS, __global const unsigned char *kind,
-    __global const int *sa, __global const int *sb, HS_ACTIVE_KERNEL_PARAMS) {
+    __global const int *sa, __global const int *sb, __global const unsigned char *smart_at,
+    int guarded, HS_ACTIVE_KERNEL_PARAMS) {
   const int i = (int)get_global_id(0);
   const hs_geometry geometry = HS_GEOMETRY_OF_KERNEL_PARAMS, *geom = &geometry;
   int moved = 0, visited = 0;
@@ -79,9 +82,10 @@ __kernel void hs_laplace_smart(
     double p[3];
     if (hs_laplace_due(changed, seen, epoch, nn_offsets, nn_nodes, gn_offsets, gn_nodes, hex_nodes,
                        nh_offsets, nh_hexes, 1, node)) {
+      const int smart = guarded ? hs_guarded_smart(smart_at, kind, node) : 1;
       moved = hs_laplace_step(x, y, z, hex_nodes, nh_offsets, nh_hexes, nh_corner, nn_offsets,
-                              nn_nodes, gn_offsets, gn_nodes, edge2, geom, kind, sa, sb, 1, mode,
-                              node, p, &rel2);
+                              nn_nodes, gn_offsets, gn_nodes, edge2, geom, kind, sa, sb, smart,
+                              mode, node, p, &rel2);
       hs_note_evaluation(seen, last_moved, node, tick, moved);
       visited = 1;
     } else {

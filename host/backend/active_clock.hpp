@@ -11,7 +11,7 @@ namespace hexsmooth {
 
 class ActiveClock {
  public:
-  enum class Pass { kNone, kPlain, kSmart, kOptimize };
+  enum class Pass { kNone, kPlain, kSmart, kGuarded, kOptimize };
 
   // Off where the plan says so, or HEXSMOOTH_ACTIVE_SETS=0 (to time the full passes).
   explicit ActiveClock(bool active_sets) : active_(active_sets && !env_off()) {}

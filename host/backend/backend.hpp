@@ -61,6 +61,12 @@ struct BackendInput {
   std::vector<uint8_t> owned_node, owned_hex;
 };
 
+// How a Laplacian pass treats a node's move: always kept (plain, the Jacobi sub-passes), kept only
+// where hs_laplace_accept allows it (smart, the coloured sub-passes), or smart only at the nodes
+// the last mark_targets marked and at boundary nodes, kept elsewhere (guarded, the coloured
+// sub-passes; hs_guarded_smart).
+enum class LaplaceStep { kPlain, kSmart, kGuarded };
+
 // Runs the passes of the schedule on one device. The node sets (colours) are given once; every
 // pass reads old positions and commits all its moves at its end.
 class SmoothBackend {
@@ -68,10 +74,10 @@ class SmoothBackend {
   virtual ~SmoothBackend() = default;
   virtual const char* name() const = 0;
   // One Laplacian pass. Plain: the Jacobi sub-passes of plain_sets (all free nodes at once; with a
-  // geometry curve nodes, then surface nodes, then volume nodes). Smart: the coloured sub-passes,
-  // keeping a move only where hs_laplace_accept allows it. Every sub-pass reads old positions and
-  // commits at its end; boundary nodes move to the mean of their entity neighbours, relaxed.
-  virtual PassResult laplace_pass(bool smart) = 0;
+  // geometry curve nodes, then surface nodes, then volume nodes). Smart and guarded: the coloured
+  // sub-passes (LaplaceStep). Every sub-pass reads old positions and commits at its end; boundary
+  // nodes move to the mean of their entity neighbours, relaxed.
+  virtual PassResult laplace_pass(LaplaceStep step) = 0;
   // Fixes alpha_max and S_t per node from the current positions (the optimization's start).
   virtual void begin_optimization() = 0;
   // Marks the free nodes of hexes with Js <= threshold plus one layer of hexes; returns their

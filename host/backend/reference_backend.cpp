@@ -88,15 +88,21 @@ class ReferenceBackend final : public SmoothBackend {
 
   const char* name() const override { return "reference"; }
 
-  PassResult laplace_pass(bool smart) override {
-    clock_.enter(smart ? Pass::kSmart : Pass::kPlain);
+  PassResult laplace_pass(LaplaceStep step) override {
+    const bool plain = step == LaplaceStep::kPlain;
+    clock_.enter(plain                         ? Pass::kPlain
+                 : step == LaplaceStep::kSmart ? Pass::kSmart
+                                               : Pass::kGuarded);
+    if (step == LaplaceStep::kGuarded && marks_.generation != guarded_marks_)
+      clock_.invalidate(), guarded_marks_ = marks_.generation;  // other nodes are smart now
     PassResult r;
     using Sets = SubPassPlan::Pass;
-    for (int id : in_.sub_passes.ids(smart ? Sets::kColoured : Sets::kPlain)) {
-      if (smart)
-        laplace_sub_pass<true>(in_.sub_passes.nodes(id));
+    for (int id : in_.sub_passes.ids(plain ? Sets::kPlain : Sets::kColoured)) {
+      if (plain)
+        laplace_sub_pass<false>(in_.sub_passes.nodes(id), nullptr);
       else
-        laplace_sub_pass<false>(in_.sub_passes.nodes(id));
+        laplace_sub_pass<true>(in_.sub_passes.nodes(id),
+                               step == LaplaceStep::kGuarded ? marked_.data() : nullptr);
       end_sub_pass(id, r);
     }
     return r;
@@ -124,6 +130,7 @@ class ReferenceBackend final : public SmoothBackend {
     else
       mark_every_node(js, threshold, boundary_nodes);
     marks_.valid = true, marks_.threshold = threshold, marks_.boundary_nodes = boundary_nodes;
+    ++marks_.generation;
     js_changed_.clear();
     return marks_.count;
   }
@@ -277,8 +284,9 @@ class ReferenceBackend final : public SmoothBackend {
   // One Laplacian sub-pass over `set`, smart or plain as the two kernels are (laplace.cl). The
   // arrays are taken once, before the loop: the moves' push_back would make the compiler load
   // them again from the members for every node.
+  // kSmart with `smart_at` (a guarded pass): the acceptance only where hs_guarded_smart says.
   template <bool kSmart>
-  void laplace_sub_pass(const std::vector<int32_t>& set) {
+  void laplace_sub_pass(const std::vector<int32_t>& set, const uint8_t* smart_at) {
     begin_sub_pass();
     const double *x = x_.data(), *y = y_.data(), *z = z_.data(), *edge2 = edge2_.data();
     const int32_t *hex_nodes = mesh_.hex_nodes.data(), *nh_offsets = adj_.nh_offsets.data(),
@@ -290,7 +298,8 @@ class ReferenceBackend final : public SmoothBackend {
     int32_t* seen = seen_.data();
     uint8_t* last_moved = last_moved_.data();
     const int mode = plan_.objective_mode, tick = clock_.tick(), epoch = clock_.epoch();
-    const size_t per_worker = kSmart ? kCostlyStepsPerWorker : kCheapStepsPerWorker;
+    const size_t per_worker =
+        kSmart && !smart_at ? kCostlyStepsPerWorker : kCheapStepsPerWorker;
     pool_.run(set.size(), [&](int w, size_t begin, size_t end) {
       Part& part = parts_[size_t(w)];
       for (size_t i = begin; i < end; ++i) {
@@ -299,9 +308,10 @@ class ReferenceBackend final : public SmoothBackend {
         int moved;
         if (hs_laplace_due(changed, seen, epoch, nn_offsets, nn_nodes, gn_offsets, gn_nodes,
                            hex_nodes, nh_offsets, nh_hexes, kSmart, n)) {
+          const int smart = kSmart && (!smart_at || hs_guarded_smart(smart_at, kind, n));
           moved = hs_laplace_step(x, y, z, hex_nodes, nh_offsets, nh_hexes, nh_corner, nn_offsets,
                                   nn_nodes, gn_offsets, gn_nodes, edge2, &geom_, kind, sa, sb,
-                                  kSmart, mode, n, p, &rel2);
+                                  smart, mode, n, p, &rel2);
           hs_note_evaluation(seen, last_moved, n, tick, moved);
           ++part.r.visited;
         } else {
@@ -405,8 +415,10 @@ class ReferenceBackend final : public SmoothBackend {
   struct Marks {
     bool valid = false, boundary_nodes = false;
     double threshold = 0;
-    int64_t count = 0;  // owned marked nodes
+    int64_t count = 0;       // owned marked nodes
+    int64_t generation = 0;  // one more at each marking
   } marks_;
+  int64_t guarded_marks_ = -1;  // the marks' generation that guarded passes last ran with
   const hs_geometry geom_;  // a view of in_.model.geometry
   WorkerPool pool_;
   std::vector<Part> parts_;  // one per worker

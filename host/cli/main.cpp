@@ -154,6 +154,10 @@ void add_smooth_options(CLI::App* cmd, SmoothArgs& a) {
   cmd->add_option("--laplace-iters", o.laplace_iters,
                   "Laplacian passes (paper: 2; guarded: up to 200, until converged)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--laplace-retry", o.laplace_retry,
+                "Guarded: after a refused block of plain passes keep trying plain ones, then "
+                "passes smart only near bad hexes, before smart ones (faster on fine meshes; "
+                "docs/smoothing-methods.md)");
   cmd->add_option("--opt-iters", o.opt_iters, "Optimization passes (paper: 3; guarded: up to 100)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--threshold", o.threshold,

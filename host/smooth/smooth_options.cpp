@@ -16,6 +16,7 @@ SmoothPlan SmoothPlan::from(const SmoothOptions& o) {
   p.laplace_passes = o.laplace_iters < 0 ? (paper ? 2 : 200) : o.laplace_iters;
   p.guarded_laplace = !paper;
   p.laplace_tol = o.laplace_tol;
+  p.laplace_retry = o.laplace_retry;
   p.opt_passes = o.opt_iters < 0 ? (paper ? 3 : 100) : o.opt_iters;
   p.threshold = o.threshold < 0 ? (paper ? 0.2 : 0.6) : o.threshold;  // NaN stays NaN, as before
   p.worst_first = !paper;

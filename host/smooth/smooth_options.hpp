@@ -24,6 +24,7 @@ struct SmoothOptions {
   double eps_rel = 1e-6;    // gradient offset relative to the node's mean edge length
   bool surface_opt = true;  // optimize surface/curve nodes in their tangent space (with a geometry)
   double laplace_tol = 1e-4;  // smart Laplacian stops when no node moves further (relative)
+  bool laplace_retry = false;  // guarded: every block tries plain, guarded, smart (SmoothPlan)
 
   // The plan these options give (SmoothPlan::from).
   SmoothPlan plan() const { return SmoothPlan::from(*this); }

@@ -31,6 +31,9 @@ struct SmoothPlan {
   // laplace_tol). Off (paper): laplace_passes plain passes.
   bool guarded_laplace = true;
   double laplace_tol = 1e-4;
+  // Guarded: after a refused plain block the rest are smart passes (false), or every block tries
+  // plain passes, then guarded ones (smart only near bad hexes), then smart ones (true).
+  bool laplace_retry = false;
 
   // Optimization phase.
   int opt_passes = 100;     // at most, per threshold and stage

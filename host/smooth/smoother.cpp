@@ -20,8 +20,11 @@ extern "C" {
 namespace hexsmooth {
 namespace {
 
-// Plain Laplacian passes between two checks of the mesh-wide quality (guarded method).
+// Laplacian passes between two checks of the mesh-wide quality (guarded method).
 constexpr int kGuardBlock = 4;
+// Guarded passes take the smart acceptance at the nodes of hexes at or below this Js, plus one
+// layer of hexes (mark_targets).
+constexpr double kGuardJs = 0.2;
 // With a geometry and worst_first: the optimization first targets the hexes up to this Js.
 constexpr double kWorstFirstThreshold = 0.3;
 
@@ -108,7 +111,10 @@ bool has_boundary_nodes(const BoundaryModel& model) {
 }
 
 struct LaplacePhases {
-  PhaseReport plain{"laplace"}, smart{"smart-laplace"};
+  PhaseReport plain{"laplace"}, guarded{"guarded-laplace"}, smart{"smart-laplace"};
+  PhaseReport& of(LaplaceStep step) {
+    return step == LaplaceStep::kPlain ? plain : step == LaplaceStep::kGuarded ? guarded : smart;
+  }
 };
 
 // The paper: laplace_passes plain Jacobi passes.
@@ -116,54 +122,67 @@ void paper_laplace(SmoothBackend& backend, const SmoothPlan& plan, const Global&
                    const ProgressFn& progress, PhaseReport& lap) {
   for (int it = 0; it < plan.laplace_passes; ++it) {
     const auto t0 = Clock::now();
-    const PassResult pass = global.pass(backend.laplace_pass(false));
+    const PassResult pass = global.pass(backend.laplace_pass(LaplaceStep::kPlain));
     ++lap.passes, lap.moves += pass.moved, lap.visited += pass.visited;
     lap.seconds += seconds_since(t0);
     report_laplace(progress, "laplace", it + 1, plan.laplace_passes, pass);
   }
 }
 
-// Guarded: blocks of plain passes, each kept only if the mesh-wide (inverted, min Js) does not get
-// worse (checking per block rather than per pass keeps the check's cost, a quality sweep, a
-// fraction); the first block that would is undone and the rest are smart passes that keep only
-// the moves that help locally. Stops once converged.
+// Up to kGuardBlock passes of one kind, fewer where the passes run out or converge.
+std::vector<PassResult> laplace_block(SmoothBackend& backend, const Global& global,
+                                      LaplaceStep step, int passes_left, double tol2) {
+  if (step == LaplaceStep::kGuarded) backend.mark_targets(kGuardJs, true);
+  std::vector<PassResult> block;
+  while (int(block.size()) < std::min(kGuardBlock, passes_left)) {
+    block.push_back(global.pass(backend.laplace_pass(step)));
+    if (block.back().moved == 0 || block.back().max_rel_move2 < tol2) break;
+  }
+  return block;
+}
+
+// Guarded: blocks of passes, each kept only if the mesh-wide (inverted, min Js) does not get worse
+// (a quality sweep per block, not per pass, keeps the check's cost a fraction). A block is tried
+// as plain passes first; once one is refused the rest are smart passes, kept whatever they give
+// (they keep only the moves that help locally). With laplace_retry every block is tried as plain
+// passes, then as guarded ones (smart only near the hexes at or below kGuardJs and at boundary
+// nodes), then as smart ones: a plain pass costs about a tenth of a smart one, and where a few
+// hexes refuse plain passes the rest of the mesh still needs them (the default part at 84 cells
+// spent 32 of its 38 s in 196 smart passes after one refused block). Stops once converged.
 void guarded_laplace(SmoothBackend& backend, const SmoothPlan& plan, const Global& global,
                      const ProgressFn& progress, LaplacePhases& phases) {
   const int passes = plan.laplace_passes;
   const double tol2 = plan.laplace_tol * plan.laplace_tol;
-  auto converged = [&](const PassResult& p) { return p.moved == 0 || p.max_rel_move2 < tol2; };
   QualityStats best = global.quality(backend.quality_stats());
+  bool refused = false;  // a plain block was
   int it = 0;
   while (it < passes) {
-    const auto t0 = Clock::now();
-    backend.save_positions();
     std::vector<PassResult> block;
-    while (int(block.size()) < kGuardBlock && it + int(block.size()) < passes) {
-      block.push_back(global.pass(backend.laplace_pass(false)));
-      if (converged(block.back())) break;
+    LaplaceStep kept = LaplaceStep::kSmart;
+    for (LaplaceStep step : {LaplaceStep::kPlain, LaplaceStep::kGuarded, LaplaceStep::kSmart}) {
+      const bool tried = plan.laplace_retry || (step == LaplaceStep::kPlain && !refused) ||
+                         step == LaplaceStep::kSmart;
+      if (!tried) continue;
+      const auto t0 = Clock::now();
+      const bool last = step == LaplaceStep::kSmart;
+      if (!last) backend.save_positions();
+      block = laplace_block(backend, global, step, passes - it, tol2);
+      const bool check = !last || plan.laplace_retry;  // a later block tries plain again
+      const QualityStats now = check ? global.quality(backend.quality_stats()) : best;
+      phases.of(step).seconds += seconds_since(t0);
+      if (last || !worse_than(now, best)) {
+        best = now, kept = step;
+        break;
+      }
+      backend.restore_positions();  // the same passes again, of the next kind
+      refused = true;
     }
-    const QualityStats now = global.quality(backend.quality_stats());
-    phases.plain.seconds += seconds_since(t0);
-    if (worse_than(now, best)) {
-      backend.restore_positions();  // the same passes again, as smart ones
-      break;
-    }
-    best = now;
+    PhaseReport& phase = phases.of(kept);
     for (const PassResult& p : block) {
-      ++phases.plain.passes, phases.plain.moves += p.moved, ++it;
-      phases.plain.visited += p.visited;
-      report_laplace(progress, "laplace", it, passes, p);
+      ++phase.passes, phase.moves += p.moved, phase.visited += p.visited, ++it;
+      report_laplace(progress, phase.name.c_str(), it, passes, p);
     }
-    if (converged(block.back())) return;
-  }
-  while (it < passes) {
-    const auto t0 = Clock::now();
-    const PassResult pass = global.pass(backend.laplace_pass(true));
-    ++phases.smart.passes, phases.smart.moves += pass.moved, ++it;
-    phases.smart.visited += pass.visited;
-    phases.smart.seconds += seconds_since(t0);
-    report_laplace(progress, "smart-laplace", it, passes, pass);
-    if (converged(pass)) return;
+    if (block.back().moved == 0 || block.back().max_rel_move2 < tol2) return;
   }
 }
 
@@ -309,7 +328,10 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothPlan& plan, const ProgressFn
   else
     paper_laplace(*backend, plan, global, progress, lap.plain);
   rep.phases.push_back(lap.plain);
-  if (plan.guarded_laplace) rep.phases.push_back(lap.smart);
+  if (plan.guarded_laplace) {
+    if (plan.laplace_retry) rep.phases.push_back(lap.guarded);
+    rep.phases.push_back(lap.smart);
+  }
   rep.phases.push_back(optimize_phase(*backend, plan, boundary_nodes, global, progress));
   Rebuild rebuild{mesh, adj, par, colours, choice, backend};
   untangle_and_release(rebuild, plan, par, global, progress, working, rep);

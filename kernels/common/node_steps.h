@@ -21,6 +21,14 @@
       HS_GLOBAL const int *sb
 #define HS_NODE_KIND_ARGS geom, kind, sa, sb
 
+/* Whether a guarded Laplacian pass takes the smart acceptance at a node: at the nodes marked near
+ * bad hexes (smart_at), and at every boundary node, whose plain moves would flatten the part's
+ * curved surfaces (a plain surface step shrank the bunny's meshed volume past 2% at 20 cells). */
+HS_INLINE int hs_guarded_smart(HS_GLOBAL const unsigned char *smart_at,
+                               HS_GLOBAL const unsigned char *kind, int node) {
+  return smart_at[node] || kind[node] != HS_KIND_VOLUME;
+}
+
 /* Laplacian step (plain or smart pass): p = the node's Laplacian target (hs_entity_laplace_target);
  * in a smart pass (smart = 1; then the hex CSR must be given) the old position instead where
  * hs_laplace_accept refuses the move. Returns 1 when the node moves, with its squared move over

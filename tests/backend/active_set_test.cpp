@@ -134,6 +134,18 @@ TEST_P(ActiveSetsShared, SameBitsAsFullPassesGuarded) {
   expect_all_variants_agree(shared_mesh(GetParam(), Method::kGuarded));
 }
 
+TEST_P(ActiveSetsShared, SameBitsAsFullPassesGuardedRetry) {  // guarded Laplacian passes too
+  Case c = shared_mesh(GetParam(), Method::kGuarded);
+  c.plan.laplace_retry = true;
+  expect_all_variants_agree(c);
+}
+
+TEST(ActiveSetsRetry, BracketSameBitsAsFullPasses) {  // guarded passes at boundary nodes too
+  Case c = generated("bracket", 16);
+  c.plan.laplace_retry = true;
+  expect_all_variants_agree(c);
+}
+
 TEST_P(ActiveSetsShared, SameBitsAsFullPassesPaper) {
   expect_all_variants_agree(shared_mesh(GetParam(), Method::kPaper));
 }

@@ -21,11 +21,13 @@ struct Input {
 struct Case {
   Input input;
   Method method;
-  int work_group;  // 0: device default
+  int work_group;      // 0: device default
+  bool retry = false;  // SmoothOptions::laplace_retry (guarded Laplacian passes)
 };
 
 void PrintTo(const Case& c, std::ostream* os) {
-  *os << c.input.name << " " << method_name(c.method) << " wg " << c.work_group;
+  *os << c.input.name << " " << method_name(c.method) << " wg " << c.work_group
+      << (c.retry ? " retry" : "");
 }
 
 class OpenClMatchesReference : public ::testing::TestWithParam<Case> {};
@@ -36,6 +38,7 @@ TEST_P(OpenClMatchesReference, Bitwise) {
   const HexMesh input = c.input.make();
   SmoothOptions o;
   o.method = c.method;
+  o.laplace_retry = c.retry;
   HexMesh ref = input, dev = input;
   const SmoothReport r1 = smooth_mesh(ref, o, {}, {BackendKind::kReference});
   const SmoothReport r2 = smooth_mesh(dev, o, {}, {BackendKind::kOpenCl, -1, c.work_group});
@@ -78,13 +81,16 @@ std::vector<Case> all_cases() {
   for (int wg : {1, 7})
     for (int i : {1, 5}) cases.push_back({kInputs[i], Method::kGuarded, wg});
   cases.push_back({kInputs[6], Method::kPaper, 7});
+  // Guarded Laplacian passes: par_original keeps some, pave2 refuses them and goes smart.
+  for (int i : {1, 2}) cases.push_back({kInputs[i], Method::kGuarded, 0, true});
   return cases;
 }
 
 INSTANTIATE_TEST_SUITE_P(AllInputs, OpenClMatchesReference, ::testing::ValuesIn(all_cases()),
                          [](const auto& info) {
                            return info.param.input.name + "_" + method_name(info.param.method) +
-                                  "_wg" + std::to_string(info.param.work_group);
+                                  "_wg" + std::to_string(info.param.work_group) +
+                                  (info.param.retry ? "_retry" : "");
                          });
 
 }  // namespace

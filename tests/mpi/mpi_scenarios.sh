@@ -20,6 +20,7 @@ list() {
     echo "mesh-sphere-reference-np$np"
     echo "smooth-pave2.e-opencl-np$np"
   done
+  for np in 2 3 4; do echo "mesh-bracket-retry-np$np"; done
   printf '%s\n' mesh-rimmed-hole-40-4x1x1 mesh-rimmed-hole-40-2x2x1-reference \
     no-halo-disagrees mesh-tube-32-np3 mesh-sphere-no-smooth-np3 mesh-rimmed-hole-16-4x1x1 \
     mesh-rimmed-hole-16-1x3x2 per-rank-bracket-np2 per-rank-bracket-np3 per-rank-bracket-np4 \
@@ -121,6 +122,10 @@ case $name in
     geometry=${geometry%-16-np*}
     serial mesh "$examples/$geometry.json" --cells 16 --backend reference
     same_as_serial "${name##*-np}" mesh "$examples/$geometry.json" --cells 16 --backend opencl ;;
+  mesh-bracket-retry-np*)  # guarded Laplacian passes (--laplace-retry), on the device too
+    serial mesh "$examples/bracket.json" --cells 16 --backend reference --laplace-retry
+    same_as_serial "${name##*-np}" mesh "$examples/bracket.json" --cells 16 --backend opencl \
+      --laplace-retry ;;
   mesh-rimmed-hole-metis-np*)
     serial mesh "$examples/rimmed-hole.json" --cells 16 --backend reference
     same_as_serial "${name##*-np}" mesh "$examples/rimmed-hole.json" --cells 16 --decomp metis ;;

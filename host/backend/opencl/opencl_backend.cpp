@@ -41,14 +41,17 @@ class OpenClBackend final : public SmoothBackend {
 
   const char* name() const override { return "opencl"; }
 
-  PassResult laplace_pass(bool smart) override {
-    clock_.enter(smart ? Pass::kSmart : Pass::kPlain);
+  PassResult laplace_pass(LaplaceStep step) override {
+    const bool smart = step != LaplaceStep::kPlain, guarded = step == LaplaceStep::kGuarded;
+    clock_.enter(!smart ? Pass::kPlain : guarded ? Pass::kGuarded : Pass::kSmart);
+    if (guarded && marks_generation_ != guarded_marks_)
+      clock_.invalidate(), guarded_marks_ = marks_generation_;  // other nodes are smart now
     using Sets = SubPassPlan::Pass;
     int base = 0;  // the sub-passes write their own ranges of per-group results
     for (int set : ids_.ids(smart ? Sets::kColoured : Sets::kPlain)) {
       clock_.next_sub_pass();
       if (set_count_[set] > 0) {
-        base += int(run_laplace(set, smart, base));
+        base += int(run_laplace(set, smart, guarded, base));
         commit(set);
       } else {
         exchange(set);  // every rank runs every sub-pass's exchange
@@ -69,6 +72,7 @@ class OpenClBackend final : public SmoothBackend {
   }
 
   int64_t mark_targets(double threshold, bool boundary_nodes) override {
+    ++marks_generation_;
     run_hex_quality();
     run_mark_touching(threshold);
     const size_t groups = run_mark_targets(boundary_nodes);
@@ -238,15 +242,16 @@ class OpenClBackend final : public SmoothBackend {
   // ---- One descriptor per kernel: its whole argument list in signature order, then the launch.
   // Each returns the work-groups it launched where the caller reads per-group results. ----
 
-  size_t run_laplace(int set, bool smart, int group_base) {  // laplace.cl
+  size_t run_laplace(int set, bool smart, bool guarded, int group_base) {  // laplace.cl
     const ClKernel& k = smart ? k_.laplace_smart : k_.laplace_plain;
     const LocalBytes ints{4 * wg_}, doubles{8 * wg_};
     if (smart)
       bind(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, edge2_, set_nodes_,
            set_begin_[set], set_count_[set], group_int_, group_double_, ints, doubles, group_base,
            hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, plan_.objective_mode, gn_offsets_,
-           gn_nodes_, geom_kind_, geom_count_, geom_reals_, geom_ints_, kind_, sa_, sb_, changed_,
-           seen_, last_moved_, clock_.tick(), clock_.epoch(), group_visited_, ints);
+           gn_nodes_, geom_kind_, geom_count_, geom_reals_, geom_ints_, kind_, sa_, sb_, marked_,
+           int(guarded), changed_, seen_, last_moved_, clock_.tick(), clock_.epoch(),
+           group_visited_, ints);
     else
       bind(k, x_, y_, z_, nx_, ny_, nz_, nn_offsets_, nn_nodes_, edge2_, set_nodes_,
            set_begin_[set], set_count_[set], group_int_, group_double_, ints, doubles, group_base,
@@ -391,6 +396,8 @@ class OpenClBackend final : public SmoothBackend {
   // Active sets (kernels/common/active_set.h): per-node stamps and the sub-pass clock.
   cl::Buffer changed_, seen_, last_moved_;
   ActiveClock clock_;
+  int64_t marks_generation_ = 0;  // one more at each marking
+  int64_t guarded_marks_ = -1;    // the generation that guarded passes last ran with
   cl::Buffer js_seen_;      // per hex: the tick its cached hex_js_ was computed at
   bool js_cached_ = false;  // hex_js_ holds every hex's Js at js_seen_ (not after a restore)
   cl::Buffer send_list_, recv_list_, send_buf_, recv_buf_;              // ghost exchange
