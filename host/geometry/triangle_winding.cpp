@@ -17,7 +17,11 @@
 namespace hexsmooth::tri {
 namespace {
 
-constexpr int kMaxCapEdges = 32;  // longer caps cost more than the expansion
+constexpr int kMaxCapEdges = 32;  // longer boundaries are not carried up to the parent
+// Longer caps are not kept: their exact solid angles cost more than the children's expansions
+// (at 32, gears.stl's generation evaluated 1,900 cap triangles per point; at 8 none of its
+// points' signs changed and it took 4.4 s instead of 7.3).
+constexpr int kMaxCapUse = 8;
 constexpr double kFar = 2.0;      // Barill et al.'s beta
 
 struct SignedEdge {
@@ -125,7 +129,7 @@ bool outside(const std::array<double, 6>& box, const double p[3]) {
 void keep_cap(const std::vector<SignedEdge>& boundary, int node, WindingTree& w) {
   int64_t edges = 0;
   for (const SignedEdge& e : boundary) edges += std::abs(e.count);
-  if (edges > kMaxCapEdges) return;
+  if (edges > kMaxCapUse) return;
   w.cap_first[node] = static_cast<int>(w.cap_edges.size());
   w.cap_size[node] = static_cast<int>(edges);
   for (const SignedEdge& e : boundary)
@@ -200,7 +204,8 @@ double winding_number(const Soup& s, const Bvh& bvh, const WindingTree& w, const
       continue;  // a closed piece: no solid angle from outside its box
     } else if (d2 > kFar * kFar * f[15] * f[15]) {
       angle += far_solid_angle(f, p);
-    } else if (w.cap_first[node] >= 0 && outside(bvh.boxes[node], p)) {
+    } else if (w.cap_first[node] >= 0 && (n[3] == 0 || w.cap_size[node] < n[3]) &&
+               outside(bvh.boxes[node], p)) {  // a leaf's own triangles where they are fewer
       const std::array<int, 2>* cap = w.cap_edges.data() + w.cap_first[node];
       for (int i = 0; i < w.cap_size[node]; ++i)
         angle += solid_angle(p, s.v(cap[0][0]), s.v(cap[i][0]), s.v(cap[i][1]));
