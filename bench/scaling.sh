@@ -10,7 +10,8 @@
 # Prints one markdown row per run. Phase cells read "seconds (passes, evaluated per pass)";
 # a binary that prints no evaluated column (before active sets) shows passes only; "-" where the
 # phase did not run (release: only while hexes stay inverted). Environment variables pass
-# through: HEXSMOOTH_THREADS=1, HEXSMOOTH_ACTIVE_SETS=0 (full passes) for a wrapper binary.
+# through: HEXSMOOTH_THREADS=1, HEXSMOOTH_ACTIVE_SETS=0 (full passes) for a wrapper binary; a
+# wrapper that adds --laplace-retry fills the guarded Laplacian column.
 set -euo pipefail
 
 cells="32 64 96 128"
@@ -37,8 +38,8 @@ phase() {
     exit }' "$2"
 }
 
-echo "| cells | backend | build | hexes | wall s | generate s | setup s | Laplacian | smart Laplacian | optimize | release | peak MB | checksum |"
-echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+echo "| cells | backend | build | hexes | wall s | generate s | setup s | Laplacian | guarded Laplacian | smart Laplacian | optimize | release | peak MB | checksum |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
 for n in $cells; do
   for b in $backends; do
     for spec in "$@"; do
@@ -54,7 +55,7 @@ for n in $cells; do
       setup=$(awk '$1 == "setup" { printf "%.2f", $4; exit }' "$out")
       sum=$(awk '/^checksum/ { print $2 }' "$out")
       echo "| $n | $b | $name | $hexes | $wall | $gen | $setup | $(phase laplace "$out") |" \
-           "$(phase smart-laplace "$out") | $(phase optimize "$out") | $(phase release "$out") |" \
+           "$(phase guarded-laplace "$out") | $(phase smart-laplace "$out") | $(phase optimize "$out") | $(phase release "$out") |" \
            "$peak | $sum |"
     done
   done
