@@ -4,8 +4,11 @@
 // are off, so that every node is evaluated).
 #pragma once
 
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
+
+#include "backend/backend.hpp"
 
 namespace hexsmooth {
 
@@ -22,6 +25,17 @@ class ActiveClock {
   void enter(Pass pass) {
     if (pass != pass_) invalidate(), pass_ = pass;
   }
+  // Before a Laplacian pass. A guarded pass's steps also depend on the marks (which nodes take the
+  // smart acceptance), so marks made since the last guarded pass start a new epoch too.
+  void enter(LaplaceStep step) {
+    enter(step == LaplaceStep::kPlain   ? Pass::kPlain
+          : step == LaplaceStep::kSmart ? Pass::kSmart
+                                        : Pass::kGuarded);
+    if (step == LaplaceStep::kGuarded && marks_ != guarded_marks_)
+      invalidate(), guarded_marks_ = marks_;
+  }
+  // After each marking of the targets (mark_targets).
+  void marks_changed() { ++marks_; }
   void invalidate() { epoch_ = tick_ + 1; }
   // Before each sub-pass (an empty one too: the ghost exchange after it stamps at its tick).
   void next_sub_pass() {
@@ -40,6 +54,7 @@ class ActiveClock {
   bool active_;
   Pass pass_ = Pass::kNone;
   int tick_ = 0, epoch_ = 1;  // stamps start at 0: nothing stands before the first sub-pass
+  int64_t marks_ = 0, guarded_marks_ = -1;  // markings so far; at the last guarded pass
 };
 
 }  // namespace hexsmooth

@@ -90,11 +90,7 @@ class ReferenceBackend final : public SmoothBackend {
 
   PassResult laplace_pass(LaplaceStep step) override {
     const bool plain = step == LaplaceStep::kPlain;
-    clock_.enter(plain                         ? Pass::kPlain
-                 : step == LaplaceStep::kSmart ? Pass::kSmart
-                                               : Pass::kGuarded);
-    if (step == LaplaceStep::kGuarded && marks_.generation != guarded_marks_)
-      clock_.invalidate(), guarded_marks_ = marks_.generation;  // other nodes are smart now
+    clock_.enter(step);
     PassResult r;
     using Sets = SubPassPlan::Pass;
     for (int id : in_.sub_passes.ids(plain ? Sets::kPlain : Sets::kColoured)) {
@@ -130,7 +126,7 @@ class ReferenceBackend final : public SmoothBackend {
     else
       mark_every_node(js, threshold, boundary_nodes);
     marks_.valid = true, marks_.threshold = threshold, marks_.boundary_nodes = boundary_nodes;
-    ++marks_.generation;
+    clock_.marks_changed();
     js_changed_.clear();
     return marks_.count;
   }
@@ -415,10 +411,8 @@ class ReferenceBackend final : public SmoothBackend {
   struct Marks {
     bool valid = false, boundary_nodes = false;
     double threshold = 0;
-    int64_t count = 0;       // owned marked nodes
-    int64_t generation = 0;  // one more at each marking
+    int64_t count = 0;  // owned marked nodes
   } marks_;
-  int64_t guarded_marks_ = -1;  // the marks' generation that guarded passes last ran with
   const hs_geometry geom_;  // a view of in_.model.geometry
   WorkerPool pool_;
   std::vector<Part> parts_;  // one per worker

@@ -129,6 +129,8 @@ void paper_laplace(SmoothBackend& backend, const SmoothPlan& plan, const Global&
   }
 }
 
+bool converged(const PassResult& p, double tol2) { return p.moved == 0 || p.max_rel_move2 < tol2; }
+
 // Up to kGuardBlock passes of one kind, fewer where the passes run out or converge.
 std::vector<PassResult> laplace_block(SmoothBackend& backend, const Global& global,
                                       LaplaceStep step, int passes_left, double tol2) {
@@ -136,7 +138,7 @@ std::vector<PassResult> laplace_block(SmoothBackend& backend, const Global& glob
   std::vector<PassResult> block;
   while (int(block.size()) < std::min(kGuardBlock, passes_left)) {
     block.push_back(global.pass(backend.laplace_pass(step)));
-    if (block.back().moved == 0 || block.back().max_rel_move2 < tol2) break;
+    if (converged(block.back(), tol2)) break;
   }
   return block;
 }
@@ -182,7 +184,7 @@ void guarded_laplace(SmoothBackend& backend, const SmoothPlan& plan, const Globa
       ++phase.passes, phase.moves += p.moved, phase.visited += p.visited, ++it;
       report_laplace(progress, phase.name.c_str(), it, passes, p);
     }
-    if (block.back().moved == 0 || block.back().max_rel_move2 < tol2) return;
+    if (converged(block.back(), tol2)) return;
   }
 }
 

@@ -43,9 +43,7 @@ class OpenClBackend final : public SmoothBackend {
 
   PassResult laplace_pass(LaplaceStep step) override {
     const bool smart = step != LaplaceStep::kPlain, guarded = step == LaplaceStep::kGuarded;
-    clock_.enter(!smart ? Pass::kPlain : guarded ? Pass::kGuarded : Pass::kSmart);
-    if (guarded && marks_generation_ != guarded_marks_)
-      clock_.invalidate(), guarded_marks_ = marks_generation_;  // other nodes are smart now
+    clock_.enter(step);
     using Sets = SubPassPlan::Pass;
     int base = 0;  // the sub-passes write their own ranges of per-group results
     for (int set : ids_.ids(smart ? Sets::kColoured : Sets::kPlain)) {
@@ -72,7 +70,7 @@ class OpenClBackend final : public SmoothBackend {
   }
 
   int64_t mark_targets(double threshold, bool boundary_nodes) override {
-    ++marks_generation_;
+    clock_.marks_changed();
     run_hex_quality();
     run_mark_touching(threshold);
     const size_t groups = run_mark_targets(boundary_nodes);
@@ -396,8 +394,6 @@ class OpenClBackend final : public SmoothBackend {
   // Active sets (kernels/common/active_set.h): per-node stamps and the sub-pass clock.
   cl::Buffer changed_, seen_, last_moved_;
   ActiveClock clock_;
-  int64_t marks_generation_ = 0;  // one more at each marking
-  int64_t guarded_marks_ = -1;    // the generation that guarded passes last ran with
   cl::Buffer js_seen_;      // per hex: the tick its cached hex_js_ was computed at
   bool js_cached_ = false;  // hex_js_ holds every hex's Js at js_seen_ (not after a restore)
   cl::Buffer send_list_, recv_list_, send_buf_, recv_buf_;              // ghost exchange
