@@ -6,6 +6,19 @@
 
 #include "hex_topology.h"
 
+/* The three ordered edges leaving corner k (hs_hex_corner_edges) and their determinant. */
+HS_INLINE double hs_corner_edges(const double c[24], int k, double e[3][3]) {
+  for (int a = 0; a < 3; ++a) {
+    const int n = hs_hex_corner_edges[k][a];
+    e[a][0] = c[3 * n + 0] - c[3 * k + 0];
+    e[a][1] = c[3 * n + 1] - c[3 * k + 1];
+    e[a][2] = c[3 * n + 2] - c[3 * k + 2];
+  }
+  return e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) +
+         e[0][1] * (e[1][2] * e[2][0] - e[1][0] * e[2][2]) +
+         e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
+}
+
 /* Corner scaled Jacobian, paper eq. (1): det[E_i/|E_i|, E_j/|E_j|, E_k/|E_k|] of the three ordered
  * edges leaving corner k, computed as det[E_i, E_j, E_k] / sqrt(|E_i|^2 |E_j|^2 |E_k|^2): one
  * square root and one division instead of three and nine, the same value up to rounding. Range [-1,
@@ -14,13 +27,8 @@
  * Exact under scaling by powers of two; edge lengths must stay within about 1e-50 .. 1e50. */
 HS_INLINE double hs_corner_scaled_jacobian(const double c[24], int k, double *min_edge) {
   double e[3][3], len2[3];
-  for (int a = 0; a < 3; ++a) {
-    const int n = hs_hex_corner_edges[k][a];
-    e[a][0] = c[3 * n + 0] - c[3 * k + 0];
-    e[a][1] = c[3 * n + 1] - c[3 * k + 1];
-    e[a][2] = c[3 * n + 2] - c[3 * k + 2];
-    len2[a] = e[a][0] * e[a][0] + e[a][1] * e[a][1] + e[a][2] * e[a][2];
-  }
+  const double det = hs_corner_edges(c, k, e);
+  for (int a = 0; a < 3; ++a) len2[a] = e[a][0] * e[a][0] + e[a][1] * e[a][1] + e[a][2] * e[a][2];
   if (min_edge) {
     double m = len2[0];
     if (len2[1] < m) m = len2[1];
@@ -29,11 +37,17 @@ HS_INLINE double hs_corner_scaled_jacobian(const double c[24], int k, double *mi
   }
   const double norm2 = len2[0] * len2[1] * len2[2];
   if (!(norm2 > 0.0)) return -1.0;
-  const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) +
-                     e[0][1] * (e[1][2] * e[2][0] - e[1][0] * e[2][2]) +
-                     e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]);
   const double q = det / hs_sqrt(norm2);
   return q > 1.0 ? 1.0 : q < -1.0 ? -1.0 : q; /* rounding must not leave the range */
+}
+
+/* Corner volume against a length scale: det[E_i, E_j, E_k] / len^3, unnormalized by the corner's
+ * own edges, so it is affine in the position of any one of the corner's nodes (the untangling
+ * objective's second measure: a collapsed or flattened corner scores low even where its scaled
+ * Jacobian does not). */
+HS_INLINE double hs_corner_volume_ratio(const double c[24], int k, double len) {
+  double e[3][3];
+  return hs_corner_edges(c, k, e) / (len * len * len);
 }
 
 /* Hex scaled Jacobian, paper eq. (2): minimum of the 8 corner values. Range [-1, 1]. */

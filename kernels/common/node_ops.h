@@ -26,9 +26,16 @@
 /* Untangling: the affected corners' shortfall below HS_UNTANGLE_MARGIN, summed (in the canonical
  * order of the node's hexes) and negated. Where the minimum has ties a move that lifts one
  * corner and lowers another changes nothing, so the minimum stalls on a tangle; the sum sees
- * both. Moves may trade one corner's negativity for another's (no negative-count guard). */
+ * both. Moves may trade one corner's negativity for another's (no negative-count guard). To it
+ * each corner adds its volume's shortfall below HS_UNTANGLE_VOLUME (hs_corner_volume_ratio
+ * against the node's mean edge, passed as s_t): the scaled Jacobian does not see a corner that
+ * collapses along an edge, which left pairs of nodes 0.01 cells apart in tangles on coarse
+ * meshes, and the volume, affine in the moving node, has no flat spots to stall on (Knupp's
+ * untangling function). 0.05 met the bar on 77 of 100 random parts at 12 cells against 57 with
+ * the scaled Jacobian alone (0.02: 27 of 40, 0.1: 28 of 40; bench/sweep/FINDINGS.md). */
 #define HS_OBJECTIVE_UNTANGLE 2
 #define HS_UNTANGLE_MARGIN 0.2
+#define HS_UNTANGLE_VOLUME 0.05
 
 /* When a caller may stop evaluating an objective early: the running value (a minimum, or minus
  * a sum of shortfalls) only falls and the negative count only rises as corners are added, so once
@@ -54,6 +61,7 @@ HS_INLINE int hs_objective_settled(int rule, double value, int neg, double bound
 HS_INLINE double hs_node_objective_until(HS_NODE_MESH_PARAMS, int node, double px, double py,
                                          double pz, double s_t, int mode, int rule, double bound,
                                          int neg_cap, int *negatives) {
+  const int untangle = mode == HS_OBJECTIVE_UNTANGLE;
   double worst = 2.0, shortfall = 0.0;
   int neg = 0;
   for (int i = nh_offsets[node]; i < nh_offsets[node + 1]; ++i) {
@@ -72,23 +80,25 @@ HS_INLINE double hs_node_objective_until(HS_NODE_MESH_PARAMS, int node, double p
     const int count = mode == HS_OBJECTIVE_NODE_CORNERS ? 1 : 4;
     for (int j = 0; j < count; ++j) {
       const int corner = j == 0 ? k : hs_hex_corner_edges[k][j - 1];
-      const double q = hs_corner_objective(c, corner, s_t);
+      const double q = hs_corner_objective(c, corner, untangle ? 0.0 : s_t);
       if (q < 0.0) ++neg;
       if (q < worst) worst = q;
-      if (q < HS_UNTANGLE_MARGIN) shortfall += HS_UNTANGLE_MARGIN - q;
+      if (untangle) {
+        const double v = hs_corner_volume_ratio(c, corner, s_t);
+        if (q < HS_UNTANGLE_MARGIN) shortfall += HS_UNTANGLE_MARGIN - q;
+        if (v < HS_UNTANGLE_VOLUME) shortfall += HS_UNTANGLE_VOLUME - v;
+      }
     }
-    if (hs_objective_settled(rule, mode == HS_OBJECTIVE_UNTANGLE ? -shortfall : worst, neg, bound,
-                             neg_cap))
-      break;
+    if (hs_objective_settled(rule, untangle ? -shortfall : worst, neg, bound, neg_cap)) break;
   }
   *negatives = neg;
-  return mode == HS_OBJECTIVE_UNTANGLE ? -shortfall : worst;
+  return untangle ? -shortfall : worst;
 }
 
 HS_INLINE double hs_node_objective(HS_NODE_MESH_PARAMS, int node, double px, double py, double pz,
                                    double s_t, int mode, int *negatives) {
-  return hs_node_objective_until(HS_NODE_MESH_ARGS, node, px, py, pz, s_t, mode, HS_STOP_NEVER,
-                                 0.0, 0, negatives);
+  return hs_node_objective_until(HS_NODE_MESH_ARGS, node, px, py, pz, s_t, mode, HS_STOP_NEVER, 0.0,
+                                 0, negatives);
 }
 
 /* Mean length of the edges at a node, summed in canonical neighbour order: alpha_max of the line

@@ -74,6 +74,12 @@ HS_INLINE int hs_node_is_target(HS_GLOBAL const unsigned char *fixed,
          hs_node_near_bad_hex(hex_nodes, nh_offsets, nh_hexes, touches_bad, node);
 }
 
+/* The s_t a step passes to the nodal objective: the untangling objective measures corner volumes
+ * against the node's mean edge (alpha_max) and has no size factor; the others take S_t. */
+HS_INLINE double hs_objective_scale(int mode, double s_t, double alpha_max) {
+  return mode == HS_OBJECTIVE_UNTANGLE ? alpha_max : s_t;
+}
+
 /* The two halves of an optimization step for a node of any kind (boundary_ops.h): the objective
  * f0 and its negative-corner count at the old position and the unit ascent direction d (volume:
  * along x, y, z; surface: in the tangent plane; curve: along the curve); then the line search,
@@ -81,15 +87,17 @@ HS_INLINE int hs_node_is_target(HS_GLOBAL const unsigned char *fixed,
 HS_INLINE int hs_gradient_step(HS_NODE_MESH_PARAMS, HS_NODE_KIND_PARAMS, int node, double s_t,
                                double alpha_max, double eps_rel, int mode, double *f0, int *neg0,
                                double d[3]) {
-  return hs_entity_gradient(HS_NODE_MESH_ARGS, geom, kind[node], sa[node], sb[node], node, s_t,
-                            alpha_max, eps_rel, mode, f0, neg0, d);
+  return hs_entity_gradient(HS_NODE_MESH_ARGS, geom, kind[node], sa[node], sb[node], node,
+                            hs_objective_scale(mode, s_t, alpha_max), alpha_max, eps_rel, mode, f0,
+                            neg0, d);
 }
 
 HS_INLINE int hs_line_search_step(HS_NODE_MESH_PARAMS, HS_NODE_KIND_PARAMS, int node, double s_t,
                                   double alpha_max, int steps, int mode, double f0, int neg0,
                                   const double d[3], double p[3]) {
-  return hs_entity_line_search(HS_NODE_MESH_ARGS, geom, kind[node], sa[node], sb[node], node, s_t,
-                               alpha_max, steps, mode, f0, neg0, d, p);
+  return hs_entity_line_search(HS_NODE_MESH_ARGS, geom, kind[node], sa[node], sb[node], node,
+                               hs_objective_scale(mode, s_t, alpha_max), alpha_max, steps, mode, f0,
+                               neg0, d, p);
 }
 
 /* A whole optimization step (gradient, then line search) for a backend that needs no split. */

@@ -138,4 +138,31 @@ TEST(Metric, CornerObjectiveAppliesSizeFactorEq4) {
   EXPECT_NEAR(hs_corner_objective(s.c, 0, 2.0), 0.5 / std::sqrt(2.0), 1e-15);
 }
 
+TEST(Metric, CornerVolumeRatioSeesFlatCornersTheScaledJacobianDoesNot) {
+  Hex h = unit_cube();
+  for (int k = 0; k < 8; ++k) {
+    EXPECT_EQ(hs_corner_volume_ratio(h.c, k, 1.0), 1.0) << "corner " << k;
+    EXPECT_EQ(hs_corner_volume_ratio(h.c, k, 2.0), 0.125) << "corner " << k;
+  }
+  Hex flat = unit_cube();
+  for (int k = 4; k < 8; ++k) flat.c[3 * k + 2] = 0.0078125;  // 1/128 of a cell high
+  EXPECT_EQ(hs_corner_scaled_jacobian(flat.c, 0, 0), 1.0);
+  EXPECT_EQ(hs_corner_volume_ratio(flat.c, 0, 1.0), 0.0078125);
+  Hex inverted = unit_cube();
+  inverted.c[2] = 2.0;  // node 0 above the top face
+  EXPECT_EQ(hs_corner_volume_ratio(inverted.c, 0, 1.0), -1.0);
+}
+
+TEST(Metric, CornerVolumeRatioIsAffineInTheCornersNode) {
+  // Node 0 moved along a line: the value at the midpoint is the mean of the ends (dyadic
+  // coordinates, so exactly), at its own corner and at a neighbour's.
+  auto at = [](double t, int corner) {
+    Hex h = sheared(0.25);
+    h.c[0] = 0.5 * t, h.c[1] = -0.25 * t, h.c[2] = 0.75 * t;
+    return hs_corner_volume_ratio(h.c, corner, 1.0);
+  };
+  for (int corner : {0, 1, 3, 4})
+    EXPECT_EQ(at(0.5, corner), 0.5 * (at(0.0, corner) + at(1.0, corner)));
+}
+
 }  // namespace

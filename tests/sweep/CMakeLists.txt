@@ -5,7 +5,10 @@
 # here) and 9 of seeds 101..200 (103, 107, 110, 139, 146, 158, 169, 173, 195: 146 and 169 here, the
 # others are more ball-cut cubes and rotated blocks); every other seed of 1..200 fails at 12 or 20
 # cells (FINDINGS.md lists those of 1..100, results/seeds-101-200.jsonl the rest).
-set(HEXSMOOTH_SWEEP_PARTS 42 72 73 82 86 96 146 169)
+# 4, 21 and 36 (handle on plate, cross-drilled blocks) pass since the untangling objective weighs
+# corner volumes too (kernels/common/node_ops.h: HS_UNTANGLE_VOLUME); before it, at 12 cells, 21
+# kept an inverted hex and 4 and 36 ended at 0.18.
+set(HEXSMOOTH_SWEEP_PARTS 42 72 73 82 86 96 146 169 4 21 36)
 foreach(seed ${HEXSMOOTH_SWEEP_PARTS})
   add_test(NAME sweep.part-${seed}-0
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_part.sh $<TARGET_FILE:hexsmooth>
