@@ -84,12 +84,16 @@ std::vector<uint8_t> nodes_of(const HexMesh& mesh, const std::vector<uint8_t>& h
   return in;
 }
 
-void add_hex_layer(const HexMesh& mesh, const MeshAdjacency& adj, std::vector<uint8_t>& hexes) {
-  const std::vector<uint8_t> near = nodes_of(mesh, hexes);
-  for (int32_t n = 0; n < mesh.num_nodes(); ++n)
-    if (near[n])
+void add_hexes_around(const MeshAdjacency& adj, const std::vector<uint8_t>& nodes,
+                      std::vector<uint8_t>& hexes) {
+  for (size_t n = 0; n < nodes.size(); ++n)
+    if (nodes[n])
       for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i)
         hexes[adj.nh_hexes[i]] = 1;
+}
+
+void add_hex_layer(const HexMesh& mesh, const MeshAdjacency& adj, std::vector<uint8_t>& hexes) {
+  add_hexes_around(adj, nodes_of(mesh, hexes), hexes);
 }
 
 std::vector<uint8_t> boundary_nodes(const HexMesh& mesh) {

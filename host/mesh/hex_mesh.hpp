@@ -70,6 +70,9 @@ struct MeshAdjacency {
 
 // The nodes of the flagged hexes (1 per node).
 std::vector<uint8_t> nodes_of(const HexMesh& mesh, const std::vector<uint8_t>& hexes);
+// Flags every hex around a flagged node (nodes: 1 per node).
+void add_hexes_around(const MeshAdjacency& adj, const std::vector<uint8_t>& nodes,
+                      std::vector<uint8_t>& hexes);
 // Adds one layer to the flagged hexes: every hex that shares a node with one of them.
 void add_hex_layer(const HexMesh& mesh, const MeshAdjacency& adj, std::vector<uint8_t>& hexes);
 

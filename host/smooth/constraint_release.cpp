@@ -10,12 +10,19 @@ extern "C" {
 namespace hexsmooth {
 
 std::vector<uint8_t> nodes_to_release(const HexMesh& mesh, const MeshAdjacency& adj,
-                                      const std::vector<double>& hex_js, int round) {
+                                      const std::vector<double>& hex_js, int round,
+                                      const ShareFlags& share) {
   const int32_t nh = mesh.num_hexes();
-  std::vector<uint8_t> bad_hex(size_t(nh), 0);
-  for (int32_t h = 0; h < nh; ++h) bad_hex[h] = hex_js[h] < HS_UNTANGLE_MARGIN;
-  for (int layer = 1; layer < round; ++layer) add_hex_layer(mesh, adj, bad_hex);  // r - 1 layers
-  return nodes_of(mesh, bad_hex);
+  std::vector<uint8_t> hexes(size_t(nh), 0);
+  for (int32_t h = 0; h < nh; ++h) hexes[h] = hex_js[h] < HS_UNTANGLE_MARGIN;
+  std::vector<uint8_t> nodes = nodes_of(mesh, hexes);
+  if (share) share(nodes);
+  for (int layer = 1; layer < round; ++layer) {  // round - 1 layers
+    add_hexes_around(adj, nodes, hexes);
+    nodes = nodes_of(mesh, hexes);
+    if (share) share(nodes);
+  }
+  return nodes;
 }
 
 int64_t apply_release(const std::vector<uint8_t>& flags, int round, const HexMesh& mesh,

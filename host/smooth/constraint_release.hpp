@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "mesh/boundary_model.hpp"
@@ -19,22 +20,26 @@ enum ReleaseLevel : uint8_t {
   kToVolume = 2,   // a boundary node moves as a volume node, within half a cell of its surface
 };
 
-// Rounds after the first optimization; each releases more than the one before.
-constexpr int kReleaseRounds = 3;
+// Rounds after the first optimization; each releases more than the one before (two more than the
+// three of first: bench/sweep/FINDINGS.md).
+constexpr int kReleaseRounds = 5;
 
 // The nodes whose constraint round `round` releases (1 per node): the nodes of the hexes below
 // the untangling margin (inverted or crushed), and from round 2 on those of round - 1 layers of
-// hexes around them too. A distributed run
-// gives ghosts their owners' flags before applying them.
+// hexes around them too. `share` gives ghosts their owners' flags (a distributed run; empty:
+// one rank): after the first flags and after each layer, so an owned node sees as many layers as
+// on one rank, however far the bad hexes are beyond the ghost layer.
+using ShareFlags = std::function<void(std::vector<uint8_t>&)>;
 std::vector<uint8_t> nodes_to_release(const HexMesh& mesh, const MeshAdjacency& adj,
-                                      const std::vector<double>& hex_js, int round);
+                                      const std::vector<double>& hex_js, int round,
+                                      const ShareFlags& share);
 
 // Applies a round to the flagged nodes in `model`: round 0 turns curve nodes into surface nodes,
 // later rounds free surface and curve nodes (HS_KIND_FREED: they move as volume nodes, within
 // HS_FREED_BOUND of their length scale from their surface). Only where the model lets go
 // (model.releasable) and never a fixed node: vertices stay (the colour sets hold free nodes
-// only). `level` (per node) records the highest release. Returns how many nodes changed among those counted (count: 1 per
-// node; empty: all).
+// only). `level` (per node) records the highest release. Returns how many nodes changed among those
+// counted (count: 1 per node; empty: all).
 int64_t apply_release(const std::vector<uint8_t>& flags, int round, const HexMesh& mesh,
                       BoundaryModel& model, std::vector<uint8_t>& level,
                       const std::vector<uint8_t>& count);

@@ -275,11 +275,10 @@ void untangle_and_release(Rebuild& rebuild, const SmoothPlan& plan, const Parall
     const bool crushed = model.releasable && q.min_js < HS_UNTANGLE_MARGIN;
     if (q.inverted == 0 && !crushed) break;
     if (round > 0) {
-      std::vector<uint8_t> flags =
-          nodes_to_release(mesh, rebuild.adj, backend->hex_quality(), round - 1);
-      if (par)
-        par->exchange->exchange(flags);  // ghosts take their owners' decision: an owned
-                                         // node sees every hex around it
+      // Ghosts take their owners' decision: an owned node sees every hex around it.
+      const ShareFlags share = [par](std::vector<uint8_t>& f) { par->exchange->exchange(f); };
+      const std::vector<uint8_t> flags = nodes_to_release(mesh, rebuild.adj, backend->hex_quality(),
+                                                          round - 1, par ? share : ShareFlags{});
       const int64_t changed =
           global.count(apply_release(flags, round - 1, mesh, model, level, owned));
       if (progress)
