@@ -20,8 +20,9 @@ enum ReleaseLevel : uint8_t {
   kToVolume = 2,   // a boundary node moves as a volume node, within half a cell of its surface
 };
 
-// Rounds after the first optimization; each releases more than the one before (two more than the
-// three of first: bench/sweep/FINDINGS.md).
+// Rounds after the first optimization; each releases more than the one before. Rounds 4 and 5 (two
+// and three layers) met the bar on 9 more of 200 random parts than three rounds did, eight
+// rounds on 2 more than five (bench/sweep/FINDINGS.md).
 constexpr int kReleaseRounds = 5;
 
 // The nodes whose constraint round `round` releases (1 per node): the nodes of the hexes below
