@@ -22,7 +22,7 @@ enum ReleaseLevel : uint8_t {
 
 // Rounds after the first optimization; each releases more than the one before. Rounds 4 and 5 (two
 // and three layers) met the bar on 9 more of 200 random parts than three rounds did, eight
-// rounds on 2 more than five (bench/sweep/FINDINGS.md).
+// rounds on 1 more than five (bench/sweep/FINDINGS.md).
 constexpr int kReleaseRounds = 5;
 
 // The nodes whose constraint round `round` releases (1 per node): the nodes of the hexes below
