@@ -276,9 +276,10 @@ void untangle_and_release(Rebuild& rebuild, const SmoothPlan& plan, const Parall
     if (q.inverted == 0 && !crushed) break;
     if (round > 0) {
       // Ghosts take their owners' decision: an owned node sees every hex around it.
-      const ShareFlags share = [par](std::vector<uint8_t>& f) { par->exchange->exchange(f); };
-      const std::vector<uint8_t> flags = nodes_to_release(mesh, rebuild.adj, backend->hex_quality(),
-                                                          round - 1, par ? share : ShareFlags{});
+      ShareFlags share;
+      if (par) share = [par](std::vector<uint8_t>& f) { par->exchange->exchange(f); };
+      const std::vector<uint8_t> flags =
+          nodes_to_release(mesh, rebuild.adj, backend->hex_quality(), round - 1, share);
       const int64_t changed =
           global.count(apply_release(flags, round - 1, mesh, model, level, owned));
       if (progress)

@@ -25,9 +25,8 @@ HS_INLINE double hs_corner_edges(const double c[24], int k, double e[3][3]) {
  * 1]; 1 for every corner of the unit cube. A zero-length edge gives -1, the worst value, never inf
  * or NaN. Where min_edge is not null it receives the shortest of the three edges (e_s of eq. 6).
  * Exact under scaling by powers of two; edge lengths must stay within about 1e-50 .. 1e50. */
-HS_INLINE double hs_corner_scaled_jacobian(const double c[24], int k, double *min_edge) {
-  double e[3][3], len2[3];
-  const double det = hs_corner_edges(c, k, e);
+HS_INLINE double hs_scaled_jacobian_of_edges(const double e[3][3], double det, double *min_edge) {
+  double len2[3];
   for (int a = 0; a < 3; ++a) len2[a] = e[a][0] * e[a][0] + e[a][1] * e[a][1] + e[a][2] * e[a][2];
   if (min_edge) {
     double m = len2[0];
@@ -41,13 +40,23 @@ HS_INLINE double hs_corner_scaled_jacobian(const double c[24], int k, double *mi
   return q > 1.0 ? 1.0 : q < -1.0 ? -1.0 : q; /* rounding must not leave the range */
 }
 
+HS_INLINE double hs_corner_scaled_jacobian(const double c[24], int k, double *min_edge) {
+  double e[3][3];
+  const double det = hs_corner_edges(c, k, e);
+  return hs_scaled_jacobian_of_edges(e, det, min_edge);
+}
+
 /* Corner volume against a length scale: det[E_i, E_j, E_k] / len^3, unnormalized by the corner's
  * own edges, so it is affine in the position of any one of the corner's nodes (the untangling
  * objective's second measure: a collapsed or flattened corner scores low even where its scaled
- * Jacobian does not). */
-HS_INLINE double hs_corner_volume_ratio(const double c[24], int k, double len) {
+ * Jacobian does not). Where scaled_jacobian is not null it receives the corner's scaled Jacobian,
+ * from the same edges (the untangling objective needs both). */
+HS_INLINE double hs_corner_volume_ratio(const double c[24], int k, double len,
+                                        double *scaled_jacobian) {
   double e[3][3];
-  return hs_corner_edges(c, k, e) / (len * len * len);
+  const double det = hs_corner_edges(c, k, e);
+  if (scaled_jacobian) *scaled_jacobian = hs_scaled_jacobian_of_edges(e, det, 0);
+  return det / (len * len * len);
 }
 
 /* Hex scaled Jacobian, paper eq. (2): minimum of the 8 corner values. Range [-1, 1]. */

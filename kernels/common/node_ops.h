@@ -80,14 +80,16 @@ HS_INLINE double hs_node_objective_until(HS_NODE_MESH_PARAMS, int node, double p
     const int count = mode == HS_OBJECTIVE_NODE_CORNERS ? 1 : 4;
     for (int j = 0; j < count; ++j) {
       const int corner = j == 0 ? k : hs_hex_corner_edges[k][j - 1];
-      const double q = hs_corner_objective(c, corner, untangle ? 0.0 : s_t);
-      if (q < 0.0) ++neg;
-      if (q < worst) worst = q;
-      if (untangle) {
-        const double v = hs_corner_volume_ratio(c, corner, s_t);
+      double q;
+      if (untangle) { /* scaled Jacobian (no size factor) and volume from one set of edges */
+        const double v = hs_corner_volume_ratio(c, corner, s_t, &q);
         if (q < HS_UNTANGLE_MARGIN) shortfall += HS_UNTANGLE_MARGIN - q;
         if (v < HS_UNTANGLE_VOLUME) shortfall += HS_UNTANGLE_VOLUME - v;
+      } else {
+        q = hs_corner_objective(c, corner, s_t);
       }
+      if (q < 0.0) ++neg;
+      if (q < worst) worst = q;
     }
     if (hs_objective_settled(rule, untangle ? -shortfall : worst, neg, bound, neg_cap)) break;
   }

@@ -141,16 +141,19 @@ TEST(Metric, CornerObjectiveAppliesSizeFactorEq4) {
 TEST(Metric, CornerVolumeRatioSeesFlatCornersTheScaledJacobianDoesNot) {
   Hex h = unit_cube();
   for (int k = 0; k < 8; ++k) {
-    EXPECT_EQ(hs_corner_volume_ratio(h.c, k, 1.0), 1.0) << "corner " << k;
-    EXPECT_EQ(hs_corner_volume_ratio(h.c, k, 2.0), 0.125) << "corner " << k;
+    EXPECT_EQ(hs_corner_volume_ratio(h.c, k, 1.0, 0), 1.0) << "corner " << k;
+    EXPECT_EQ(hs_corner_volume_ratio(h.c, k, 2.0, 0), 0.125) << "corner " << k;
   }
   Hex flat = unit_cube();
   for (int k = 4; k < 8; ++k) flat.c[3 * k + 2] = 0.0078125;  // 1/128 of a cell high
   EXPECT_EQ(hs_corner_scaled_jacobian(flat.c, 0, 0), 1.0);
-  EXPECT_EQ(hs_corner_volume_ratio(flat.c, 0, 1.0), 0.0078125);
+  EXPECT_EQ(hs_corner_volume_ratio(flat.c, 0, 1.0, 0), 0.0078125);
+  double q = 0;
+  hs_corner_volume_ratio(flat.c, 0, 1.0, &q);  // the scaled Jacobian from the same edges
+  EXPECT_EQ(q, 1.0);
   Hex inverted = unit_cube();
   inverted.c[2] = 2.0;  // node 0 above the top face
-  EXPECT_EQ(hs_corner_volume_ratio(inverted.c, 0, 1.0), -1.0);
+  EXPECT_EQ(hs_corner_volume_ratio(inverted.c, 0, 1.0, 0), -1.0);
 }
 
 TEST(Metric, CornerVolumeRatioIsAffineInTheCornersNode) {
@@ -159,7 +162,7 @@ TEST(Metric, CornerVolumeRatioIsAffineInTheCornersNode) {
   auto at = [](double t, int corner) {
     Hex h = sheared(0.25);
     h.c[0] = 0.5 * t, h.c[1] = -0.25 * t, h.c[2] = 0.75 * t;
-    return hs_corner_volume_ratio(h.c, corner, 1.0);
+    return hs_corner_volume_ratio(h.c, corner, 1.0, 0);
   };
   for (int corner : {0, 1, 3, 4})
     EXPECT_EQ(at(0.5, corner), 0.5 * (at(0.0, corner) + at(1.0, corner)));
