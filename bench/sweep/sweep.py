@@ -26,7 +26,8 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-COPY_KEYS = ("constraint_releases", "released", "hexes", "min_js", "mean_js", "inverted")
+COPY_KEYS = ("constraint_releases", "released", "grid_placement", "hexes", "min_js", "mean_js",
+             "inverted")
 
 
 def mesh_supports_json(exe):
@@ -198,6 +199,12 @@ def summarize(recs):
     ge3 = [r for r in ok_exit if r.get("inverted") == 0 and r.get("min_js", -1) >= 0.3]
     lines.append("cases %d: exit 0 %s, 0 inverted %s, min Js >= 0.2 %s, min Js >= 0.3 %s" % (
         n, pct(len(ok_exit), n), pct(len(zero_inv), n), pct(len(ge2), n), pct(len(ge3), n)))
+    placed = {}
+    for r in recs:
+        placed[r.get("grid_placement", 1)] = placed.get(r.get("grid_placement", 1), 0) + 1
+    if set(placed) != {1}:
+        lines.append("grid placement of the mesh kept (1: the centred grid): " + ", ".join(
+            "%d: %d cases" % (k, placed[k]) for k in sorted(placed)))
 
     def table(key, label):
         groups = {}

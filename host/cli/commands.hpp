@@ -1,12 +1,13 @@
 #pragma once
 
+#include <array>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "backend/backend.hpp"
-#include "parallel/communicator.hpp"
 #include "geometry/geometry.hpp"
+#include "parallel/communicator.hpp"
 #include "smooth/smooth_options.hpp"
 #include "smooth/smoother.hpp"
 
@@ -48,6 +49,10 @@ struct SmoothArgs {
   std::string metrics;  // per-hex metrics of the result, .csv or .npy
 };
 
+// Grid placements `mesh` may try (--grid-tries): the centred grid, then shifts of it
+// (mesh_command.cpp's table).
+constexpr int kGridPlacements = 8;
+
 struct MeshArgs {
   std::string geometry;  // empty: the built-in default part
   std::string output;
@@ -56,14 +61,17 @@ struct MeshArgs {
   bool no_smooth = false;
   bool fix_boundary = false;  // the boundary stays where generation put it
   std::string surface_opt = "on";
-  std::string decomp = "grid";  // under mpirun: grid blocks or metis
-  int procs[3] = {0, 0, 0};     // grid blocks per axis (0: from the rank count)
-  SmoothArgs smooth;            // the smoothing options (input/output unused)
-  double min_quality = 0.2;     // the bar: every hex's Js at least this (and none inverted)
-  double feature_angle = 35;    // STL: sharp edges (curves) beyond this dihedral angle, degrees
-  ImageOptions image;           // .npy: voxel size, origin, void, removed labels, islands
+  std::string decomp = "grid";   // under mpirun: grid blocks or metis
+  int procs[3] = {0, 0, 0};      // grid blocks per axis (0: from the rank count)
+  SmoothArgs smooth;             // the smoothing options (input/output unused)
+  double min_quality = 0.2;      // the bar: every hex's Js at least this (and none inverted)
+  double feature_angle = 35;     // STL: sharp edges (curves) beyond this dihedral angle, degrees
+  ImageOptions image;            // .npy: voxel size, origin, void, removed labels, islands
   std::string void_label = "0";  // --void: a label or "none"
-  bool json = false;            // one JSON object instead of the summary
+  bool json = false;             // one JSON object instead of the summary
+  int grid_tries = kGridPlacements;  // placements tried until one meets the bar (1: centred only)
+  std::array<double, 3> grid_shift{0, 0, 0};  // --grid-shift: this placement only, in cells
+  bool grid_shift_given = false;
 };
 
 // Shared by the commands that smooth: option checks, the run with a progress line, the phase table.

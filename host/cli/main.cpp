@@ -54,7 +54,8 @@ void add_smooth_options(CLI::App* cmd, SmoothArgs& a);
 
 void add_mesh(CLI::App& app, MeshArgs& a) {
   auto* cmd = app.add_subcommand(
-      "mesh", "Generate a hex mesh from a geometry (a JSON spec or an STL surface), then smooth it");
+      "mesh",
+      "Generate a hex mesh from a geometry (a JSON spec or an STL surface), then smooth it");
   cmd->add_option(
       "geometry", a.geometry,
       "Geometry: a spec (.json, see examples/), a triangle surface (.stl, binary or ASCII) or a "
@@ -70,8 +71,7 @@ void add_mesh(CLI::App& app, MeshArgs& a) {
   cmd->add_option("--voxel-size", a.image.voxel_size, "Image (.npy): the voxels' edge length")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--origin", a.image.origin, "Image: where voxel (0, 0, 0)'s low corner lies")
-      ->expected(3);
+  cmd->add_option("--origin", a.image.origin, "Image: where voxel (0, 0, 0)'s low corner lies");
   cmd->add_option("--void", a.void_label,
                   "Image: the label that is not meshed, or none (every label is a material)")
       ->capture_default_str();
@@ -105,6 +105,18 @@ void add_mesh(CLI::App& app, MeshArgs& a) {
                   "The bar: exit 3 (mesh still written) when a hex has Js below it or is inverted")
       ->capture_default_str()
       ->check(CLI::Range(-1.0, 1.0));
+  cmd->add_option("--grid-tries", a.grid_tries,
+                  "Grid placements tried in turn until the mesh meets the bar: centred on the "
+                  "part, then shifted by fractions of a cell (1: centred only)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, kGridPlacements));
+  const CLI::Option* shift =
+      cmd->add_option(
+             "--grid-shift", a.grid_shift,
+             "Mesh on this placement only: the centred grid shifted by these fractions of a "
+             "cell (each in [-0.5, 0.5]; as a summary reports it)")
+          ->check(CLI::Range(-0.5, 0.5));
+  cmd->callback([&a, shift] { a.grid_shift_given = shift->count() > 0; });
   cmd->add_flag("--json", a.json, "Print one JSON object (quality, releases, time) instead");
   add_smooth_options(cmd, a.smooth);
 }

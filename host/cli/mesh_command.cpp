@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <climits>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -44,9 +45,10 @@ void print_generation(const Geometry& g, const GridSize& size, const GeneratedMe
   else if (gen.non_manifold == 0)
     std::printf("(%d changed material to make each material manifold)\n", gen.manifold_fixes);
   else
-    std::printf("(%d changed material; %lld places stay non-manifold: labels too thin or "
-                "fragmented for this cell size)\n",
-                gen.manifold_fixes, (long long)gen.non_manifold);
+    std::printf(
+        "(%d changed material; %lld places stay non-manifold: labels too thin or "
+        "fragmented for this cell size)\n",
+        gen.manifold_fixes, (long long)gen.non_manifold);
   std::printf(
       "%d hexes (%zu in the pillow layer), %d nodes: %lld volume, %lld surface, %lld curve, "
       "%lld vertex; %zu curves, %zu vertices, %d surfaces\n",
@@ -118,7 +120,7 @@ void report_missed_bar(const RankRun& run, const QualityBar& bar, const std::str
 }
 
 void print_json(const Geometry& g, const GridSize& size, const RankRun& run, const QualityBar& bar,
-                double seconds) {
+                const double shift[3], int placement, double seconds) {
   std::string worst;
   for (const std::string& p : worst_places(run, 10))
     worst += std::string(worst.empty() ? "" : ", ") + "\"" + p + "\"";
@@ -127,12 +129,14 @@ void print_json(const Geometry& g, const GridSize& size, const RankRun& run, con
       "\"min_js\": %.17g, \"mean_js\": %.17g, \"inverted\": %lld, \"min_quality\": %.17g, "
       "\"below_min_quality\": %lld, \"passed\": %s, \"released_nodes\": %lld, "
       "\"release_distance_cells\": %.6g, \"backend\": \"%s\", \"backend_reason\": \"%s\", "
-      "\"seconds\": %.4f, \"worst\": [%s]}\n",
+      "\"grid_placement\": %d, \"grid_shift\": [%.17g, %.17g, %.17g], \"seconds\": %.4f, "
+      "\"worst\": [%s]}\n",
       g.name.c_str(), size.nx, size.ny, size.nz, size.h, (long long)run.after.hexes,
       run.after.min_js, run.after.mean_js, (long long)run.after.inverted, bar.min_quality,
       (long long)bar.below, bar.met() ? "true" : "false", (long long)run.report.released_nodes,
       run.report.release_distance, run.report.backend.empty() ? "none" : run.report.backend.c_str(),
-      run.report.backend_reason.c_str(), seconds, worst.c_str());
+      run.report.backend_reason.c_str(), placement, shift[0], shift[1], shift[2], seconds,
+      worst.c_str());
 }
 
 void print_releases(const SmoothReport& rep) {
@@ -141,6 +145,124 @@ void print_releases(const SmoothReport& rep) {
       "constraint release: %lld nodes left their curve or surface (largest distance %.3g cells; "
       "point field released_constraint)\n",
       (long long)rep.released_nodes, rep.release_distance);
+}
+
+// The overlay grid's placements (--grid-tries): the grid centred on the part, then shifted by
+// these fractions of a cell. Where a feature meets the grid badly (a wall a cell thick across a
+// grid plane, a reflex curve along one), a shifted grid cuts it elsewhere; the shifts stay
+// within the grid's cell of padding. The shifts and their order: on the 114 of 600 random-part
+// cases (seeds 1-300, 12 and 20 cells) that missed the bar, each next shift the one that met it
+// on the most of those left (bench/sweep/FINDINGS.md).
+constexpr double kGridShifts[kGridPlacements][3] = {{0, 0, 0},
+                                                    {0.43, 0.07, -0.29},
+                                                    {0.31, -0.43, 0.19},
+                                                    {1.0 / 6, 1.0 / 3, 0.5},
+                                                    {-0.37, 0.21, 0.41},
+                                                    {0.5, 0.5, 0.5},
+                                                    {1.0 / 12, 1.0 / 6, 0.25},
+                                                    {-1.0 / 6, -1.0 / 3, -0.5}};
+
+// One placement of the grid, generated and smoothed.
+struct Placement {
+  int index = 0, tries = 1;  // placement index + 1 of tries
+  int made = 1;              // meshes made to find it (each placement, the best again)
+  GridSize size;
+  RankGeneration mine;
+  RankRun run;
+  double generate_s = 0, seconds = 0;  // generation; generation and smoothing
+};
+
+Placement mesh_on_grid(const Geometry& g, const GridSize& size, const MeshArgs& a,
+                       const SmoothPlan& plan, const OutputChoice& output, Communicator& comm) {
+  Placement p;
+  p.size = size;
+  const auto t0 = std::chrono::steady_clock::now();
+  p.mine = generate_on_ranks(g, size, a.decomp, a.procs, comm);
+  p.generate_s = comm.max(seconds_since(t0));
+  // --no-smooth: the mesh as generated (its fixed flags too) through the same path, no passes.
+  const BoundaryModel model =
+      a.no_smooth ? BoundaryModel{} : boundary_model(g, p.mine.gen, a.fix_boundary);
+  p.run = smooth_on_ranks(p.mine.gen.mesh, p.mine.hex_part, plan, a.smooth,
+                          a.no_smooth ? nullptr : &model, !a.no_smooth, output, comm);
+  p.seconds = comm.max(seconds_since(t0));
+  return p;
+}
+
+// The bar on the whole mesh's summary (rank 0's): no inverted hex, every Js at least min_quality.
+bool meets_bar(const QualitySummary& s, double min_quality) {
+  return s.inverted == 0 && s.min_js >= min_quality;
+}
+
+// Of two placements that miss the bar, the better: fewer inverted hexes, then the larger minimum.
+bool better(const QualitySummary& x, const QualitySummary& y) {
+  return x.inverted != y.inverted ? x.inverted < y.inverted : x.min_js > y.min_js;
+}
+
+// The grid of placement `t`: --grid-shift when given, else the t-th of kGridShifts.
+GridSize placed_grid(const GridSize& centred, const MeshArgs& a, int t) {
+  GridSize s = centred;
+  const double* shift = a.grid_shift_given ? a.grid_shift.data() : kGridShifts[t];
+  for (int k = 0; k < 3; ++k) s.origin[k] += shift[k] * s.h;
+  return s;
+}
+
+void announce_placement(const Placement& missed, int t, int tries) {
+  const double* next = kGridShifts[t];
+  std::fprintf(stderr,
+               "grid placement %d of %d missed the bar (%lld inverted, min Js %.4f): trying the "
+               "grid shifted by (%.3g, %.3g, %.3g) cells\n",
+               t, tries, (long long)missed.run.after.inverted, missed.run.after.min_js, next[0],
+               next[1], next[2]);
+}
+
+// Rank 0's verdict on the whole mesh, known to every rank.
+bool placement_met_bar(const Placement& p, double min_quality, Communicator& comm) {
+  return comm.max(int64_t(comm.rank() == 0 && meets_bar(p.run.after, min_quality))) != 0;
+}
+
+// The placements in turn until one meets the bar; where none does, the best is made again (the
+// same bits) unless it was the last, so that what is written (pieces too) is the best. An image's
+// cells stay its voxels (or their blocks): one placement.
+Placement mesh_on_placements(const Geometry& g, const GridSize& centred, const MeshArgs& a,
+                             const SmoothPlan& plan, const OutputChoice& output,
+                             Communicator& comm) {
+  const int tries = a.no_smooth || a.grid_shift_given || g.image ? 1 : a.grid_tries;
+  const bool speaker = comm.rank() == 0 && !a.smooth.quiet;
+  auto place = [&](int t) {
+    Placement p = mesh_on_grid(g, placed_grid(centred, a, t), a, plan, output, comm);
+    p.index = t, p.tries = tries;
+    return p;
+  };
+  Placement p = place(0);
+  int best = 0, made = 1;
+  QualitySummary best_after = p.run.after;  // on rank 0
+  for (int t = 1; t < tries && !placement_met_bar(p, a.min_quality, comm); ++t) {
+    if (speaker) announce_placement(p, t, tries);
+    p = Placement();  // the missed mesh goes before the next is made
+    p = place(t);
+    p.made = ++made;
+    if (comm.rank() == 0 && better(p.run.after, best_after)) best = t, best_after = p.run.after;
+  }
+  if (tries == 1 || placement_met_bar(p, a.min_quality, comm)) return p;
+  best = int(comm.max(int64_t(comm.rank() == 0 ? best : 0)));
+  if (best == p.index) return p;
+  if (speaker)
+    std::fprintf(stderr,
+                 "grid placement %d of %d missed the bar (%lld inverted, min Js %.4f): none met "
+                 "it; placement %d again, the best\n",
+                 tries, tries, (long long)p.run.after.inverted, p.run.after.min_js, best + 1);
+  p = Placement();
+  p = place(best);
+  p.made = made + 1;
+  return p;
+}
+
+// The summary's line on the placement, where it is not the centred grid or others were tried.
+void print_placement(const Placement& p, const double shift[3], bool met) {
+  if (p.made == 1 && shift[0] == 0 && shift[1] == 0 && shift[2] == 0) return;
+  std::printf("grid placement %d of %d: shifted by (%.3g, %.3g, %.3g) cells%s\n", p.index + 1,
+              p.tries, shift[0], shift[1], shift[2],
+              met || p.made == 1 ? "" : " (none met the bar; this one came closest)");
 }
 
 }  // namespace
@@ -166,6 +288,10 @@ void resolve_mesh_args(MeshArgs& a, const Communicator& comm) {
     else
       a.cells = 32;
   }
+  for (double v : a.grid_shift)
+    if (!std::isfinite(v))
+      throw InputError("--grid-shift " + std::to_string(v) +
+                       ": give three numbers in [-0.5, 0.5], fractions of a cell");
   if (!a.geometry.empty()) check_input_file(a.geometry);
 }
 
@@ -174,49 +300,51 @@ int run_mesh(MeshArgs a, Communicator& comm) {
   resolve_mesh_args(a, comm);
   const OutputChoice output = output_choice(a.smooth, mesh_outputs(a, comm));
 
-  auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = std::chrono::steady_clock::now();
   const Geometry g = a.geometry.empty()
                          ? parse_geometry(default_geometry_json(), "built-in geometry")
                          : load_geometry(a.geometry, {a.feature_angle, a.image});
-  const GridSize size = size_grid(g, a.cell_size, a.cells);
+  const GridSize centred = size_grid(g, a.cell_size, a.cells);
   const double parse_s = seconds_since(t0);
-  t0 = std::chrono::steady_clock::now();
-  RankGeneration mine = generate_on_ranks(g, size, a.decomp, a.procs, comm);
-  const double generate_s = comm.max(seconds_since(t0));
-  const int64_t most_hexes = comm.max(int64_t(mine.gen.mesh.num_hexes()));
-  if (!comm.distributed() && !a.json) {
-    if (!g.report.empty()) std::printf("%s: %s\n", g.name.c_str(), g.report.c_str());
-    print_generation(g, size, mine.gen);
-  }
 
   const SmoothPlan plan = SmoothPlan::from(a.smooth.options);  // the options, resolved once
-  // --no-smooth: the mesh as generated (its fixed flags too) through the same path, no passes.
-  const BoundaryModel model =
-      a.no_smooth ? BoundaryModel{} : boundary_model(g, mine.gen, a.fix_boundary);
-  RankRun run = smooth_on_ranks(mine.gen.mesh, mine.hex_part, plan, a.smooth,
-                                a.no_smooth ? nullptr : &model, !a.no_smooth, output, comm);
-  t0 = std::chrono::steady_clock::now();
+  const auto t1 = std::chrono::steady_clock::now();
+  Placement p = mesh_on_placements(g, centred, a, plan, output, comm);
+  const double missed_s = comm.max(seconds_since(t1)) - p.seconds;
+  const GridSize& size = p.size;
+  RankRun& run = p.run;
+  const int64_t most_hexes = comm.max(int64_t(p.mine.gen.mesh.num_hexes()));
+  if (!comm.distributed() && !a.json && comm.rank() == 0) {
+    if (!g.report.empty()) std::printf("%s: %s\n", g.name.c_str(), g.report.c_str());
+    print_generation(g, size, p.mine.gen);
+  }
+  const auto t2 = std::chrono::steady_clock::now();
   write_merged(run, output, comm);
-  const double write_s = seconds_since(t0);
+  const double write_s = seconds_since(t2);
   if (comm.rank() != 0) return 0;
   const QualityBar bar = a.no_smooth ? QualityBar{} : check_bar(run, a.min_quality);
   const int status = bar.met() ? 0 : kExitBelowQualityBar;
+  const double* shift = a.grid_shift_given ? a.grid_shift.data() : kGridShifts[p.index];
   if (a.json) {
-    print_json(g, size, run, bar, seconds_since(start));
+    print_json(g, size, run, bar, shift, p.index + 1, seconds_since(start));
   } else if (!comm.distributed()) {
-    print_serial_run(run, g, output, {{"geometry", parse_s}, {"generate", generate_s}},
-                     {{"write", write_s}});
+    Phases before = {{"geometry", parse_s}};
+    if (p.made > 1) before.push_back({"placements missed", missed_s});
+    before.push_back({"generate", p.generate_s});
+    print_serial_run(run, g, output, before, {{"write", write_s}});
     print_releases(run.report);
+    print_placement(p, shift, bar.met());
   }
   if (!bar.met()) report_missed_bar(run, bar, output.paths[0]);
   if (a.json || !comm.distributed()) return status;
-  run.phases_before.insert(run.phases_before.begin(), {"generate", generate_s});
+  run.phases_before.insert(run.phases_before.begin(), {"generate", p.generate_s});
   if (!output.per_rank) run.phases_after.push_back({"write", write_s});
-  print_distributed_run(run, g.name, g.name, plan, output, mine.decomposition, "", comm.ranks());
+  print_distributed_run(run, g.name, g.name, plan, output, p.mine.decomposition, "", comm.ranks());
   std::printf("generation: the largest rank's part had %lld of the mesh's %lld hexes (%.0f%%)\n",
               (long long)most_hexes, (long long)run.after.hexes,
               100.0 * double(most_hexes) / double(run.after.hexes));
   print_releases(run.report);
+  print_placement(p, shift, bar.met());
   return status;
 }
 

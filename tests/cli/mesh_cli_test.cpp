@@ -74,8 +74,8 @@ TEST(MeshCli, InvertedHexesReleaseConstraintsAndAreReported) {
   // are released, reported in --json and as a point field, and the bar is missed (exit 3).
   const std::string d = dir_for("release");
   const std::string part = std::string(HEXSMOOTH_SOURCE_DIR) + "/tests/data/parts/cone-plate.json";
-  const auto r =
-      run_cli("mesh " + part + " --cells 24 --json -o " + d + "/out.vtu --backend reference");
+  const auto r = run_cli("mesh " + part + " --cells 24 --json --grid-tries 1 -o " + d +
+                         "/out.vtu --backend reference");
   const auto j = json_line(r.output);
   EXPECT_GT(j["released_nodes"].get<int64_t>(), 0) << r.output;
   EXPECT_GT(j["release_distance_cells"].get<double>(), 0) << r.output;
@@ -83,6 +83,30 @@ TEST(MeshCli, InvertedHexesReleaseConstraintsAndAreReported) {
   std::ifstream in(d + "/out.vtu");
   const std::string vtu((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(vtu.find("Name=\"released_constraint\""), std::string::npos);
+}
+
+TEST(MeshCli, ShiftedGridPlacementsAreTriedUntilTheBarIsMet) {
+  // A random L-bracket (bench/sweep part-2-0) whose centred grid at 12 cells leaves an inverted
+  // hex in the through hole of its upright; the second placement meets the bar.
+  const std::string d = dir_for("placements");
+  const std::string part = std::string(HEXSMOOTH_SOURCE_DIR) + "/tests/sweep/parts/part-2-0.json";
+  const std::string run = "mesh " + part + " --cells 12 -q --backend reference -o " + d;
+  const auto centred = run_cli(run + "/centred.vtu --grid-tries 1 --json");
+  EXPECT_EQ(centred.exit_code, 3) << centred.output;
+  const auto c = json_line(centred.output);
+  EXPECT_GT(c["inverted"].get<int64_t>(), 0);
+  EXPECT_EQ(c["grid_placement"].get<int>(), 1);
+  const auto placed = run_cli(run + "/placed.vtu --checksum");
+  ASSERT_EQ(placed.exit_code, 0) << placed.output;
+  EXPECT_NE(placed.output.find("grid placement 2 of 8: shifted by (0.43, 0.07, -0.29) cells"),
+            std::string::npos)
+      << placed.output;
+  // The placement a summary names is made again by --grid-shift, to the bit.
+  const auto again = run_cli(run + "/again.vtu --checksum --grid-shift 0.43 0.07 -0.29");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  const auto sum = [](const std::string& out) { return out.substr(out.find("checksum ")); };
+  EXPECT_EQ(sum(placed.output).substr(0, 25), sum(again.output).substr(0, 25));
+  EXPECT_TRUE(test::slurp(d + "/placed.vtu") == test::slurp(d + "/again.vtu")) << "files differ";
 }
 
 struct BadMesh {
@@ -123,7 +147,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadMesh{"too_many_cells", R"({"geometry": {"sphere": {"radius": 1}}})", "--cells 50000",
                 "would need about"},
         BadMesh{"both_sizes", R"({"geometry": {"sphere": {"radius": 1}}})",
-                "--cells 8 --cell-size 0.1", "give --cell-size or --cells, not both"}),
+                "--cells 8 --cell-size 0.1", "give --cell-size or --cells, not both"},
+        BadMesh{"shift_nan", R"({"geometry": {"sphere": {"radius": 1}}})", "--grid-shift nan 0 0",
+                "--grid-shift nan"},
+        BadMesh{"shift_beyond_half_a_cell", R"({"geometry": {"sphere": {"radius": 1}}})",
+                "--grid-shift 0 0.6 0", "0.6 not in range"},
+        BadMesh{"shift_of_two", R"({"geometry": {"sphere": {"radius": 1}}})",
+                "--grid-shift 0.1 0.2", "--grid-shift"},
+        BadMesh{"no_tries", R"({"geometry": {"sphere": {"radius": 1}}})", "--grid-tries 0",
+                "--grid-tries"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace

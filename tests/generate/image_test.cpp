@@ -10,6 +10,7 @@
 #include "generate/hex_generator.hpp"
 #include "generate/phantoms.hpp"
 #include "geometry/image_geometry.hpp"
+#include "io/mesh_io.hpp"
 #include "smooth/constraint_release.hpp"
 #include "test_support.hpp"
 #include "util/errors.hpp"
@@ -75,8 +76,7 @@ TEST(ImageGeometry, SmallIslandsJoinWhatSurroundsThem) {
   o.min_island = 2;
   EXPECT_EQ(image_geometry(tiny(labels, 3, 3, 3), o).image->labels, (std::vector<int32_t>{1}));
   o.min_island = 1;
-  EXPECT_EQ(image_geometry(tiny(labels, 3, 3, 3), o).image->labels,
-            (std::vector<int32_t>{1, 2}));
+  EXPECT_EQ(image_geometry(tiny(labels, 3, 3, 3), o).image->labels, (std::vector<int32_t>{1, 2}));
 }
 
 TEST(ImageGeometry, AVoxelPlaneIsItsInterfaceAndTheBoxBoundsIt) {
@@ -106,7 +106,7 @@ TEST(ImageGeometry, VoxelsTakeTheMaterialOfTheLargestField) {
   // A fin of material 1 one voxel thick (x = 6, y = 6) reaching into material 2: the fields wash
   // it out, so do the voxels the cells are made of; a fin three voxels thick stays.
   const LabelVolume v = test::phantom(12, [](double x, double y, double) {
-    const bool thin = x > 6 && x < 7 && y > 6 && y < 7, thick = x > 6 && x < 9 && y > 1 && y < 4;
+    const bool thin = x > 6 && x < 7 && y > 6 && y<7, thick = x> 6 && x < 9 && y > 1 && y < 4;
     return x < 6 || thin || thick ? 1 : 2;
   });
   const Geometry g = image_geometry(v, {});
@@ -259,8 +259,8 @@ TEST(ImageGeneration, TheVoidIsNotMeshed) {
   const GeneratedMesh gen = generate_hex_mesh(g, size_grid(g, 1.0, 0));
   EXPECT_EQ(gen.mesh.sets.blocks.size(), 2u);
   for (const SideSet& s : gen.mesh.sets.side_sets) EXPECT_EQ(s.name.find("min"), std::string::npos);
-  EXPECT_EQ(gen.kept_cells, std::count_if(v.labels.begin(), v.labels.end(),
-                                          [](int32_t l) { return l != 0; }));
+  EXPECT_EQ(gen.kept_cells,
+            std::count_if(v.labels.begin(), v.labels.end(), [](int32_t l) { return l != 0; }));
 }
 
 // ---- End to end ------------------------------------------------------------------------------
@@ -306,18 +306,38 @@ TEST(ImageMesh, OpenclWritesTheReferenceBytes) {
   const std::string d = test::fresh_dir("image_backends");
   test::write_npy(test::three_sectors(12), d + "/in.npy");
   for (const char* backend : {"reference", "opencl"}) {
-    const auto r = run_cli("mesh " + d + "/in.npy -q -o " + d + "/" + backend +
-                           ".vtk --backend " + backend);
+    const auto r =
+        run_cli("mesh " + d + "/in.npy -q -o " + d + "/" + backend + ".vtk --backend " + backend);
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   EXPECT_EQ(test::slurp(d + "/reference.vtk"), test::slurp(d + "/opencl.vtk"));
 }
 
+TEST(ImageMesh, OriginAndVoxelSizePlaceTheMesh) {
+  const std::string d = test::fresh_dir("image_origin");
+  test::write_npy(test::nested_spheres(8), d + "/in.npy");
+  const auto r =
+      run_cli("mesh " + d + "/in.npy -q -o " + d + "/out.vtk --voxel-size 2 --origin 10 -20 30");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const HexMesh m = read_mesh(d + "/out.vtk");
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for (int32_t n = 0; n < m.num_nodes(); ++n) {
+    const double p[3] = {m.x[n], m.y[n], m.z[n]};
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], p[a]), hi[a] = std::max(hi[a], p[a]);
+  }
+  const double origin[3] = {10, -20, 30};
+  for (int a = 0; a < 3; ++a) {  // 8 voxels of 2 from the origin
+    EXPECT_GE(lo[a], origin[a] - 1e-9) << a;
+    EXPECT_LE(hi[a], origin[a] + 16 + 1e-9) << a;
+    EXPECT_GT(hi[a] - lo[a], 8) << a;
+  }
+}
+
 TEST(ImageMesh, BadImageOptionsExitTwoWithOneLine) {
   const std::string d = test::fresh_dir("image_options");
   test::write_npy(test::nested_spheres(8), d + "/in.npy");
-  for (const std::string& opts : {"--void zero", "--voxel-size -1", "--remove 1 2",
-                                  "--min-island -3", "--origin 1 2"}) {
+  for (const char* opts :
+       {"--void zero", "--voxel-size -1", "--remove 1 2", "--min-island -3", "--origin 1 2"}) {
     const auto r = run_cli("mesh " + d + "/in.npy -q -o " + d + "/x.vtk " + opts);
     EXPECT_EQ(r.exit_code, 2) << opts << ": " << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << opts << ": " << r.output;

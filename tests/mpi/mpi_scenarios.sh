@@ -26,7 +26,8 @@ list() {
     mesh-rimmed-hole-16-1x3x2 per-rank-bracket-np2 per-rank-bracket-np3 per-rank-bracket-np4 \
     per-rank-pave2.e-np3 merge-missing-piece hex_5_tangled-np11 node-in-no-hex failing-rank \
     bad-input smooth-three-blocks-np3 mesh-release-np3 mesh-stl-bunny-np2 mesh-stl-bunny-np4 \
-    mesh-image-np2 mesh-image-np3 mesh-image-np4 auto-global-count-np2
+    mesh-image-np2 mesh-image-np3 mesh-image-np4 auto-global-count-np2 mesh-placements-np3 \
+    per-rank-best-placement-np3
 }
 
 if [ "${1:-}" = --list ]; then
@@ -212,17 +213,38 @@ case $name in
     same_as_serial "${name##*-np}" mesh "$bunny" --cells 20 --backend opencl ;;
   mesh-release-np3)  # constraint release (exit 3: below the bar) decided on owners' flags
     part=$(dirname "$0")/../data/parts/cone-plate.json
-    "$exe" mesh "$part" --cells 24 --backend reference -o "$work/serial.vtk" -q --checksum \
-      > "$work/serial.txt" 2>&1
+    "$exe" mesh "$part" --cells 24 --grid-tries 1 --backend reference -o "$work/serial.vtk" -q \
+      --checksum > "$work/serial.txt" 2>&1
     rc=$?
     [ $rc = 3 ] && grep -q "released_constraint" "$work/serial.vtk" || fail "serial exit $rc"
-    timeout 300 mpirun --oversubscribe -np 3 "$exe" mesh "$part" --cells 24 -o "$work/mpi.vtk" -q \
-      --checksum --backend opencl > "$work/mpi.txt" 2>&1
+    timeout 300 mpirun --oversubscribe -np 3 "$exe" mesh "$part" --cells 24 --grid-tries 1 \
+      -o "$work/mpi.vtk" -q --checksum --backend opencl > "$work/mpi.txt" 2>&1
     rc=$?
     [ $rc = 3 ] || fail "mpirun exited $rc"
     [ "$(sum_of "$work/serial.txt")" = "$(sum_of "$work/mpi.txt")" ] ||
       fail "checksum $(sum_of "$work/mpi.txt"), serial $(sum_of "$work/serial.txt")"
     cmp -s "$work/serial.vtk" "$work/mpi.vtk" || fail "merged file differs from the serial one"
+    no_temporaries ;;
+  mesh-placements-np3)  # the centred grid misses the bar, the second placement meets it
+    part=$(dirname "$0")/../sweep/parts/part-2-0.json
+    serial mesh "$part" --cells 12 --backend reference
+    grep -q "grid placement 2 of 8" "$work/serial.txt" || fail "not the second placement"
+    same_as_serial 3 mesh "$part" --cells 12 --backend opencl ;;
+  per-rank-best-placement-np3)  # no placement meets a bar of 0.7: the best (7 of 8) made again
+    bar=(--cells 8 --min-quality 0.7)
+    "$exe" mesh "$examples/sphere.json" "${bar[@]}" -o "$work/serial.exo" -q --checksum \
+      > "$work/serial.txt" 2>&1
+    rc=$?
+    [ $rc = 3 ] && grep -q "grid placement 7 of 8: .* (none met the bar" "$work/serial.txt" ||
+      fail "serial exit $rc"
+    timeout 300 mpirun --oversubscribe -np 3 "$exe" mesh "$examples/sphere.json" "${bar[@]}" \
+      -o "$work/pieces.exo" -q --per-rank > "$work/mpi.txt" 2>&1
+    rc=$?
+    [ $rc = 3 ] || fail "mpirun exited $rc"
+    "$exe" merge "$work/pieces.exo" -o "$work/merged.exo" --checksum > "$work/merge.txt" ||
+      fail "merge"
+    [ "$(sum_of "$work/serial.txt")" = "$(sum_of "$work/merge.txt")" ] || fail "merged checksum"
+    cmp -s "$work/serial.exo" "$work/merged.exo" || fail "merged file differs from the serial one"
     no_temporaries ;;
   auto-global-count-np2)  # --backend auto decides from the whole mesh's hexes, not a rank's part
     "$exe" mesh --cells 48 --no-smooth -q -o "$work/big.vtk" > "$work/gen.txt" || fail "generation"
