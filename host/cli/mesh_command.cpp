@@ -164,8 +164,9 @@ constexpr double kGridShifts[kGridPlacements][3] = {{0, 0, 0},
 
 // One placement of the grid, generated and smoothed.
 struct Placement {
-  int index = 0, tries = 1;  // placement index + 1 of tries
-  int made = 1;              // meshes made to find it (each placement, the best again)
+  int index = 0, tries = 1;              // placement index + 1 of tries
+  int made = 1;                          // meshes made to find it (each placement, the best again)
+  const double* shift = kGridShifts[0];  // fractions of a cell from the centred grid
   GridSize size;
   RankGeneration mine;
   RankRun run;
@@ -198,10 +199,13 @@ bool better(const QualitySummary& x, const QualitySummary& y) {
   return x.inverted != y.inverted ? x.inverted < y.inverted : x.min_js > y.min_js;
 }
 
-// The grid of placement `t`: --grid-shift when given, else the t-th of kGridShifts.
-GridSize placed_grid(const GridSize& centred, const MeshArgs& a, int t) {
+// The shift of placement `t`: --grid-shift when given, else the t-th of kGridShifts.
+const double* shift_of(const MeshArgs& a, int t) {
+  return a.grid_shift_given ? a.grid_shift.data() : kGridShifts[t];
+}
+
+GridSize shifted(const GridSize& centred, const double shift[3]) {
   GridSize s = centred;
-  const double* shift = a.grid_shift_given ? a.grid_shift.data() : kGridShifts[t];
   for (int k = 0; k < 3; ++k) s.origin[k] += shift[k] * s.h;
   return s;
 }
@@ -229,8 +233,8 @@ Placement mesh_on_placements(const Geometry& g, const GridSize& centred, const M
   const int tries = a.no_smooth || a.grid_shift_given || g.image ? 1 : a.grid_tries;
   const bool speaker = comm.rank() == 0 && !a.smooth.quiet;
   auto place = [&](int t) {
-    Placement p = mesh_on_grid(g, placed_grid(centred, a, t), a, plan, output, comm);
-    p.index = t, p.tries = tries;
+    Placement p = mesh_on_grid(g, shifted(centred, shift_of(a, t)), a, plan, output, comm);
+    p.index = t, p.tries = tries, p.shift = shift_of(a, t);
     return p;
   };
   Placement p = place(0);
@@ -258,7 +262,8 @@ Placement mesh_on_placements(const Geometry& g, const GridSize& centred, const M
 }
 
 // The summary's line on the placement, where it is not the centred grid or others were tried.
-void print_placement(const Placement& p, const double shift[3], bool met) {
+void print_placement(const Placement& p, bool met) {
+  const double* shift = p.shift;
   if (p.made == 1 && shift[0] == 0 && shift[1] == 0 && shift[2] == 0) return;
   std::printf("grid placement %d of %d: shifted by (%.3g, %.3g, %.3g) cells%s\n", p.index + 1,
               p.tries, shift[0], shift[1], shift[2],
@@ -324,16 +329,15 @@ int run_mesh(MeshArgs a, Communicator& comm) {
   if (comm.rank() != 0) return 0;
   const QualityBar bar = a.no_smooth ? QualityBar{} : check_bar(run, a.min_quality);
   const int status = bar.met() ? 0 : kExitBelowQualityBar;
-  const double* shift = a.grid_shift_given ? a.grid_shift.data() : kGridShifts[p.index];
   if (a.json) {
-    print_json(g, size, run, bar, shift, p.index + 1, seconds_since(start));
+    print_json(g, size, run, bar, p.shift, p.index + 1, seconds_since(start));
   } else if (!comm.distributed()) {
     Phases before = {{"geometry", parse_s}};
     if (p.made > 1) before.push_back({"placements missed", missed_s});
     before.push_back({"generate", p.generate_s});
     print_serial_run(run, g, output, before, {{"write", write_s}});
     print_releases(run.report);
-    print_placement(p, shift, bar.met());
+    print_placement(p, bar.met());
   }
   if (!bar.met()) report_missed_bar(run, bar, output.paths[0]);
   if (a.json || !comm.distributed()) return status;
@@ -344,7 +348,7 @@ int run_mesh(MeshArgs a, Communicator& comm) {
               (long long)most_hexes, (long long)run.after.hexes,
               100.0 * double(most_hexes) / double(run.after.hexes));
   print_releases(run.report);
-  print_placement(p, shift, bar.met());
+  print_placement(p, bar.met());
   return status;
 }
 
