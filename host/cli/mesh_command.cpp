@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include "cli/smooth_on_ranks.hpp"
 #include "generate/hex_generator.hpp"
@@ -261,12 +262,24 @@ Placement mesh_on_placements(const Geometry& g, const GridSize& centred, const M
   return p;
 }
 
+// The fewest digits that read back as v, so that --grid-shift with the summary's numbers makes
+// the same grid (0.43 stays 0.43, 1/6 needs 17 digits).
+std::string round_trip(double v) {
+  char buf[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
 // The summary's line on the placement, where it is not the centred grid or others were tried.
 void print_placement(const Placement& p, bool met) {
   const double* shift = p.shift;
   if (p.made == 1 && shift[0] == 0 && shift[1] == 0 && shift[2] == 0) return;
-  std::printf("grid placement %d of %d: shifted by (%.3g, %.3g, %.3g) cells%s\n", p.index + 1,
-              p.tries, shift[0], shift[1], shift[2],
+  std::printf("grid placement %d of %d: shifted by (%s, %s, %s) cells%s\n", p.index + 1, p.tries,
+              round_trip(shift[0]).c_str(), round_trip(shift[1]).c_str(),
+              round_trip(shift[2]).c_str(),
               met || p.made == 1 ? "" : " (none met the bar; this one came closest)");
 }
 
