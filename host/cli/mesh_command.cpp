@@ -72,6 +72,11 @@ void print_serial_run(const RankRun& run, const Geometry& g, const OutputChoice&
     std::printf("checksum %s\n", checksum_hex(coordinate_checksum(run.merged)).c_str());
 }
 
+// The bar on the whole mesh's summary (rank 0's): no inverted hex, every Js at least min_quality.
+bool meets_bar(const QualitySummary& s, double min_quality) {
+  return s.inverted == 0 && s.min_js >= min_quality;
+}
+
 // The bar (--min-quality): no inverted hex and every hex's Js at least min_quality.
 struct QualityBar {
   double min_quality = 0.2;
@@ -82,7 +87,7 @@ struct QualityBar {
 QualityBar check_bar(const RankRun& run, double min_quality) {
   QualityBar bar{min_quality, 0};
   if (run.merged.num_hexes() == 0) {  // per-rank pieces only: the summary's minimum decides
-    bar.below = run.after.min_js < min_quality || run.after.inverted > 0;
+    bar.below = !meets_bar(run.after, min_quality);
     return bar;
   }
   for (double js : hex_scaled_jacobians(run.merged)) bar.below += js < min_quality || js <= 0;
@@ -190,11 +195,6 @@ Placement mesh_on_grid(const Geometry& g, const GridSize& size, const MeshArgs& 
   return p;
 }
 
-// The bar on the whole mesh's summary (rank 0's): no inverted hex, every Js at least min_quality.
-bool meets_bar(const QualitySummary& s, double min_quality) {
-  return s.inverted == 0 && s.min_js >= min_quality;
-}
-
 // Of two placements that miss the bar, the better: fewer inverted hexes, then the larger minimum.
 bool better(const QualitySummary& x, const QualitySummary& y) {
   return x.inverted != y.inverted ? x.inverted < y.inverted : x.min_js > y.min_js;
@@ -211,13 +211,11 @@ GridSize shifted(const GridSize& centred, const double shift[3]) {
   return s;
 }
 
-void announce_placement(const Placement& missed, int t, int tries) {
-  const double* next = kGridShifts[t];
-  std::fprintf(stderr,
-               "grid placement %d of %d missed the bar (%lld inverted, min Js %.4f): trying the "
-               "grid shifted by (%.3g, %.3g, %.3g) cells\n",
-               t, tries, (long long)missed.run.after.inverted, missed.run.after.min_js, next[0],
-               next[1], next[2]);
+// Progress: the placement that missed the bar, and what comes next.
+void announce_missed(const Placement& missed, const std::string& next) {
+  std::fprintf(stderr, "grid placement %d of %d missed the bar (%lld inverted, min Js %.4f): %s\n",
+               missed.index + 1, missed.tries, (long long)missed.run.after.inverted,
+               missed.run.after.min_js, next.c_str());
 }
 
 // Rank 0's verdict on the whole mesh, known to every rank.
@@ -234,15 +232,22 @@ Placement mesh_on_placements(const Geometry& g, const GridSize& centred, const M
   const int tries = a.no_smooth || a.grid_shift_given || g.image ? 1 : a.grid_tries;
   const bool speaker = comm.rank() == 0 && !a.smooth.quiet;
   auto place = [&](int t) {
-    Placement p = mesh_on_grid(g, shifted(centred, shift_of(a, t)), a, plan, output, comm);
-    p.index = t, p.tries = tries, p.shift = shift_of(a, t);
+    const double* shift = shift_of(a, t);
+    Placement p = mesh_on_grid(g, shifted(centred, shift), a, plan, output, comm);
+    p.index = t, p.tries = tries, p.shift = shift;
     return p;
   };
   Placement p = place(0);
   int best = 0, made = 1;
   QualitySummary best_after = p.run.after;  // on rank 0
   for (int t = 1; t < tries && !placement_met_bar(p, a.min_quality, comm); ++t) {
-    if (speaker) announce_placement(p, t, tries);
+    if (speaker) {
+      char next[96];
+      const double* shift = shift_of(a, t);
+      std::snprintf(next, sizeof next, "trying the grid shifted by (%.3g, %.3g, %.3g) cells",
+                    shift[0], shift[1], shift[2]);
+      announce_missed(p, next);
+    }
     p = Placement();  // the missed mesh goes before the next is made
     p = place(t);
     p.made = ++made;
@@ -252,10 +257,7 @@ Placement mesh_on_placements(const Geometry& g, const GridSize& centred, const M
   best = int(comm.max(int64_t(comm.rank() == 0 ? best : 0)));
   if (best == p.index) return p;
   if (speaker)
-    std::fprintf(stderr,
-                 "grid placement %d of %d missed the bar (%lld inverted, min Js %.4f): none met "
-                 "it; placement %d again, the best\n",
-                 tries, tries, (long long)p.run.after.inverted, p.run.after.min_js, best + 1);
+    announce_missed(p, "none met it; placement " + std::to_string(best + 1) + " again, the best");
   p = Placement();
   p = place(best);
   p.made = made + 1;
