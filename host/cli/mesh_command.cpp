@@ -130,22 +130,32 @@ void print_json(const Geometry& g, const GridSize& size, const RankRun& run, con
   std::string worst;
   for (const std::string& p : worst_places(run, 10))
     worst += std::string(worst.empty() ? "" : ", ") + "\"" + p + "\"";
+  char held[32] = "null";  // not measured (--no-smooth)
+  if (run.report.held_distance >= 0)
+    std::snprintf(held, sizeof held, "%.6g", run.report.held_distance);
   std::printf(
       "{\"geometry\": \"%s\", \"cells\": [%d, %d, %d], \"cell_size\": %.17g, \"hexes\": %lld, "
       "\"min_js\": %.17g, \"mean_js\": %.17g, \"inverted\": %lld, \"min_quality\": %.17g, "
       "\"below_min_quality\": %lld, \"passed\": %s, \"released_nodes\": %lld, "
-      "\"release_distance_cells\": %.6g, \"backend\": \"%s\", \"backend_reason\": \"%s\", "
+      "\"release_distance_cells\": %.6g, \"boundary_distance_cells\": %s, \"backend\": \"%s\", "
+      "\"backend_reason\": \"%s\", "
       "\"grid_placement\": %d, \"grid_shift\": [%.17g, %.17g, %.17g], \"seconds\": %.4f, "
       "\"worst\": [%s]}\n",
       g.name.c_str(), size.nx, size.ny, size.nz, size.h, (long long)run.after.hexes,
       run.after.min_js, run.after.mean_js, (long long)run.after.inverted, bar.min_quality,
       (long long)bar.below, bar.met() ? "true" : "false", (long long)run.report.released_nodes,
-      run.report.release_distance, run.report.backend.empty() ? "none" : run.report.backend.c_str(),
+      run.report.release_distance, held,
+      run.report.backend.empty() ? "none" : run.report.backend.c_str(),
       run.report.backend_reason.c_str(), placement, shift[0], shift[1], shift[2], seconds,
       worst.c_str());
 }
 
+// How far the boundary nodes are from the geometry: those that kept their curve or surface
+// (within rounding of it where relaxation converged), then those released.
 void print_releases(const SmoothReport& rep) {
+  if (rep.held_distance >= 0)
+    std::printf("on the geometry: surface and curve nodes within %.3g cells of their entity\n",
+                rep.held_distance);
   if (rep.released_nodes == 0) return;
   std::printf(
       "constraint release: %lld nodes left their curve or surface (largest distance %.3g cells; "

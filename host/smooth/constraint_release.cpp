@@ -86,14 +86,16 @@ double distance_from_entity(const hs_geometry& g, const BoundaryModel& original,
 
 }  // namespace
 
-double largest_release_distance(const HexMesh& mesh, const BoundaryModel& original,
-                                const std::vector<uint8_t>& level,
-                                const std::vector<uint8_t>& count) {
+double largest_entity_distance(const HexMesh& mesh, const BoundaryModel& original,
+                               const std::vector<uint8_t>& level, bool released,
+                               const std::vector<uint8_t>& count) {
   if (!(original.cell_size > 0)) return 0;
   const hs_geometry g = original.geometry.view();
   double worst = 0;
   for (int32_t n = 0; n < mesh.num_nodes(); ++n) {
-    if (!level[n] || !(count.empty() || count[n])) continue;
+    const uint8_t k = original.kind[n];
+    if (k != HS_KIND_SURFACE && k != HS_KIND_CURVE) continue;
+    if ((level[n] != kNotReleased) != released || !(count.empty() || count[n])) continue;
     const double p[3] = {mesh.x[n], mesh.y[n], mesh.z[n]};
     worst = std::max(worst, distance_from_entity(g, original, n, p));
   }

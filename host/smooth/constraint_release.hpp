@@ -45,11 +45,12 @@ int64_t apply_release(const std::vector<uint8_t>& flags, int round, const HexMes
                       BoundaryModel& model, std::vector<uint8_t>& level,
                       const std::vector<uint8_t>& count);
 
-// The largest distance of a released node from the curve or surface it was on (`original`: the
-// model before any release), over the nodes counted (count: 1 per node; empty: all), in units of
-// the model's cell size.
-double largest_release_distance(const HexMesh& mesh, const BoundaryModel& original,
-                                const std::vector<uint8_t>& level,
-                                const std::vector<uint8_t>& count);
+// The largest distance of a surface or curve node from the curve or surface it was on
+// (`original`: the model before any release), over the nodes counted (count: 1 per node; empty:
+// all) that were released (`released`) or kept their entity (not), in units of the model's cell
+// size. For the nodes that kept theirs it says how well relaxation holds them on the geometry.
+double largest_entity_distance(const HexMesh& mesh, const BoundaryModel& original,
+                               const std::vector<uint8_t>& level, bool released,
+                               const std::vector<uint8_t>& count);
 
 }  // namespace hexsmooth

@@ -293,9 +293,11 @@ void untangle_and_release(Rebuild& rebuild, const SmoothPlan& plan, const Parall
   int64_t released = 0;
   for (size_t n = 0; n < level.size(); ++n) released += level[n] && (owned.empty() || owned[n]);
   rep.released_nodes = global.count(released);
-  if (rep.released_nodes == 0) return;
+  if (!(original.cell_size > 0)) return;
   backend->download(mesh);
-  rep.release_distance = global.max(largest_release_distance(mesh, original, level, owned));
+  rep.held_distance = global.max(largest_entity_distance(mesh, original, level, false, owned));
+  if (rep.released_nodes == 0) return;
+  rep.release_distance = global.max(largest_entity_distance(mesh, original, level, true, owned));
   rep.released = std::move(level);
 }
 

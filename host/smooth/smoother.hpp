@@ -30,6 +30,9 @@ struct SmoothReport {
   std::vector<uint8_t> released;
   int64_t released_nodes = 0;
   double release_distance = 0;
+  // The largest distance of a surface or curve node that kept its entity from it, in cell sizes
+  // (-1: not measured, without a geometry).
+  double held_distance = -1;
 };
 
 // Called with one line of progress per pass ("laplace 12/200 ...").

@@ -44,6 +44,23 @@ TEST(Tessellate, SphereIsClosedAndMeshesAsItsSpec) {
                     .output);
   EXPECT_EQ(from_stl["inverted"].get<int>(), 0);
   EXPECT_NEAR(from_stl["min_js"].get<double>(), from_spec["min_js"].get<double>(), 0.05);
+  // Surface nodes relax onto the triangles, curve nodes onto their polylines.
+  EXPECT_LT(from_stl["boundary_distance_cells"].get<double>(), 1e-6) << from_stl.dump();
+  EXPECT_LT(from_spec["boundary_distance_cells"].get<double>(), 1e-6) << from_spec.dump();
+}
+
+// The bracket from its STL (sharp edges found by angle, patches, the curves' polylines) meshes
+// as well as from its spec: measured min Js 0.311 against 0.314 at 32 cells.
+TEST(Tessellate, BracketMeshesAsItsSpec) {
+  const std::string stl = tessellated("bracket", 64);
+  const std::string d = test::fresh_dir("tessellate_bracket_mesh");
+  const std::string opts = " --cells 32 --json --backend reference --grid-tries 1 -o " + d;
+  const auto from_stl = json_line(run_cli("mesh " + stl + opts + "/stl.vtk").output);
+  const auto from_spec =
+      json_line(run_cli("mesh " + example("bracket") + opts + "/spec.vtk").output);
+  EXPECT_EQ(from_stl["inverted"].get<int>(), 0);
+  EXPECT_NEAR(from_stl["min_js"].get<double>(), from_spec["min_js"].get<double>(), 0.05);
+  EXPECT_LT(from_stl["boundary_distance_cells"].get<double>(), 1e-6) << from_stl.dump();
 }
 
 // The bracket's sharp edges are edges of the triangles: the STL's curves lie where two of the

@@ -182,9 +182,13 @@ TEST(ImageRelease, DistancesAreFromTheNodesOwnInterface) {
   original.kind = {HS_KIND_SURFACE, HS_KIND_CURVE};
   original.sa = {between, between}, original.sb = {-1, top};
   const std::vector<uint8_t> level = {kToVolume, kToSurface};
-  EXPECT_NEAR(largest_release_distance(mesh, original, level, {1, 0}), 0.5, 1e-6);
+  EXPECT_NEAR(largest_entity_distance(mesh, original, level, true, {1, 0}), 0.5, 1e-6);
   // The curve x = 6, z = 12: (0.2, 0.4) away.
-  EXPECT_NEAR(largest_release_distance(mesh, original, level, {0, 1}), std::sqrt(0.2), 1e-6);
+  EXPECT_NEAR(largest_entity_distance(mesh, original, level, true, {0, 1}), std::sqrt(0.2), 1e-6);
+  // Had the surface node kept its entity, it would count among the held ones instead.
+  const std::vector<uint8_t> held = {kNotReleased, kToSurface};
+  EXPECT_NEAR(largest_entity_distance(mesh, original, held, false, {}), 0.5, 1e-6);
+  EXPECT_NEAR(largest_entity_distance(mesh, original, held, true, {}), std::sqrt(0.2), 1e-6);
 }
 
 // Faces of the mesh's hexes, by their sorted nodes: how many hexes and of which blocks.
