@@ -7,7 +7,8 @@
 # empty), STLS (the surfaces; default: the sphere and torus tessellated from examples/ at 64 cells,
 # tests/data/stl/*.stl and ../shared/data/stl/gears.stl where it exists).
 # Per surface and cell count, one line: hexsmooth's exit status, hexes, min/mean Js, inverted,
-# seconds, meshed volume against the STL's; automesh's (--uniform at hexsmooth's cell size) hexes,
+# seconds, meshed volume against the STL's, the grid placement kept, the nodes released and the
+# largest distance of a surface or curve node that kept its entity from it (cells); automesh's (--uniform at hexsmooth's cell size) hexes,
 # min/mean Js, inverted, seconds. Both tools' meshes are measured by `hexsmooth quality --json`.
 set -uo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -31,8 +32,8 @@ try:
 except Exception:
     print('- - - -')"
 }
-printf '%-30s %5s | %4s %7s %7s %7s %5s %7s %8s | %7s %7s %7s %5s %7s\n' surface cells exit hexes \
-  min mean inv seconds vol_err am_hexes am_min am_mean am_inv am_s
+printf '%-30s %5s | %4s %7s %7s %7s %5s %7s %8s %5s %5s %8s | %7s %7s %7s %5s %7s\n' surface cells \
+  exit hexes min mean inv seconds vol_err place freed on_geom am_hexes am_min am_mean am_inv am_s
 for f in $STLS; do
   name=$(basename "$f" .stl)
   for c in "${cells[@]}"; do
@@ -63,7 +64,11 @@ try:
     print('%+.2f%%' % (100 * (v / float('$stl_volume') - 1)))
 except Exception:
     print('-')")
-    h=$(python3 -c "import json; print(json.load(open('$work/hs.json'))['cell_size'])" 2>/dev/null)
+    read -r h place freed on_geom <<<"$(python3 -c "
+import json
+d = json.load(open('$work/hs.json'))
+print(d['cell_size'], d['grid_placement'], d['released_nodes'], '%.1e' % d['boundary_distance_cells'])" \
+      2>/dev/null)"
     amr="- - - - -"
     if [ -x "$am" ] && [ -n "$h" ]; then
       t2=$(seconds)
@@ -73,8 +78,9 @@ except Exception:
       amr="$ahex $amin $amean $ainv $(python3 -c "print('%.2f' % ($t3 - $t2))")"
       rm -f "$work/am.exo"
     fi
-    printf '%-30s %5s | %4s %7s %7s %7s %5s %7s %8s | %7s %7s %7s %5s %7s\n' "$name" "$c" "$rc" \
-      "$hhex" "$hmin" "$hmean" "$hinv" "$(python3 -c "print('%.2f' % ($t1 - $t0))")" "$vol_err" $amr
+    printf '%-30s %5s | %4s %7s %7s %7s %5s %7s %8s %5s %5s %8s | %7s %7s %7s %5s %7s\n' "$name" \
+      "$c" "$rc" "$hhex" "$hmin" "$hmean" "$hinv" "$(python3 -c "print('%.2f' % ($t1 - $t0))")" \
+      "$vol_err" "${place:--}" "${freed:--}" "${on_geom:--}" $amr
     rm -f "$work/hs.vtk" "$work/hs.csv"
   done
 done

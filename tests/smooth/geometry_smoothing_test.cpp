@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "generate/hex_generator.hpp"
+#include "geometry/triangle_surface.hpp"
+#include "io/stl_reader.hpp"
 #include "quality/quality.hpp"
 #include "smooth/smoother.hpp"
 #include "test_support.hpp"
@@ -123,6 +125,27 @@ INSTANTIATE_TEST_SUITE_P(Examples, GeometrySmoothing,
                            std::replace(n.begin(), n.end(), ':', '_');
                            return n;
                          });
+
+// An STL part's vertex nodes sit exactly on its feature vertices (corners where three or more
+// patches meet), and smoothing leaves them there: a real CAD part (tests/data/stl) with 60-odd.
+TEST(StlVertexNodes, SitOnTheSurfacesFeatureVertices) {
+  const std::string stl = std::string(HEXSMOOTH_SOURCE_DIR) + "/tests/data/stl/example016.stl";
+  const TriangleSurface surface(read_stl(stl));
+  std::vector<std::array<double, 3>> corners;
+  for (const FeatureVertex& v : surface.feature_vertices()) {
+    const double* p = surface.vertices().data() + 3 * v.vertex;
+    corners.push_back({p[0], p[1], p[2]});
+  }
+  const Smoothed s = smooth_example("stl:example016", 20, BackendKind::kReference);
+  int vertex_nodes = 0;
+  for (int32_t n = 0; n < s.after.mesh.num_nodes(); ++n) {
+    if (s.after.kind[n] != NodeKind::kVertex) continue;
+    ++vertex_nodes;
+    const std::array<double, 3> p = {s.after.mesh.x[n], s.after.mesh.y[n], s.after.mesh.z[n]};
+    EXPECT_NE(std::find(corners.begin(), corners.end(), p), corners.end()) << "node " << n;
+  }
+  EXPECT_GT(vertex_nodes, 20);
+}
 
 // The full procedure on every example: no inverted hex and min Js >= 0.2 at 16 cells, >= 0.3 from
 // 32 cells on (measured minimum 0.314, bracket at 32; 0.52 at 64).
