@@ -5,6 +5,7 @@
 
 extern "C" {
 #include "common/boundary_ops.h"
+#include "common/node_ops.h"
 }
 
 namespace hexsmooth {
@@ -64,27 +65,81 @@ double distance(const double a[3], const double b[3]) {
   return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
 }
 
-// How far p is from the curve or surface the node was on: the distance to its projection there.
-// An image's entity is measured as the zero set of its fields' differences where that projection
-// converges: the restricted one may slide on to other interfaces, or stop part way where it fails.
-double distance_from_entity(const hs_geometry& g, const BoundaryModel& original, int32_t n,
-                            const double p[3]) {
+// Where node n at p belongs on the curve or surface it was on (`original`): its projection there.
+// An image's entity is the zero set of its fields' differences where that projection converges:
+// the restricted one may slide on to other interfaces, or stop part way where it fails.
+void entity_point(const hs_geometry& g, const BoundaryModel& original, int32_t n, const double p[3],
+                  double q[3]) {
   const int kind = original.kind[n];
-  double q[3] = {p[0], p[1], p[2]};
+  q[0] = p[0], q[1] = p[1], q[2] = p[2];
   const hs_projection_rule rule = hs_relax_rule(original.cell_size);
   const int ids[2] = {original.sa[n], original.sb[n]};
   const int m = kind == HS_KIND_CURVE ? 2 : 1;
-  if (g.kind == HS_GEOMETRY_LABELS && hs_project_face_functions(&g, ids, m, rule, q))
-    return distance(p, q);
+  if (g.kind == HS_GEOMETRY_LABELS && hs_project_face_functions(&g, ids, m, rule, q)) return;
   q[0] = p[0], q[1] = p[1], q[2] = p[2];
   if (kind == HS_KIND_CURVE)
     hs_geometry_project(&g, ids, 2, rule, q);
   else
     hs_geometry_relax_surface(&g, original.sa[n], rule, q);
+}
+
+// How far p is from the curve or surface the node was on: the distance to its projection there.
+double distance_from_entity(const hs_geometry& g, const BoundaryModel& original, int32_t n,
+                            const double p[3]) {
+  double q[3];
+  entity_point(g, original, n, p, q);
   return distance(p, q);
 }
 
+// The smallest Js of the hexes around node n.
+double worst_hex_around(const HexMesh& mesh, const MeshAdjacency& adj, int32_t n) {
+  double worst = 1.0;
+  for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i)
+    worst = std::min(worst, hs_hex_js_at(mesh.x.data(), mesh.y.data(), mesh.z.data(),
+                                         mesh.hex_nodes.data(), adj.nh_hexes[i]));
+  return worst;
+}
+
+// Node n's step towards q (the whole way, else a half, a quarter, an eighth of it), the longest
+// that keeps the worst hex around it at least min(its worst now, floor); 0 when none does.
+// Leaves the node where it ends up and returns the fraction taken.
+double step_towards(HexMesh& mesh, const MeshAdjacency& adj, int32_t n, const double q[3],
+                    double floor) {
+  const double p[3] = {mesh.x[n], mesh.y[n], mesh.z[n]};
+  const double keep = std::min(worst_hex_around(mesh, adj, n), floor);
+  for (double t = 1.0; t >= 0.125; t *= 0.5) {
+    mesh.x[n] = t == 1.0 ? q[0] : p[0] + t * (q[0] - p[0]);
+    mesh.y[n] = t == 1.0 ? q[1] : p[1] + t * (q[1] - p[1]);
+    mesh.z[n] = t == 1.0 ? q[2] : p[2] + t * (q[2] - p[2]);
+    if (worst_hex_around(mesh, adj, n) >= keep) return t;
+  }
+  mesh.x[n] = p[0], mesh.y[n] = p[1], mesh.z[n] = p[2];
+  return 0.0;
+}
+
 }  // namespace
+
+int64_t return_released_nodes(HexMesh& mesh, const MeshAdjacency& adj,
+                              const std::vector<std::vector<int32_t>>& colours,
+                              const BoundaryModel& original, std::vector<uint8_t>& level,
+                              double floor, const std::vector<uint8_t>& count,
+                              const ShareCoordinates& share) {
+  const hs_geometry g = original.geometry.view();
+  int64_t moved = 0;
+  for (const std::vector<int32_t>& colour : colours) {
+    for (int32_t n : colour) {
+      if (level[n] == kNotReleased || !(count.empty() || count[n])) continue;
+      const double p[3] = {mesh.x[n], mesh.y[n], mesh.z[n]};
+      double q[3];
+      entity_point(g, original, n, p, q);
+      const double t = step_towards(mesh, adj, n, q, floor);
+      moved += t > 0;
+      if (t == 1.0) level[n] = kNotReleased;
+    }
+    if (share) share(mesh);  // the next colour's checks see this one's moves on every rank
+  }
+  return moved;
+}
 
 double largest_entity_distance(const HexMesh& mesh, const BoundaryModel& original,
                                const std::vector<uint8_t>& level, bool released,

@@ -23,7 +23,7 @@ struct SmoothOptions {
   int size_factor = -1;     // 1: S_f (eq. 4) in the optimization objective, 0: not; -1: method's
   double eps_rel = 1e-6;    // gradient offset relative to the node's mean edge length
   bool surface_opt = true;  // optimize surface/curve nodes in their tangent space (with a geometry)
-  double laplace_tol = 1e-4;  // smart Laplacian stops when no node moves further (relative)
+  double laplace_tol = 1e-4;   // smart Laplacian stops when no node moves further (relative)
   bool laplace_retry = false;  // guarded: every block tries plain, guarded, smart (SmoothPlan)
 
   // The plan these options give (SmoothPlan::from).

@@ -254,6 +254,44 @@ void untangle_then_optimize(Rebuild& rebuild, const SmoothPlan& plan, const Boun
   }
 }
 
+// Passes of return_released_nodes after the untangling, until one moves nothing.
+constexpr int kReturnPasses = 8;
+// Returning nodes may lower a hex's Js to the mesh's minimum before it or to this, whichever is
+// higher, never further (and never a hex already below that).
+constexpr double kReturnFloor = 0.3;
+
+// The released nodes step back towards their entities where the mesh allows (on the host, on
+// the mesh downloaded from the backend: a few hundred nodes). Colour by colour as the smart
+// passes go, with true colours even where the plan has none (the paper's method), so that each
+// node's check sees the final positions of the nodes of its hexes.
+void return_released(Rebuild& rebuild, const SmoothPlan& plan, double min_js,
+                     const BoundaryModel& original, std::vector<uint8_t>& level,
+                     const Global& global, const ProgressFn& progress, SmoothReport& rep) {
+  const auto t0 = Clock::now();
+  const ParallelSetup* par = rebuild.par;
+  const std::vector<std::vector<int32_t>> own_colours =
+      plan.colour_sub_passes ? std::vector<std::vector<int32_t>>{}
+      : par ? colour_free_nodes(rebuild.mesh, rebuild.adj, par->owned_node, *par->exchange)
+            : colour_free_nodes(rebuild.mesh, rebuild.adj);
+  const auto& colours = plan.colour_sub_passes ? rebuild.colours : own_colours;
+  ShareCoordinates share;
+  if (spread_over_ranks(par)) share = [par](HexMesh& m) { par->exchange->exchange(m.x, m.y, m.z); };
+  const std::vector<uint8_t> owned = par ? par->owned_node : std::vector<uint8_t>{};
+  PhaseReport phase{"return"};
+  for (int pass = 1; pass <= kReturnPasses; ++pass) {
+    const int64_t moved =
+        global.count(return_released_nodes(rebuild.mesh, rebuild.adj, colours, original, level,
+                                           std::max(min_js, kReturnFloor), owned, share));
+    phase.passes = pass, phase.moves += moved;
+    if (progress)
+      progress("return pass " + std::to_string(pass) + ": " + std::to_string(moved) +
+               " released nodes stepped back towards their entity");
+    if (moved == 0) break;
+  }
+  phase.seconds = seconds_since(t0);
+  rep.phases.push_back(phase);
+}
+
 // After the optimization, while hexes stay inverted (a generated mesh: or below the untangling
 // margin): untangle, and where the model lets go
 // (releasable), release the constraints of their nodes one level more each round
@@ -290,11 +328,17 @@ void untangle_and_release(Rebuild& rebuild, const SmoothPlan& plan, const Parall
     untangle_then_optimize(rebuild, plan, model, global, progress, phase);
   }
   if (phase.passes > 0) rep.phases.push_back(phase);
-  int64_t released = 0;
-  for (size_t n = 0; n < level.size(); ++n) released += level[n] && (owned.empty() || owned[n]);
-  rep.released_nodes = global.count(released);
-  if (!(original.cell_size > 0)) return;
   backend->download(mesh);
+  if (!(original.cell_size > 0)) return;
+  const auto released_now = [&] {
+    int64_t released = 0;
+    for (size_t n = 0; n < level.size(); ++n) released += level[n] && (owned.empty() || owned[n]);
+    return global.count(released);
+  };
+  if (released_now() > 0)
+    return_released(rebuild, plan, global.quality(backend->quality_stats()).min_js, original, level,
+                    global, progress, rep);
+  rep.released_nodes = released_now();
   rep.held_distance = global.max(largest_entity_distance(mesh, original, level, false, owned));
   if (rep.released_nodes == 0) return;
   rep.release_distance = global.max(largest_entity_distance(mesh, original, level, true, owned));
@@ -338,9 +382,7 @@ SmoothReport smooth_mesh(HexMesh& mesh, const SmoothPlan& plan, const ProgressFn
   }
   rep.phases.push_back(optimize_phase(*backend, plan, boundary_nodes, global, progress));
   Rebuild rebuild{mesh, adj, par, colours, choice, backend};
-  untangle_and_release(rebuild, plan, par, global, progress, working, rep);
-
-  backend->download(mesh);
+  untangle_and_release(rebuild, plan, par, global, progress, working, rep);  // downloads mesh
   rep.guards_intact = backend->guards_intact();
   return rep;
 }

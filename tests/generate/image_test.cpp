@@ -191,6 +191,52 @@ TEST(ImageRelease, DistancesAreFromTheNodesOwnInterface) {
   EXPECT_NEAR(largest_entity_distance(mesh, original, held, true, {}), std::sqrt(0.2), 1e-6);
 }
 
+// One hex of the box [x0, x1] x [5, 6] x [5, 6], VTK order; node 1 is (x1, 5, 5).
+HexMesh box_hex(double x0, double x1) {
+  HexMesh m;
+  for (int c = 0; c < 8; ++c) {
+    const int i = (c == 1 || c == 2 || c == 5 || c == 6),
+              j = (c == 2 || c == 3 || c == 6 || c == 7);
+    m.x.push_back(i ? x1 : x0), m.y.push_back(5.0 + j), m.z.push_back(5.0 + (c >= 4));
+  }
+  m.hex_nodes = {0, 1, 2, 3, 4, 5, 6, 7};
+  m.node_gid = {0, 1, 2, 3, 4, 5, 6, 7}, m.hex_gid = {0};
+  m.fixed.assign(8, 0);
+  return m;
+}
+
+TEST(ImageRelease, ReleasedNodesReturnWhereTheMeshAllows) {
+  const LabelVolume v = test::phantom(12, [](double x, double, double) { return x < 6 ? 1 : 2; });
+  const Geometry g = image_geometry(v, {});
+  BoundaryModel original;
+  original.geometry = g.buffers;
+  original.cell_size = 1.0;
+  original.kind.assign(8, HS_KIND_VOLUME), original.sa.assign(8, -1), original.sb.assign(8, -1);
+  original.kind[1] = HS_KIND_SURFACE, original.sa[1] = g.image->surface(0, 1);  // x = 6
+  const std::vector<std::vector<int32_t>> colours = {{1}};
+  // Node 1 left the interface x = 6 for x = 6.5; all the way back keeps the hex a box.
+  HexMesh near = box_hex(5.0, 6.0);
+  near.x[1] = 6.5;
+  std::vector<uint8_t> level(8, kNotReleased);
+  level[1] = kToVolume;
+  EXPECT_EQ(return_released_nodes(near, MeshAdjacency::build(near), colours, original, level, 0.3,
+                                  {}, {}),
+            1);
+  EXPECT_NEAR(near.x[1], 6.0, 1e-6);
+  EXPECT_EQ(level[1], kNotReleased);
+  // In the box [6.1, 6.5] the way back would invert the hex: half of it, and still released.
+  HexMesh thin = box_hex(6.1, 6.5);
+  level[1] = kToVolume;
+  const MeshAdjacency adj = MeshAdjacency::build(thin);
+  EXPECT_EQ(return_released_nodes(thin, adj, colours, original, level, 0.3, {}, {}), 1);
+  EXPECT_NEAR(thin.x[1], 6.25, 1e-6);
+  EXPECT_EQ(level[1], kToVolume);
+  // A floor of 1 lets no hex below its Js of 1: no step is taken.
+  thin = box_hex(6.1, 6.5);
+  EXPECT_EQ(return_released_nodes(thin, adj, colours, original, level, 1.0, {}, {}), 0);
+  EXPECT_EQ(thin.x[1], 6.5);
+}
+
 // Faces of the mesh's hexes, by their sorted nodes: how many hexes and of which blocks.
 std::map<std::array<int32_t, 4>, std::vector<int32_t>> faces_of(const HexMesh& m) {
   std::map<std::array<int32_t, 4>, std::vector<int32_t>> faces;
