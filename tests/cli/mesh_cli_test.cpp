@@ -79,6 +79,8 @@ TEST(MeshCli, InvertedHexesReleaseConstraintsAndAreReported) {
   const auto j = json_line(r.output);
   EXPECT_GT(j["released_nodes"].get<int64_t>(), 0) << r.output;
   EXPECT_GT(j["release_distance_cells"].get<double>(), 0) << r.output;
+  // The nodes that kept their curve or surface are on it.
+  EXPECT_LT(j["boundary_distance_cells"].get<double>(), 1e-6) << r.output;
   EXPECT_EQ(r.exit_code, j["passed"].get<bool>() ? 0 : 3) << r.output;
   std::ifstream in(d + "/out.vtu");
   const std::string vtu((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
