@@ -91,27 +91,32 @@ double distance_from_entity(const hs_geometry& g, const BoundaryModel& original,
   return distance(p, q);
 }
 
-// The smallest Js of the hexes around node n.
-double worst_hex_around(const HexMesh& mesh, const MeshAdjacency& adj, int32_t n) {
-  double worst = 1.0;
+// The Js of each hex around node n, in the order of its hex list.
+void hexes_around(const HexMesh& mesh, const MeshAdjacency& adj, int32_t n,
+                  std::vector<double>& js) {
+  js.clear();
   for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i)
-    worst = std::min(worst, hs_hex_js_at(mesh.x.data(), mesh.y.data(), mesh.z.data(),
-                                         mesh.hex_nodes.data(), adj.nh_hexes[i]));
-  return worst;
+    js.push_back(hs_hex_js_at(mesh.x.data(), mesh.y.data(), mesh.z.data(), mesh.hex_nodes.data(),
+                              adj.nh_hexes[i]));
 }
 
-// Node n's step towards q (the whole way, else a half, a quarter, an eighth of it), the longest
-// that keeps the worst hex around it at least min(its worst now, floor); 0 when none does.
-// Leaves the node where it ends up and returns the fraction taken.
+// Node n's step towards q (the whole way, else a half, a quarter, an eighth of it; the whole way
+// only where `whole_only`), the longest that keeps each hex around it at least min(its Js now,
+// floor); 0 when none does. Leaves the node where it ends up and returns the fraction taken.
 double step_towards(HexMesh& mesh, const MeshAdjacency& adj, int32_t n, const double q[3],
-                    double floor) {
+                    double floor, bool whole_only) {
   const double p[3] = {mesh.x[n], mesh.y[n], mesh.z[n]};
-  const double keep = std::min(worst_hex_around(mesh, adj, n), floor);
-  for (double t = 1.0; t >= 0.125; t *= 0.5) {
+  std::vector<double> before, after;
+  hexes_around(mesh, adj, n, before);
+  for (double& js : before) js = std::min(js, floor);
+  for (double t = 1.0; t >= (whole_only ? 1.0 : 0.125); t *= 0.5) {
     mesh.x[n] = t == 1.0 ? q[0] : p[0] + t * (q[0] - p[0]);
     mesh.y[n] = t == 1.0 ? q[1] : p[1] + t * (q[1] - p[1]);
     mesh.z[n] = t == 1.0 ? q[2] : p[2] + t * (q[2] - p[2]);
-    if (worst_hex_around(mesh, adj, n) >= keep) return t;
+    hexes_around(mesh, adj, n, after);
+    bool kept = true;
+    for (size_t i = 0; i < after.size(); ++i) kept = kept && after[i] >= before[i];
+    if (kept) return t;
   }
   mesh.x[n] = p[0], mesh.y[n] = p[1], mesh.z[n] = p[2];
   return 0.0;
@@ -132,7 +137,9 @@ int64_t return_released_nodes(HexMesh& mesh, const MeshAdjacency& adj,
       const double p[3] = {mesh.x[n], mesh.y[n], mesh.z[n]};
       double q[3];
       entity_point(g, original, n, p, q);
-      const double t = step_towards(mesh, adj, n, q, floor);
+      // A curve node released to its surface is on that surface: a part step towards the curve
+      // would take it off it (a chord), so it goes the whole way or stays.
+      const double t = step_towards(mesh, adj, n, q, floor, level[n] == kToSurface);
       moved += t > 0;
       if (t == 1.0) level[n] = kNotReleased;
     }

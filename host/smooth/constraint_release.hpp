@@ -47,12 +47,13 @@ int64_t apply_release(const std::vector<uint8_t>& flags, int round, const HexMes
 
 // One pass that returns released nodes towards the curve or surface they were on (`original`),
 // where the mesh allows: colour by colour (`colours`: no two nodes of a hex share one, so each
-// node's check sees its neighbours' final positions), each released node counted (count: 1 per
-// node; empty: all) steps towards its projection there, the whole way or a half, a quarter or an
-// eighth of it, the longest step that keeps the worst hex around it at least min(its worst
-// before, floor). A node that gets the whole way is back on its entity: its level becomes
-// kNotReleased. `share` gives ghosts their owners' coordinates after each colour (empty: one
-// rank). Returns how many counted nodes moved.
+// node's check sees the positions its neighbours have after the colours before it), each
+// released node counted (count: 1 per node; empty: all) steps towards its projection there, the
+// whole way or a half, a quarter or an eighth of it (a curve node released to its surface: the
+// whole way only), the longest step that keeps each hex around it at least min(its Js before,
+// floor). So no hex gets worse below the floor and none inverts. A node that gets the whole way
+// is back on its entity: its level becomes kNotReleased. `share` gives ghosts their owners'
+// coordinates after each colour (empty: one rank). Returns how many counted nodes moved.
 using ShareCoordinates = std::function<void(HexMesh&)>;
 int64_t return_released_nodes(HexMesh& mesh, const MeshAdjacency& adj,
                               const std::vector<std::vector<int32_t>>& colours,

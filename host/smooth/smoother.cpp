@@ -256,23 +256,24 @@ void untangle_then_optimize(Rebuild& rebuild, const SmoothPlan& plan, const Boun
 
 // Passes of return_released_nodes after the untangling, until one moves nothing.
 constexpr int kReturnPasses = 8;
-// Returning nodes may lower a hex's Js to the mesh's minimum before it or to this, whichever is
-// higher, never further (and never a hex already below that).
+// Returning nodes may lower a hex's Js down to the mesh's minimum before it or to this, whichever
+// is higher, never further, and never a hex already below that.
 constexpr double kReturnFloor = 0.3;
 
 // The released nodes step back towards their entities where the mesh allows (on the host, on
 // the mesh downloaded from the backend: a few hundred nodes). Colour by colour as the smart
 // passes go, with true colours even where the plan has none (the paper's method), so that each
-// node's check sees the final positions of the nodes of its hexes.
+// node's check sees its hexes' other nodes where they are.
 void return_released(Rebuild& rebuild, const SmoothPlan& plan, double min_js,
                      const BoundaryModel& original, std::vector<uint8_t>& level,
                      const Global& global, const ProgressFn& progress, SmoothReport& rep) {
   const auto t0 = Clock::now();
   const ParallelSetup* par = rebuild.par;
+  SmoothPlan coloured = plan;
+  coloured.colour_sub_passes = true;
   const std::vector<std::vector<int32_t>> own_colours =
       plan.colour_sub_passes ? std::vector<std::vector<int32_t>>{}
-      : par ? colour_free_nodes(rebuild.mesh, rebuild.adj, par->owned_node, *par->exchange)
-            : colour_free_nodes(rebuild.mesh, rebuild.adj);
+                             : free_node_colours(rebuild.mesh, rebuild.adj, coloured, par);
   const auto& colours = plan.colour_sub_passes ? rebuild.colours : own_colours;
   ShareCoordinates share;
   if (spread_over_ranks(par)) share = [par](HexMesh& m) { par->exchange->exchange(m.x, m.y, m.z); };
@@ -329,17 +330,20 @@ void untangle_and_release(Rebuild& rebuild, const SmoothPlan& plan, const Parall
   }
   if (phase.passes > 0) rep.phases.push_back(phase);
   backend->download(mesh);
-  if (!(original.cell_size > 0)) return;
   const auto released_now = [&] {
     int64_t released = 0;
     for (size_t n = 0; n < level.size(); ++n) released += level[n] && (owned.empty() || owned[n]);
     return global.count(released);
   };
-  if (released_now() > 0)
+  rep.released_nodes = released_now();
+  const bool scaled = original.cell_size > 0;  // distances have a scale to be measured in
+  if (scaled && rep.released_nodes > 0) {
     return_released(rebuild, plan, global.quality(backend->quality_stats()).min_js, original, level,
                     global, progress, rep);
-  rep.released_nodes = released_now();
-  rep.held_distance = global.max(largest_entity_distance(mesh, original, level, false, owned));
+    rep.released_nodes = released_now();
+  }
+  if (scaled)
+    rep.held_distance = global.max(largest_entity_distance(mesh, original, level, false, owned));
   if (rep.released_nodes == 0) return;
   rep.release_distance = global.max(largest_entity_distance(mesh, original, level, true, owned));
   rep.released = std::move(level);
