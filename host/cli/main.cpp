@@ -107,7 +107,9 @@ void add_mesh(CLI::App& app, MeshArgs& a) {
       ->check(CLI::Range(-1.0, 1.0));
   cmd->add_option("--grid-tries", a.grid_tries,
                   "Grid placements tried in turn until the mesh meets the bar: centred on the "
-                  "part, then shifted by fractions of a cell (1: centred only)")
+                  "part, then shifted by fractions of a cell (1: centred only); an image: meshed "
+                  "again with the voxels near the hexes below the bar relabelled to the most "
+                  "common label around them")
       ->capture_default_str()
       ->check(CLI::Range(1, kGridPlacements));
   const CLI::Option* shift =

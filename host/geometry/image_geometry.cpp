@@ -144,8 +144,10 @@ void append_surface_table(const LabelImage& im, std::vector<int32_t>& ints) {
   for (int a = 0; a < im.slots; ++a)
     for (int b = 0; b < im.slots + 6; ++b) {
       int s = -1;
-      if (a < im.materials()) s = im.surface(a, b);
-      else if (b < im.materials()) s = im.surface(b, a);  // the void's row
+      if (a < im.materials())
+        s = im.surface(a, b);
+      else if (b < im.materials())
+        s = im.surface(b, a);  // the void's row
       ints.push_back(s);
     }
 }
@@ -163,8 +165,9 @@ void append_slot_lists(const LabelImage& im, const Voxels& vox, std::vector<int3
       for (int i = 0; i < vox.n[0]; ++i) {
         const int32_t s = im.slot[vox.at(i, j, k)];
         const int slot = s >= 0 ? s : im.void_slot;
-        auto& present = in_block[size_t(i / HS_LABEL_BLOCK +
-                                        nb[0] * (j / HS_LABEL_BLOCK + int64_t(nb[1]) * (k / HS_LABEL_BLOCK)))];
+        auto& present =
+            in_block[size_t(i / HS_LABEL_BLOCK +
+                            nb[0] * (j / HS_LABEL_BLOCK + int64_t(nb[1]) * (k / HS_LABEL_BLOCK)))];
         if (present.empty()) present.assign(size_t(im.slots), 0);
         present[size_t(slot)] = 1;
       }
@@ -259,7 +262,8 @@ Geometry image_geometry(const LabelVolume& v, const ImageOptions& o) {
   const Voxels vox{{v.nx, v.ny, v.nz}};
   std::copy(vox.n, vox.n + 3, im->n);
   im->voxel = o.voxel_size;
-  for (int a = 0; a < 3; ++a) im->lo[a] = o.origin[a], im->hi[a] = o.origin[a] + vox.n[a] * o.voxel_size;
+  for (int a = 0; a < 3; ++a)
+    im->lo[a] = o.origin[a], im->hi[a] = o.origin[a] + vox.n[a] * o.voxel_size;
 
   std::vector<int32_t> value = v.labels;
   for (int32_t& l : value)  // the void as one value, so islands of it merge too
@@ -321,6 +325,59 @@ Geometry image_geometry(const LabelVolume& v, const ImageOptions& o) {
   g.report = buf;
   g.image = std::move(im);
   return g;
+}
+
+namespace {
+
+// The most common label of voxel (i, j, k)'s 3x3x3 neighbourhood inside the image; a tie keeps the
+// voxel's own where it is among them, else takes the smallest.
+int32_t majority_label(const LabelVolume& v, const Voxels& vox, int i, int j, int k) {
+  std::map<int32_t, int> count;
+  for (int c = std::max(k - 1, 0); c <= std::min(k + 1, v.nz - 1); ++c)
+    for (int b = std::max(j - 1, 0); b <= std::min(j + 1, v.ny - 1); ++b)
+      for (int a = std::max(i - 1, 0); a <= std::min(i + 1, v.nx - 1); ++a)
+        ++count[v.labels[size_t(vox.at(a, b, c))]];
+  const int32_t own = v.labels[size_t(vox.at(i, j, k))];
+  int32_t best = own;
+  for (const auto& [label, n] : count)  // increasing labels: the first of the most common
+    if (n > count[best]) best = label;
+  return best;
+}
+
+}  // namespace
+
+std::vector<VoxelChange> majority_changes(const LabelVolume& v, const ImageOptions& o,
+                                          const std::vector<std::array<double, 3>>& points,
+                                          int radius) {
+  const Voxels vox{{v.nx, v.ny, v.nz}};
+  std::vector<int64_t> near;
+  for (const auto& p : points) {
+    int at[3];
+    bool inside = true;
+    for (int a = 0; a < 3; ++a) {
+      const double f = std::floor((p[a] - o.origin[a]) / o.voxel_size);
+      inside = inside && f >= 0 && f < vox.n[a];
+      at[a] = inside ? int(f) : 0;
+    }
+    if (!inside) continue;
+    for (int k = std::max(at[2] - radius, 0); k <= std::min(at[2] + radius, v.nz - 1); ++k)
+      for (int j = std::max(at[1] - radius, 0); j <= std::min(at[1] + radius, v.ny - 1); ++j)
+        for (int i = std::max(at[0] - radius, 0); i <= std::min(at[0] + radius, v.nx - 1); ++i)
+          near.push_back(vox.at(i, j, k));
+  }
+  std::sort(near.begin(), near.end());
+  near.erase(std::unique(near.begin(), near.end()), near.end());
+  std::vector<VoxelChange> changes;
+  for (int64_t c : near) {
+    const int i = int(c % v.nx), j = int(c / v.nx % v.ny), k = int(c / (int64_t(v.nx) * v.ny));
+    const int32_t to = majority_label(v, vox, i, j, k);
+    if (to != v.labels[size_t(c)]) changes.push_back({c, v.labels[size_t(c)], to});
+  }
+  return changes;
+}
+
+void apply_changes(const std::vector<VoxelChange>& changes, bool undo, LabelVolume& v) {
+  for (const VoxelChange& c : changes) v.labels[size_t(c.voxel)] = undo ? c.from : c.to;
 }
 
 }  // namespace hexsmooth

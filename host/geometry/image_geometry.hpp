@@ -15,7 +15,6 @@
 
 namespace hexsmooth {
 
-
 // What generation reads of an image beside the kernels' buffers.
 struct LabelImage {
   static constexpr int kVoid = -1, kOutside = -2;  // region_at's answers beside a material slot
@@ -47,5 +46,23 @@ bool between_materials(const Geometry& g, int surface);
 // removed), a voxel size or origin that is not finite and positive, more lattice memory than a
 // run may use.
 Geometry image_geometry(const LabelVolume& volume, const ImageOptions& options);
+
+// One voxel's new label, with its old one so that the change can be undone.
+struct VoxelChange {
+  int64_t voxel;  // i + nx * (j + ny * k)
+  int32_t from, to;
+};
+
+// Where a mesh of the image misses the quality bar: the voxels within `radius` voxels of each of
+// the points (the hexes' centres there, in the image's coordinates under `options`) whose label
+// is not the most common one of their 3x3x3 neighbourhood (themselves included, inside the image;
+// a tie keeps their own label where it is among the most common, else takes the smallest), each
+// with that label. All are taken from the labels as they are, in voxel order; points outside the
+// image add none.
+std::vector<VoxelChange> majority_changes(const LabelVolume& volume, const ImageOptions& options,
+                                          const std::vector<std::array<double, 3>>& points,
+                                          int radius);
+// Makes the changes in `volume`, or undoes them.
+void apply_changes(const std::vector<VoxelChange>& changes, bool undo, LabelVolume& volume);
 
 }  // namespace hexsmooth

@@ -3,6 +3,7 @@
 // pillow layer on both sides, one block per label), and `hexsmooth mesh IMAGE.npy` end to end.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -118,6 +119,44 @@ TEST(ImageGeometry, VoxelsTakeTheMaterialOfTheLargestField) {
     EXPECT_EQ(slot_at(2, 6, k), 0) << k;
     EXPECT_EQ(slot_at(10, 6, k), 1) << k;
   }
+}
+
+TEST(ImageGeometry, MajorityChangesSmoothTheVoxelsNearThePointsOnly) {
+  // 7 x 5 x 5 of label 1 with two odd voxels: label 2 at (1, 2, 2) and label 3 at (5, 2, 2).
+  std::vector<int32_t> labels(7 * 5 * 5, 1);
+  auto at = [](int i, int j, int k) { return i + 7 * (j + 5 * k); };
+  labels[size_t(at(1, 2, 2))] = 2;
+  labels[size_t(at(5, 2, 2))] = 3;
+  LabelVolume v = tiny(labels, 7, 5, 5);
+  ImageOptions o;
+  o.voxel_size = 2, o.origin = {10, 0, 0};
+  // A point in voxel (1, 2, 2) (x in [12, 14)): only the odd voxel within one voxel changes.
+  const std::vector<VoxelChange> near_first = majority_changes(v, o, {{13.0, 5.0, 5.0}}, 1);
+  ASSERT_EQ(near_first.size(), 1u);
+  EXPECT_EQ(near_first[0].voxel, at(1, 2, 2));
+  EXPECT_EQ(near_first[0].from, 2);
+  EXPECT_EQ(near_first[0].to, 1);
+  // Outside the image: nothing; a radius reaching both: both, in voxel order.
+  EXPECT_TRUE(majority_changes(v, o, {{9.0, 5.0, 5.0}}, 1).empty());
+  const std::vector<VoxelChange> both = majority_changes(v, o, {{17.0, 5.0, 5.0}}, 2);
+  ASSERT_EQ(both.size(), 2u);
+  EXPECT_EQ(both[0].voxel, at(1, 2, 2));
+  EXPECT_EQ(both[1].voxel, at(5, 2, 2));
+  apply_changes(both, false, v);
+  EXPECT_EQ(std::count(v.labels.begin(), v.labels.end(), 1), 7 * 5 * 5);
+  apply_changes(both, true, v);
+  EXPECT_EQ(v.labels, labels);
+}
+
+TEST(ImageGeometry, AMajorityTieKeepsTheVoxelsOwnLabel) {
+  // 2 x 2 x 2: four voxels of 5 (z = 0) and four of 4 (z = 1): every voxel sees a tie.
+  LabelVolume v = tiny({5, 5, 5, 5, 4, 4, 4, 4}, 2, 2, 2);
+  EXPECT_TRUE(majority_changes(v, {}, {{0.5, 0.5, 0.5}}, 1).empty());
+  // One 4 turned 6: the 5s keep theirs (4 of 8), the 4s (3 of 8) take 5; the 6 takes 5 too.
+  v.labels[7] = 6;
+  const std::vector<VoxelChange> c = majority_changes(v, {}, {{0.5, 0.5, 0.5}}, 1);
+  ASSERT_EQ(c.size(), 4u);
+  for (const VoxelChange& change : c) EXPECT_EQ(change.to, 5) << change.voxel;
 }
 
 TEST(ImageGeometry, ANodeTakenOffACurveStaysNearIt) {
@@ -361,6 +400,36 @@ TEST(ImageMesh, OpenclWritesTheReferenceBytes) {
     ASSERT_EQ(r.exit_code, 0) << r.output;
   }
   EXPECT_EQ(test::slurp(d + "/reference.vtk"), test::slurp(d + "/opencl.vtk"));
+}
+
+// Where a mesh misses the bar the voxels near its hexes below it take their neighbourhood's most
+// common label and the image is meshed again (--grid-tries): ball_rod at 12 cells and a bar of
+// 0.5 misses on the image as read (min 0.457) and meets it after a few voxels changed.
+TEST(ImageMesh, AMissedBarRelabelsVoxelsNearItsHexesAndTriesAgain) {
+  const std::string d = test::fresh_dir("image_tries");
+  const std::string image = std::string(HEXSMOOTH_DATA_DIR) + "/images/ball_rod_30.npy";
+  const std::string common = "mesh " + image + " --cells 12 --min-quality 0.5 --json -o " + d;
+  const auto once = run_cli(common + "/once.vtk --grid-tries 1");
+  ASSERT_EQ(once.exit_code, 3) << once.output;
+  const auto j1 = json_line(once.output);
+  EXPECT_EQ(j1["relabelled_voxels"], 0);
+  EXPECT_LT(j1["min_js"].get<double>(), 0.5);
+
+  const auto tries = run_cli(common + "/tries.vtk");
+  ASSERT_EQ(tries.exit_code, 0) << tries.output;
+  const auto j = json_line(tries.output);
+  EXPECT_GT(j["grid_placement"].get<int>(), 1);
+  EXPECT_GT(j["relabelled_voxels"].get<int>(), 0);
+  EXPECT_GE(j["min_js"].get<double>(), 0.5);
+  EXPECT_NE(tries.output.find("image try 1 of 8 missed the bar"), std::string::npos);
+  const auto q = json_line(run_cli("quality " + d + "/tries.vtk --json").output);
+  EXPECT_EQ(q["hexes"], j["hexes"]);
+  EXPECT_EQ(q["min_js"], j["min_js"]);
+
+  // Two tries, both short of it: the better of the two is written.
+  const auto two = run_cli(common + "/two.vtk --grid-tries 2");
+  ASSERT_EQ(two.exit_code, 3) << two.output;
+  EXPECT_GE(json_line(two.output)["min_js"].get<double>(), j1["min_js"].get<double>());
 }
 
 TEST(ImageMesh, OriginAndVoxelSizePlaceTheMesh) {

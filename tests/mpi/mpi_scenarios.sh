@@ -26,7 +26,7 @@ list() {
     mesh-rimmed-hole-16-1x3x2 per-rank-bracket-np2 per-rank-bracket-np3 per-rank-bracket-np4 \
     per-rank-pave2.e-np3 merge-missing-piece hex_5_tangled-np11 node-in-no-hex failing-rank \
     bad-input smooth-three-blocks-np3 mesh-release-np3 mesh-stl-bunny-np2 mesh-stl-bunny-np4 \
-    mesh-image-np2 mesh-image-np3 mesh-image-np4 auto-global-count-np2 mesh-placements-np3 \
+    mesh-image-np2 mesh-image-np3 mesh-image-np4 mesh-image-tries-np3 auto-global-count-np2 mesh-placements-np3 \
     per-rank-best-placement-np3
 }
 
@@ -203,6 +203,11 @@ case $name in
       > "$work/bad.txt" 2>&1
     rc=$?
     [ $rc != 0 ] && grep -q "/nonexistent.vtk: cannot open file" "$work/bad.txt" || fail "exit $rc" ;;
+  mesh-image-tries-np3)  # the image as read misses the bar; rank 0's relabelled voxels, on all
+    image=$(dirname "$0")/../data/images/ball_rod_30.npy
+    serial mesh "$image" --cells 12 --min-quality 0.5 --backend reference
+    grep -Eq "image try [2-8] of 8: [1-9][0-9]* voxels" "$work/serial.txt" || fail "not met on a later try"
+    same_as_serial 3 mesh "$image" --cells 12 --min-quality 0.5 --backend opencl ;;
   mesh-image-np*)  # a labelled image (three blocks, interfaces on the device), generated per rank
     image=$(dirname "$0")/../data/images/ball_rod_30.npy
     serial mesh "$image" --cells 20 --backend reference
