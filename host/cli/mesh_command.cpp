@@ -140,14 +140,15 @@ void print_json(const Geometry& g, const GridSize& size, const RankRun& run, con
       "{\"geometry\": \"%s\", \"cells\": [%d, %d, %d], \"cell_size\": %.17g, \"hexes\": %lld, "
       "\"min_js\": %.17g, \"mean_js\": %.17g, \"inverted\": %lld, \"min_quality\": %.17g, "
       "\"below_min_quality\": %lld, \"passed\": %s, \"released_nodes\": %lld, "
-      "\"release_distance_cells\": %.6g, \"boundary_distance_cells\": %s, \"backend\": \"%s\", "
+      "\"release_distance_cells\": %.6g, \"boundary_distance_cells\": %s, "
+      "\"unmeasured_boundary_nodes\": %lld, \"backend\": \"%s\", "
       "\"backend_reason\": \"%s\", "
       "\"grid_placement\": %d, \"grid_shift\": [%.17g, %.17g, %.17g], "
       "\"relabelled_voxels\": %lld, \"seconds\": %.4f, \"worst\": [%s]}\n",
       g.name.c_str(), size.nx, size.ny, size.nz, size.h, (long long)run.after.hexes,
       run.after.min_js, run.after.mean_js, (long long)run.after.inverted, bar.min_quality,
       (long long)bar.below, bar.met() ? "true" : "false", (long long)run.report.released_nodes,
-      run.report.release_distance, held,
+      run.report.release_distance, held, (long long)run.report.unmeasured_nodes,
       run.report.backend.empty() ? "none" : run.report.backend.c_str(),
       run.report.backend_reason.c_str(), placement, shift[0], shift[1], shift[2],
       (long long)relabelled, seconds, worst.c_str());
@@ -157,8 +158,13 @@ void print_json(const Geometry& g, const GridSize& size, const RankRun& run, con
 // (within rounding of it where relaxation converged), then those released.
 void print_releases(const SmoothReport& rep) {
   if (rep.held_distance >= 0)
-    std::printf("on the geometry: surface and curve nodes within %.3g cells of their entity\n",
-                rep.held_distance);
+    std::printf("on the geometry: surface and curve nodes within %.3g cells of their entity%s\n",
+                rep.held_distance,
+                rep.unmeasured_nodes == 0
+                    ? ""
+                    : (" (" + std::to_string(rep.unmeasured_nodes) +
+                       " not measured: their projection onto it does not converge)")
+                          .c_str());
   if (rep.released_nodes == 0) return;
   std::printf(
       "constraint release: %lld nodes left their curve or surface (largest distance %.3g cells; "

@@ -65,30 +65,24 @@ double distance(const double a[3], const double b[3]) {
   return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
 }
 
-// Where node n at p belongs on the curve or surface it was on (`original`): its projection there.
-// An image's entity is the zero set of its fields' differences where that projection converges:
-// the restricted one may slide on to other interfaces, or stop part way where it fails.
-void entity_point(const hs_geometry& g, const BoundaryModel& original, int32_t n, const double p[3],
+// Where node n at p belongs on the curve or surface it was on (`original`): its projection there,
+// false (q = p) where the projection does not converge. An image's entity is the zero set of its
+// fields' differences where that projection converges, else the restricted one's (it may slide
+// on to other interfaces); where both fail the point they stopped at can be voxels away (a step
+// where a field is flat), nowhere a node belongs.
+bool entity_point(const hs_geometry& g, const BoundaryModel& original, int32_t n, const double p[3],
                   double q[3]) {
   const int kind = original.kind[n];
   q[0] = p[0], q[1] = p[1], q[2] = p[2];
   const hs_projection_rule rule = hs_relax_rule(original.cell_size);
   const int ids[2] = {original.sa[n], original.sb[n]};
   const int m = kind == HS_KIND_CURVE ? 2 : 1;
-  if (g.kind == HS_GEOMETRY_LABELS && hs_project_face_functions(&g, ids, m, rule, q)) return;
+  if (g.kind == HS_GEOMETRY_LABELS && hs_project_face_functions(&g, ids, m, rule, q)) return true;
   q[0] = p[0], q[1] = p[1], q[2] = p[2];
-  if (kind == HS_KIND_CURVE)
-    hs_geometry_project(&g, ids, 2, rule, q);
-  else
-    hs_geometry_relax_surface(&g, original.sa[n], rule, q);
-}
-
-// How far p is from the curve or surface the node was on: the distance to its projection there.
-double distance_from_entity(const hs_geometry& g, const BoundaryModel& original, int32_t n,
-                            const double p[3]) {
-  double q[3];
-  entity_point(g, original, n, p, q);
-  return distance(p, q);
+  const bool on = kind == HS_KIND_CURVE ? hs_geometry_project(&g, ids, 2, rule, q)
+                                        : hs_geometry_relax_surface(&g, original.sa[n], rule, q);
+  if (!on) q[0] = p[0], q[1] = p[1], q[2] = p[2];
+  return on;
 }
 
 // The Js of each hex around node n, in the order of its hex list.
@@ -136,7 +130,7 @@ int64_t return_released_nodes(HexMesh& mesh, const MeshAdjacency& adj,
       if (level[n] == kNotReleased || !(count.empty() || count[n])) continue;
       const double p[3] = {mesh.x[n], mesh.y[n], mesh.z[n]};
       double q[3];
-      entity_point(g, original, n, p, q);
+      if (!entity_point(g, original, n, p, q)) continue;  // no point to return to
       // A curve node released to its surface is on that surface: a part step towards the curve
       // would take it off it (a chord), so it goes the whole way or stays.
       const double t = step_towards(mesh, adj, n, q, floor, level[n] == kToSurface);
@@ -150,7 +144,7 @@ int64_t return_released_nodes(HexMesh& mesh, const MeshAdjacency& adj,
 
 double largest_entity_distance(const HexMesh& mesh, const BoundaryModel& original,
                                const std::vector<uint8_t>& level, bool released,
-                               const std::vector<uint8_t>& count) {
+                               const std::vector<uint8_t>& count, int64_t* unmeasured) {
   if (!(original.cell_size > 0)) return 0;
   const hs_geometry g = original.geometry.view();
   double worst = 0;
@@ -159,7 +153,11 @@ double largest_entity_distance(const HexMesh& mesh, const BoundaryModel& origina
     if (k != HS_KIND_SURFACE && k != HS_KIND_CURVE) continue;
     if ((level[n] != kNotReleased) != released || !(count.empty() || count[n])) continue;
     const double p[3] = {mesh.x[n], mesh.y[n], mesh.z[n]};
-    worst = std::max(worst, distance_from_entity(g, original, n, p));
+    double q[3];
+    if (entity_point(g, original, n, p, q))
+      worst = std::max(worst, distance(p, q));
+    else if (unmeasured)
+      ++*unmeasured;
   }
   return worst / original.cell_size;
 }

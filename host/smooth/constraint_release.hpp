@@ -51,9 +51,10 @@ int64_t apply_release(const std::vector<uint8_t>& flags, int round, const HexMes
 // released node counted (count: 1 per node; empty: all) steps towards its projection there, the
 // whole way or a half, a quarter or an eighth of it (a curve node released to its surface: the
 // whole way only), the longest step that keeps each hex around it at least min(its Js before,
-// floor). So no hex gets worse below the floor and none inverts. A node that gets the whole way
-// is back on its entity: its level becomes kNotReleased. `share` gives ghosts their owners'
-// coordinates after each colour (empty: one rank). Returns how many counted nodes moved.
+// floor); a node whose projection does not converge stays. So no hex gets worse below the floor and
+// none inverts. A node that gets the whole way is back on its entity: its level becomes
+// kNotReleased. `share` gives ghosts their owners' coordinates after each colour (empty: one rank).
+// Returns how many counted nodes moved.
 using ShareCoordinates = std::function<void(HexMesh&)>;
 int64_t return_released_nodes(HexMesh& mesh, const MeshAdjacency& adj,
                               const std::vector<std::vector<int32_t>>& colours,
@@ -65,8 +66,10 @@ int64_t return_released_nodes(HexMesh& mesh, const MeshAdjacency& adj,
 // (`original`: the model before any release), over the nodes counted (count: 1 per node; empty:
 // all) that were released (`released`) or kept their entity (not), in units of the model's cell
 // size. For the nodes that kept theirs it says how well relaxation holds them on the geometry.
+// A node whose projection onto its entity does not converge (an image's node where a field is
+// flat) is not measured: counted in *unmeasured where given.
 double largest_entity_distance(const HexMesh& mesh, const BoundaryModel& original,
                                const std::vector<uint8_t>& level, bool released,
-                               const std::vector<uint8_t>& count);
+                               const std::vector<uint8_t>& count, int64_t* unmeasured = nullptr);
 
 }  // namespace hexsmooth

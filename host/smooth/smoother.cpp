@@ -342,11 +342,15 @@ void untangle_and_release(Rebuild& rebuild, const SmoothPlan& plan, const Parall
                     global, progress, rep);
     rep.released_nodes = released_now();
   }
+  int64_t unmeasured = 0;
   if (scaled)
-    rep.held_distance = global.max(largest_entity_distance(mesh, original, level, false, owned));
-  if (rep.released_nodes == 0) return;
-  rep.release_distance = global.max(largest_entity_distance(mesh, original, level, true, owned));
-  rep.released = std::move(level);
+    rep.held_distance =
+        global.max(largest_entity_distance(mesh, original, level, false, owned, &unmeasured));
+  if (rep.released_nodes > 0)
+    rep.release_distance =
+        global.max(largest_entity_distance(mesh, original, level, true, owned, &unmeasured));
+  rep.unmeasured_nodes = global.count(unmeasured);
+  if (rep.released_nodes > 0) rep.released = std::move(level);
 }
 
 }  // namespace

@@ -77,7 +77,9 @@ void expect_all_variants_agree(const Case& c) {
       const PhaseReport &a = r.report.phases[i], &b = full.report.phases[i];
       EXPECT_EQ(a.passes, b.passes) << v.name << " " << b.name;
       EXPECT_EQ(a.moves, b.moves) << v.name << " " << b.name;
-      if (!v.active_sets) EXPECT_EQ(a.visited, b.visited) << v.name << " " << b.name;
+      if (!v.active_sets) {
+        EXPECT_EQ(a.visited, b.visited) << v.name << " " << b.name;
+      }
       EXPECT_LE(a.visited, b.visited) << v.name << " " << b.name;
     }
   }
@@ -85,8 +87,8 @@ void expect_all_variants_agree(const Case& c) {
 
 Case generated(const std::string& example, int cells) {
   Case c;
-  const Geometry g = load_geometry(std::string(HEXSMOOTH_SOURCE_DIR) + "/examples/" + example +
-                                   ".json");
+  const Geometry g =
+      load_geometry(std::string(HEXSMOOTH_SOURCE_DIR) + "/examples/" + example + ".json");
   GeneratedMesh gen = generate_hex_mesh(g, size_grid(g, 0, cells));
   c.model = boundary_model(g, gen, false);
   c.has_model = true;
@@ -117,8 +119,7 @@ TEST_P(ActiveSetsGenerated, SameBitsAsFullPasses) {
 
 INSTANTIATE_TEST_SUITE_P(Examples, ActiveSetsGenerated,
                          ::testing::Values(GeneratedCase{"rimmed-hole", 24},
-                                           GeneratedCase{"sphere", 16},
-                                           GeneratedCase{"tube", 20},
+                                           GeneratedCase{"sphere", 16}, GeneratedCase{"tube", 20},
                                            GeneratedCase{"torus", 16},
                                            GeneratedCase{"bracket", 20}),
                          [](const auto& info) {

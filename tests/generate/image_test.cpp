@@ -244,6 +244,30 @@ HexMesh box_hex(double x0, double x1) {
   return m;
 }
 
+// Four voxels from the interface x = 6 the fields are flat: the projection strays and gives up.
+// Such a node has no distance to report and no point to return to.
+TEST(ImageRelease, ANodeWhoseProjectionFailsIsNeitherMeasuredNorMoved) {
+  const LabelVolume v = test::phantom(12, [](double x, double, double) { return x < 6 ? 1 : 2; });
+  const Geometry g = image_geometry(v, {});
+  BoundaryModel original;
+  original.geometry = g.buffers;
+  original.cell_size = 1.0;
+  original.kind.assign(8, HS_KIND_VOLUME), original.sa.assign(8, -1), original.sb.assign(8, -1);
+  original.kind[1] = HS_KIND_SURFACE, original.sa[1] = g.image->surface(0, 1);
+  HexMesh far = box_hex(9.0, 10.0);
+  std::vector<uint8_t> level(8, kNotReleased);
+  level[1] = kToVolume;
+  int64_t unmeasured = 0;
+  EXPECT_EQ(largest_entity_distance(far, original, level, true, {}, &unmeasured), 0.0);
+  EXPECT_EQ(unmeasured, 1);
+  const HexMesh before = far;
+  EXPECT_EQ(
+      return_released_nodes(far, MeshAdjacency::build(far), {{1}}, original, level, 0.3, {}, {}),
+      0);
+  EXPECT_EQ(far.x, before.x);
+  EXPECT_EQ(level[1], kToVolume);
+}
+
 TEST(ImageRelease, ReleasedNodesReturnWhereTheMeshAllows) {
   const LabelVolume v = test::phantom(12, [](double x, double, double) { return x < 6 ? 1 : 2; });
   const Geometry g = image_geometry(v, {});
@@ -414,6 +438,9 @@ TEST(ImageMesh, AMissedBarRelabelsVoxelsNearItsHexesAndTriesAgain) {
   const auto j1 = json_line(once.output);
   EXPECT_EQ(j1["relabelled_voxels"], 0);
   EXPECT_LT(j1["min_js"].get<double>(), 0.5);
+  // Nodes whose projection strays are not measured (it stopped 28 cells away, which was reported).
+  EXPECT_GT(j1["unmeasured_boundary_nodes"].get<int>(), 0);
+  EXPECT_LT(j1["boundary_distance_cells"].get<double>(), 1.0);
 
   const auto tries = run_cli(common + "/tries.vtk");
   ASSERT_EQ(tries.exit_code, 0) << tries.output;
