@@ -373,6 +373,18 @@ std::vector<VoxelChange> majority_changes(const LabelVolume& v, const ImageOptio
     const int32_t to = majority_label(v, vox, i, j, k);
     if (to != v.labels[size_t(c)]) changes.push_back({c, v.labels[size_t(c)], to});
   }
+  // A label all of whose voxels would change keeps them: smoothing a tip must not take a whole
+  // material (a rod two voxels thick) out of the mesh.
+  std::map<int32_t, int64_t> kept;  // label -> its voxels no change takes
+  for (const VoxelChange& c : changes) kept.emplace(c.from, 0);
+  for (int32_t l : v.labels) {
+    const auto it = kept.find(l);
+    if (it != kept.end()) ++it->second;
+  }
+  for (const VoxelChange& c : changes) --kept[c.from];
+  changes.erase(std::remove_if(changes.begin(), changes.end(),
+                               [&](const VoxelChange& c) { return kept[c.from] == 0; }),
+                changes.end());
   return changes;
 }
 

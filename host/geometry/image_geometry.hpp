@@ -58,7 +58,7 @@ struct VoxelChange {
 // is not the most common one of their 3x3x3 neighbourhood (themselves included, inside the image;
 // a tie keeps their own label where it is among the most common, else takes the smallest), each
 // with that label. All are taken from the labels as they are, in voxel order; points outside the
-// image add none.
+// image add none. A label none of whose voxels would stay changes none.
 std::vector<VoxelChange> majority_changes(const LabelVolume& volume, const ImageOptions& options,
                                           const std::vector<std::array<double, 3>>& points,
                                           int radius);

@@ -66,8 +66,8 @@ int64_t return_released_nodes(HexMesh& mesh, const MeshAdjacency& adj,
 // (`original`: the model before any release), over the nodes counted (count: 1 per node; empty:
 // all) that were released (`released`) or kept their entity (not), in units of the model's cell
 // size. For the nodes that kept theirs it says how well relaxation holds them on the geometry.
-// A node whose projection onto its entity does not converge (an image's node where a field is
-// flat) is not measured: counted in *unmeasured where given.
+// A node whose projection onto its entity does not converge (such as an image's node where a
+// field is flat) is not measured: counted in *unmeasured where given.
 double largest_entity_distance(const HexMesh& mesh, const BoundaryModel& original,
                                const std::vector<uint8_t>& level, bool released,
                                const std::vector<uint8_t>& count, int64_t* unmeasured = nullptr);

@@ -33,8 +33,8 @@ struct SmoothReport {
   // The largest distance of a surface or curve node that kept its entity from it, in cell sizes
   // (-1: not measured, without a geometry).
   double held_distance = -1;
-  // Surface and curve nodes whose projection onto their entity did not converge, so not in the
-  // two distances (an image's nodes where a field is flat), over every rank.
+  // Surface and curve nodes whose projection onto their entity did not converge (such as an
+  // image's nodes where a field is flat), so in neither distance, over every rank.
   int64_t unmeasured_nodes = 0;
 };
 

@@ -122,11 +122,14 @@ TEST(ImageGeometry, VoxelsTakeTheMaterialOfTheLargestField) {
 }
 
 TEST(ImageGeometry, MajorityChangesSmoothTheVoxelsNearThePointsOnly) {
-  // 7 x 5 x 5 of label 1 with two odd voxels: label 2 at (1, 2, 2) and label 3 at (5, 2, 2).
+  // 7 x 5 x 5 of label 1 with two odd voxels: label 2 at (1, 2, 2) and label 3 at (5, 2, 2), and
+  // a voxel of each at corners out of the points' reach (so that neither label would vanish).
   std::vector<int32_t> labels(7 * 5 * 5, 1);
   auto at = [](int i, int j, int k) { return i + 7 * (j + 5 * k); };
   labels[size_t(at(1, 2, 2))] = 2;
   labels[size_t(at(5, 2, 2))] = 3;
+  labels[size_t(at(0, 0, 0))] = 2;
+  labels[size_t(at(6, 4, 4))] = 3;
   LabelVolume v = tiny(labels, 7, 5, 5);
   ImageOptions o;
   o.voxel_size = 2, o.origin = {10, 0, 0};
@@ -143,20 +146,46 @@ TEST(ImageGeometry, MajorityChangesSmoothTheVoxelsNearThePointsOnly) {
   EXPECT_EQ(both[0].voxel, at(1, 2, 2));
   EXPECT_EQ(both[1].voxel, at(5, 2, 2));
   apply_changes(both, false, v);
-  EXPECT_EQ(std::count(v.labels.begin(), v.labels.end(), 1), 7 * 5 * 5);
+  EXPECT_EQ(std::count(v.labels.begin(), v.labels.end(), 1), 7 * 5 * 5 - 2);
   apply_changes(both, true, v);
   EXPECT_EQ(v.labels, labels);
 }
 
-TEST(ImageGeometry, AMajorityTieKeepsTheVoxelsOwnLabel) {
+TEST(ImageGeometry, AMajorityLeavesEveryLabelSomeVoxels) {
+  // 10 x 6 x 3 of label 1 with a rod of label 2, two voxels thick (x, y in [2, 4)), a slab of 3 at
+  // x >= 8 and a lone 3 at (0, 0, 1). Every rod voxel has more 1s than 2s around it, yet the rod
+  // stays; the lone 3 goes, as the slab keeps label 3.
+  std::vector<int32_t> labels(10 * 6 * 3, 1);
+  auto at = [](int i, int j, int k) { return i + 10 * (j + 6 * k); };
+  for (int k = 0; k < 3; ++k)
+    for (int j = 0; j < 6; ++j)
+      for (int i = 0; i < 10; ++i) {
+        if (i >= 2 && i < 4 && j >= 2 && j < 4) labels[size_t(at(i, j, k))] = 2;
+        if (i >= 8) labels[size_t(at(i, j, k))] = 3;
+      }
+  labels[size_t(at(0, 0, 1))] = 3;
+  const LabelVolume v = tiny(labels, 10, 6, 3);
+  const std::vector<VoxelChange> c = majority_changes(v, {}, {{3.5, 3.5, 1.5}}, 3);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].voxel, at(0, 0, 1));
+  EXPECT_EQ(c[0].from, 3);
+  EXPECT_EQ(c[0].to, 1);
+}
+
+TEST(ImageGeometry, AMajorityTieKeepsTheVoxelsOwnLabelElseTakesTheSmallest) {
   // 2 x 2 x 2: four voxels of 5 (z = 0) and four of 4 (z = 1): every voxel sees a tie.
-  LabelVolume v = tiny({5, 5, 5, 5, 4, 4, 4, 4}, 2, 2, 2);
-  EXPECT_TRUE(majority_changes(v, {}, {{0.5, 0.5, 0.5}}, 1).empty());
-  // One 4 turned 6: the 5s keep theirs (4 of 8), the 4s (3 of 8) take 5; the 6 takes 5 too.
-  v.labels[7] = 6;
-  const std::vector<VoxelChange> c = majority_changes(v, {}, {{0.5, 0.5, 0.5}}, 1);
-  ASSERT_EQ(c.size(), 4u);
-  for (const VoxelChange& change : c) EXPECT_EQ(change.to, 5) << change.voxel;
+  EXPECT_TRUE(
+      majority_changes(tiny({5, 5, 5, 5, 4, 4, 4, 4}, 2, 2, 2), {}, {{0.5, 0.5, 0.5}}, 1).empty());
+  // 5 x 3 x 1: voxel (1, 1) of label 9 sees four 7s and four 8s: it takes 7. (Another 9 at (4, 1)
+  // keeps label 9 in the image.)
+  const LabelVolume v = tiny({7, 7, 8, 1, 1,  //
+                              7, 9, 8, 1, 9,  //
+                              7, 8, 8, 1, 1},
+                             5, 3, 1);
+  const std::vector<VoxelChange> c = majority_changes(v, {}, {{1.5, 1.5, 0.5}}, 0);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].voxel, 6);
+  EXPECT_EQ(c[0].to, 7);
 }
 
 TEST(ImageGeometry, ANodeTakenOffACurveStaysNearIt) {
@@ -457,6 +486,41 @@ TEST(ImageMesh, AMissedBarRelabelsVoxelsNearItsHexesAndTriesAgain) {
   const auto two = run_cli(common + "/two.vtk --grid-tries 2");
   ASSERT_EQ(two.exit_code, 3) << two.output;
   EXPECT_GE(json_line(two.output)["min_js"].get<double>(), j1["min_js"].get<double>());
+}
+
+// A bar of 0.6 no try meets: the best of the 8 is made again from its image (the later tries'
+// changes undone), the same bytes as the run that stops at it.
+TEST(ImageMesh, NoTryMeetsTheBarSoTheBestIsMadeAgain) {
+  const std::string d = test::fresh_dir("image_best_try");
+  const std::string image = std::string(HEXSMOOTH_DATA_DIR) + "/images/ball_rod_30.npy";
+  const std::string common = "mesh " + image + " --cells 12 --min-quality 0.6 --json -o " + d;
+  const auto all = run_cli(common + "/all.vtk");
+  ASSERT_EQ(all.exit_code, 3) << all.output;
+  EXPECT_NE(all.output.find("none met the bar; try"), std::string::npos) << all.output;
+  const auto j = json_line(all.output);
+  const int best = j["grid_placement"];
+  ASSERT_LT(best, 8);
+  const auto upto = run_cli(common + "/upto.vtk --grid-tries " + std::to_string(best));
+  ASSERT_EQ(upto.exit_code, 3) << upto.output;
+  const auto k = json_line(upto.output);
+  EXPECT_EQ(k["grid_placement"], best);
+  EXPECT_EQ(k["relabelled_voxels"], j["relabelled_voxels"]);
+  EXPECT_EQ(test::slurp(d + "/all.vtk"), test::slurp(d + "/upto.vtk"));
+}
+
+// --grid-shift on an image: that grid, once.
+TEST(ImageMesh, AGridShiftIsOnePlacement) {
+  const std::string d = test::fresh_dir("image_shift");
+  const std::string image = std::string(HEXSMOOTH_DATA_DIR) + "/images/ball_rod_30.npy";
+  const auto r =
+      run_cli("mesh " + image + " --cells 12 --grid-shift 0.5 0 0 --json -o " + d + "/s.vtk");
+  const auto j = json_line(r.output);
+  EXPECT_EQ(j["grid_shift"][0], 0.5);
+  EXPECT_EQ(j["grid_placement"], 1);
+  EXPECT_EQ(j["relabelled_voxels"], 0);
+  EXPECT_EQ(r.output.find("image try"), std::string::npos) << r.output;
+  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 3) << r.output;
+  EXPECT_FALSE(test::slurp(d + "/s.vtk").empty());
 }
 
 TEST(ImageMesh, OriginAndVoxelSizePlaceTheMesh) {

@@ -26,7 +26,7 @@ list() {
     mesh-rimmed-hole-16-1x3x2 per-rank-bracket-np2 per-rank-bracket-np3 per-rank-bracket-np4 \
     per-rank-pave2.e-np3 merge-missing-piece hex_5_tangled-np11 node-in-no-hex failing-rank \
     bad-input smooth-three-blocks-np3 mesh-release-np3 mesh-stl-bunny-np2 mesh-stl-bunny-np4 \
-    mesh-image-np2 mesh-image-np3 mesh-image-np4 mesh-image-tries-np3 auto-global-count-np2 mesh-placements-np3 \
+    mesh-image-np2 mesh-image-np3 mesh-image-np4 mesh-image-tries-np3 mesh-image-best-try-np3 auto-global-count-np2 mesh-placements-np3 \
     per-rank-best-placement-np3
 }
 
@@ -208,6 +208,21 @@ case $name in
     serial mesh "$image" --cells 12 --min-quality 0.5 --backend reference
     grep -Eq "image try [2-8] of 8: [1-9][0-9]* voxels" "$work/serial.txt" || fail "not met on a later try"
     same_as_serial 3 mesh "$image" --cells 12 --min-quality 0.5 --backend opencl ;;
+  mesh-image-best-try-np3)  # no try meets a bar of 0.6: the best is made again, alike everywhere
+    image=$(dirname "$0")/../data/images/ball_rod_30.npy
+    "$exe" mesh "$image" --cells 12 --min-quality 0.6 --backend reference -o "$work/serial.vtk" \
+      -q --checksum > "$work/serial.txt" 2>&1
+    rc=$?
+    [ $rc = 3 ] && grep -q "none met the bar; this one came closest" "$work/serial.txt" ||
+      fail "serial exit $rc"
+    timeout 300 mpirun --oversubscribe -np 3 "$exe" mesh "$image" --cells 12 --min-quality 0.6 \
+      --backend opencl -o "$work/mpi.vtk" -q --checksum > "$work/mpi.txt" 2>&1
+    rc=$?
+    [ $rc = 3 ] || fail "mpirun exited $rc"
+    [ "$(sum_of "$work/serial.txt")" = "$(sum_of "$work/mpi.txt")" ] ||
+      fail "checksum $(sum_of "$work/mpi.txt"), serial $(sum_of "$work/serial.txt")"
+    cmp -s "$work/serial.vtk" "$work/mpi.vtk" || fail "merged file differs from the serial one"
+    no_temporaries ;;
   mesh-image-np*)  # a labelled image (three blocks, interfaces on the device), generated per rank
     image=$(dirname "$0")/../data/images/ball_rod_30.npy
     serial mesh "$image" --cells 20 --backend reference
