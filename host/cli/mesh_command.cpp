@@ -315,6 +315,9 @@ std::vector<VoxelChange> from_rank0(const std::vector<VoxelChange>& mine, Commun
   return out;
 }
 
+// How far an image try's majority looks at most: 2, a voxel's 5x5x5 neighbourhood.
+constexpr int kMajorityReach = 2;
+
 // The voxels whose label the first `tries` of `changes` changed (a voxel changed back counts
 // not, one changed twice once).
 int64_t voxels_relabelled(const std::vector<std::vector<VoxelChange>>& changes, size_t tries) {
@@ -367,8 +370,11 @@ Placement mesh_image_tries(LabelVolume& volume, Geometry& g, const MeshArgs& a,
   QualitySummary best_after = p.run.after;  // on rank 0
   for (int t = 1; t < tries && !placement_met_bar(p, a.min_quality, comm); ++t) {
     const bool merged = comm.max(int64_t(p.run.merged.num_hexes())) > 0;
-    const std::vector<VoxelChange> next = from_rank0(
-        majority_changes(volume, a.image, centres_below_bar(p.run, a.min_quality), radius), comm);
+    // Where the 3x3x3 majority is already every voxel's label there, the 5x5x5 one.
+    const std::vector<std::array<double, 3>> bad = centres_below_bar(p.run, a.min_quality);
+    std::vector<VoxelChange> next;
+    for (int reach = 1; reach <= kMajorityReach && next.empty(); ++reach)
+      next = from_rank0(majority_changes(volume, a.image, bad, radius, reach), comm);
     const std::string what =
         !merged        ? "no merged mesh to find its hexes below it in (--per-rank)"
         : next.empty() ? "no voxel near its hexes below it changes label"

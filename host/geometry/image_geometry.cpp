@@ -329,13 +329,14 @@ Geometry image_geometry(const LabelVolume& v, const ImageOptions& o) {
 
 namespace {
 
-// The most common label of voxel (i, j, k)'s 3x3x3 neighbourhood inside the image; a tie keeps the
-// voxel's own where it is among them, else takes the smallest.
-int32_t majority_label(const LabelVolume& v, const Voxels& vox, int i, int j, int k) {
+// The most common label of voxel (i, j, k)'s neighbourhood (the voxels within `reach` of it along
+// each axis) inside the image; a tie keeps the voxel's own where it is among them, else takes the
+// smallest.
+int32_t majority_label(const LabelVolume& v, const Voxels& vox, int i, int j, int k, int reach) {
   std::map<int32_t, int> count;
-  for (int c = std::max(k - 1, 0); c <= std::min(k + 1, v.nz - 1); ++c)
-    for (int b = std::max(j - 1, 0); b <= std::min(j + 1, v.ny - 1); ++b)
-      for (int a = std::max(i - 1, 0); a <= std::min(i + 1, v.nx - 1); ++a)
+  for (int c = std::max(k - reach, 0); c <= std::min(k + reach, v.nz - 1); ++c)
+    for (int b = std::max(j - reach, 0); b <= std::min(j + reach, v.ny - 1); ++b)
+      for (int a = std::max(i - reach, 0); a <= std::min(i + reach, v.nx - 1); ++a)
         ++count[v.labels[size_t(vox.at(a, b, c))]];
   const int32_t own = v.labels[size_t(vox.at(i, j, k))];
   int32_t best = own;
@@ -348,7 +349,7 @@ int32_t majority_label(const LabelVolume& v, const Voxels& vox, int i, int j, in
 
 std::vector<VoxelChange> majority_changes(const LabelVolume& v, const ImageOptions& o,
                                           const std::vector<std::array<double, 3>>& points,
-                                          int radius) {
+                                          int radius, int reach) {
   const Voxels vox{{v.nx, v.ny, v.nz}};
   std::vector<int64_t> near;
   for (const auto& p : points) {
@@ -370,7 +371,7 @@ std::vector<VoxelChange> majority_changes(const LabelVolume& v, const ImageOptio
   std::vector<VoxelChange> changes;
   for (int64_t c : near) {
     const int i = int(c % v.nx), j = int(c / v.nx % v.ny), k = int(c / (int64_t(v.nx) * v.ny));
-    const int32_t to = majority_label(v, vox, i, j, k);
+    const int32_t to = majority_label(v, vox, i, j, k, reach);
     if (to != v.labels[size_t(c)]) changes.push_back({c, v.labels[size_t(c)], to});
   }
   // A label all of whose voxels would change keeps them: smoothing a tip must not take a whole

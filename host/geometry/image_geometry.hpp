@@ -55,13 +55,14 @@ struct VoxelChange {
 
 // Where a mesh of the image misses the quality bar: the voxels within `radius` voxels of each of
 // the points (the hexes' centres there, in the image's coordinates under `options`) whose label
-// is not the most common one of their 3x3x3 neighbourhood (themselves included, inside the image;
-// a tie keeps their own label where it is among the most common, else takes the smallest), each
-// with that label. All are taken from the labels as they are, in voxel order; points outside the
-// image add none. A label none of whose voxels would stay changes none.
+// is not the most common one of their neighbourhood (the voxels within `reach` of them along each
+// axis, themselves included, inside the image: 3x3x3 for a reach of 1; a tie keeps their own label
+// where it is among the most common, else takes the smallest), each with that label. All are
+// taken from the labels as they are, in voxel order; points outside the image add none. A label
+// none of whose voxels would stay changes none.
 std::vector<VoxelChange> majority_changes(const LabelVolume& volume, const ImageOptions& options,
                                           const std::vector<std::array<double, 3>>& points,
-                                          int radius);
+                                          int radius, int reach = 1);
 // Makes the changes in `volume`, or undoes them.
 void apply_changes(const std::vector<VoxelChange>& changes, bool undo, LabelVolume& volume);
 

@@ -172,6 +172,23 @@ TEST(ImageGeometry, AMajorityLeavesEveryLabelSomeVoxels) {
   EXPECT_EQ(c[0].to, 1);
 }
 
+TEST(ImageGeometry, AWiderMajorityReachesWhatTheNarrowOneKeeps) {
+  // 16 x 5 x 5 of label 1, a slab of label 2 two voxels thick (x = 4, 5) and a block of 2 at
+  // x >= 12. Inside the slab 3x3x3 sees 18 of 27 voxels of 2, 5x5x5 only 50 of 125.
+  std::vector<int32_t> labels(16 * 5 * 5, 1);
+  for (size_t c = 0; c < labels.size(); ++c) {
+    const int i = int(c % 16);
+    if (i == 4 || i == 5 || i >= 12) labels[c] = 2;
+  }
+  const LabelVolume v = tiny(labels, 16, 5, 5);
+  const std::vector<std::array<double, 3>> at_slab = {{5.0, 2.5, 2.5}};
+  EXPECT_TRUE(majority_changes(v, {}, at_slab, 0, 1).empty());
+  const std::vector<VoxelChange> wide = majority_changes(v, {}, at_slab, 0, 2);
+  ASSERT_EQ(wide.size(), 1u);
+  EXPECT_EQ(wide[0].voxel, 5 + 16 * (2 + 5 * 2));
+  EXPECT_EQ(wide[0].to, 1);
+}
+
 TEST(ImageGeometry, AMajorityTieKeepsTheVoxelsOwnLabelElseTakesTheSmallest) {
   // 2 x 2 x 2: four voxels of 5 (z = 0) and four of 4 (z = 1): every voxel sees a tie.
   EXPECT_TRUE(
