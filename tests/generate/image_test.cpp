@@ -290,16 +290,25 @@ HexMesh box_hex(double x0, double x1) {
   return m;
 }
 
+// The model of box_hex's nodes before any release on the image of two materials meeting at
+// x = 6 (12^3 voxels): node 1 on that interface, the others volume nodes.
+struct OneInterfaceNode {
+  Geometry g =
+      image_geometry(test::phantom(12, [](double x, double, double) { return x < 6 ? 1 : 2; }), {});
+  BoundaryModel original;
+  OneInterfaceNode() {
+    original.geometry = g.buffers;
+    original.cell_size = 1.0;
+    original.kind.assign(8, HS_KIND_VOLUME), original.sa.assign(8, -1), original.sb.assign(8, -1);
+    original.kind[1] = HS_KIND_SURFACE, original.sa[1] = g.image->surface(0, 1);  // x = 6
+  }
+};
+
 // Four voxels from the interface x = 6 the fields are flat: the projection strays and gives up.
 // Such a node has no distance to report and no point to return to.
 TEST(ImageRelease, ANodeWhoseProjectionFailsIsNeitherMeasuredNorMoved) {
-  const LabelVolume v = test::phantom(12, [](double x, double, double) { return x < 6 ? 1 : 2; });
-  const Geometry g = image_geometry(v, {});
-  BoundaryModel original;
-  original.geometry = g.buffers;
-  original.cell_size = 1.0;
-  original.kind.assign(8, HS_KIND_VOLUME), original.sa.assign(8, -1), original.sb.assign(8, -1);
-  original.kind[1] = HS_KIND_SURFACE, original.sa[1] = g.image->surface(0, 1);
+  const OneInterfaceNode model;
+  const BoundaryModel& original = model.original;
   HexMesh far = box_hex(9.0, 10.0);
   std::vector<uint8_t> level(8, kNotReleased);
   level[1] = kToVolume;
@@ -315,13 +324,8 @@ TEST(ImageRelease, ANodeWhoseProjectionFailsIsNeitherMeasuredNorMoved) {
 }
 
 TEST(ImageRelease, ReleasedNodesReturnWhereTheMeshAllows) {
-  const LabelVolume v = test::phantom(12, [](double x, double, double) { return x < 6 ? 1 : 2; });
-  const Geometry g = image_geometry(v, {});
-  BoundaryModel original;
-  original.geometry = g.buffers;
-  original.cell_size = 1.0;
-  original.kind.assign(8, HS_KIND_VOLUME), original.sa.assign(8, -1), original.sb.assign(8, -1);
-  original.kind[1] = HS_KIND_SURFACE, original.sa[1] = g.image->surface(0, 1);  // x = 6
+  const OneInterfaceNode model;
+  const BoundaryModel& original = model.original;
   const std::vector<std::vector<int32_t>> colours = {{1}};
   // Node 1 left the interface x = 6 for x = 6.5; all the way back keeps the hex a box.
   HexMesh near = box_hex(5.0, 6.0);

@@ -71,6 +71,25 @@ same_as_serial() {
   no_temporaries
 }
 
+# below_bar_same_as_serial NP COMMAND...: a mesh below the bar (exit 3) from the serial run
+# (--backend reference) and the same, exit 3 too, from mpirun (--backend opencl): the serial
+# checksum and file byte for byte.
+below_bar_same_as_serial() {
+  local np=$1 rc
+  shift
+  "$exe" "$@" --backend reference -o "$work/serial.vtk" -q --checksum > "$work/serial.txt" 2>&1
+  rc=$?
+  [ $rc = 3 ] || fail "serial exit $rc"
+  timeout 300 mpirun --oversubscribe -np "$np" "$exe" "$@" --backend opencl -o "$work/mpi.vtk" -q \
+    --checksum > "$work/mpi.txt" 2>&1
+  rc=$?
+  [ $rc = 3 ] || fail "mpirun exited $rc"
+  [ "$(sum_of "$work/serial.txt")" = "$(sum_of "$work/mpi.txt")" ] ||
+    fail "checksum $(sum_of "$work/mpi.txt"), serial $(sum_of "$work/serial.txt")"
+  cmp -s "$work/serial.vtk" "$work/mpi.vtk" || fail "merged file differs from the serial one"
+  no_temporaries
+}
+
 # Per-rank Exodus pieces with Nemesis maps: read back independently (netCDF4), then merged by
 # `hexsmooth merge`, they give the serial run's file byte for byte.
 per_rank_same() {  # NP COMMAND...
@@ -209,20 +228,9 @@ case $name in
     grep -Eq "image try [2-8] of 8: [1-9][0-9]* voxels" "$work/serial.txt" || fail "not met on a later try"
     same_as_serial 3 mesh "$image" --cells 12 --min-quality 0.5 --backend opencl ;;
   mesh-image-best-try-np3)  # no try meets a bar of 0.6: the best is made again, alike everywhere
-    image=$(dirname "$0")/../data/images/ball_rod_30.npy
-    "$exe" mesh "$image" --cells 12 --min-quality 0.6 --backend reference -o "$work/serial.vtk" \
-      -q --checksum > "$work/serial.txt" 2>&1
-    rc=$?
-    [ $rc = 3 ] && grep -q "none met the bar; this one came closest" "$work/serial.txt" ||
-      fail "serial exit $rc"
-    timeout 300 mpirun --oversubscribe -np 3 "$exe" mesh "$image" --cells 12 --min-quality 0.6 \
-      --backend opencl -o "$work/mpi.vtk" -q --checksum > "$work/mpi.txt" 2>&1
-    rc=$?
-    [ $rc = 3 ] || fail "mpirun exited $rc"
-    [ "$(sum_of "$work/serial.txt")" = "$(sum_of "$work/mpi.txt")" ] ||
-      fail "checksum $(sum_of "$work/mpi.txt"), serial $(sum_of "$work/serial.txt")"
-    cmp -s "$work/serial.vtk" "$work/mpi.vtk" || fail "merged file differs from the serial one"
-    no_temporaries ;;
+    below_bar_same_as_serial 3 mesh "$(dirname "$0")/../data/images/ball_rod_30.npy" --cells 12 \
+      --min-quality 0.6
+    grep -q "none met the bar; this one came closest" "$work/serial.txt" || fail "a try met it" ;;
   mesh-image-np*)  # a labelled image (three blocks, interfaces on the device), generated per rank
     image=$(dirname "$0")/../data/images/ball_rod_30.npy
     serial mesh "$image" --cells 20 --backend reference
@@ -232,19 +240,9 @@ case $name in
     serial mesh "$bunny" --cells 20 --backend reference
     same_as_serial "${name##*-np}" mesh "$bunny" --cells 20 --backend opencl ;;
   mesh-release-np3)  # constraint release (exit 3: below the bar) decided on owners' flags
-    part=$(dirname "$0")/../data/parts/cone-plate.json
-    "$exe" mesh "$part" --cells 24 --grid-tries 1 --backend reference -o "$work/serial.vtk" -q \
-      --checksum > "$work/serial.txt" 2>&1
-    rc=$?
-    [ $rc = 3 ] && grep -q "released_constraint" "$work/serial.vtk" || fail "serial exit $rc"
-    timeout 300 mpirun --oversubscribe -np 3 "$exe" mesh "$part" --cells 24 --grid-tries 1 \
-      -o "$work/mpi.vtk" -q --checksum --backend opencl > "$work/mpi.txt" 2>&1
-    rc=$?
-    [ $rc = 3 ] || fail "mpirun exited $rc"
-    [ "$(sum_of "$work/serial.txt")" = "$(sum_of "$work/mpi.txt")" ] ||
-      fail "checksum $(sum_of "$work/mpi.txt"), serial $(sum_of "$work/serial.txt")"
-    cmp -s "$work/serial.vtk" "$work/mpi.vtk" || fail "merged file differs from the serial one"
-    no_temporaries ;;
+    below_bar_same_as_serial 3 mesh "$(dirname "$0")/../data/parts/cone-plate.json" --cells 24 \
+      --grid-tries 1
+    grep -q "released_constraint" "$work/serial.vtk" || fail "nothing released" ;;
   mesh-placements-np3)  # the centred grid misses the bar, the second placement meets it
     part=$(dirname "$0")/../sweep/parts/part-2-0.json
     serial mesh "$part" --cells 12 --backend reference
