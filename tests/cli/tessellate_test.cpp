@@ -18,8 +18,12 @@ using test::example;
 using test::json_line;
 using test::run_cli;
 
+// In a folder of this test's own: ctest runs the tests side by side, and two that tessellated
+// the same example into one folder removed each other's STL.
 std::string tessellated(const std::string& name, int cells) {
-  const std::string out = test::fresh_dir("tessellate_" + name) + "/" + name + ".stl";
+  const std::string running = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::string out =
+      test::fresh_dir("tessellate_" + name + "_" + running) + "/" + name + ".stl";
   const auto r =
       run_cli("tessellate " + example(name) + " -o " + out + " --cells " + std::to_string(cells));
   EXPECT_EQ(r.exit_code, 0) << r.output;
