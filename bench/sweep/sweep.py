@@ -26,8 +26,8 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-COPY_KEYS = ("constraint_releases", "released", "grid_placement", "hexes", "min_js", "mean_js",
-             "inverted")
+COPY_KEYS = ("constraint_releases", "released", "grid_placement", "refinement", "hexes", "min_js",
+             "mean_js", "inverted")
 
 
 def mesh_supports_json(exe):
@@ -205,6 +205,12 @@ def summarize(recs):
     if set(placed) != {1}:
         lines.append("grid placement of the mesh kept (1: the centred grid): " + ", ".join(
             "%d: %d cases" % (k, placed[k]) for k in sorted(placed)))
+    refined = {}
+    for r in recs:
+        refined[r.get("refinement", 0)] = refined.get(r.get("refinement", 0), 0) + 1
+    if set(refined) != {0}:
+        lines.append("finer grid of the mesh kept (0: the cell asked; 1-4: 1.25x-2x finer): " +
+                     ", ".join("%d: %d cases" % (k, refined[k]) for k in sorted(refined)))
 
     def table(key, label):
         groups = {}

@@ -52,6 +52,8 @@ struct SmoothArgs {
 // Grid placements `mesh` may try (--grid-tries): the centred grid, then shifts of it
 // (mesh_command.cpp's table).
 constexpr int kGridPlacements = 8;
+// Finer grids `mesh` may try (--refine-tries) where no placement of the cell asked meets the bar.
+constexpr int kMaxRefinements = 4;
 
 struct MeshArgs {
   std::string geometry;  // empty: the built-in default part
@@ -69,7 +71,8 @@ struct MeshArgs {
   ImageOptions image;            // .npy: voxel size, origin, void, removed labels, islands
   std::string void_label = "0";  // --void: a label or "none"
   bool json = false;             // one JSON object instead of the summary
-  int grid_tries = kGridPlacements;  // placements tried until one meets the bar (1: centred only)
+  int grid_tries = kGridPlacements;    // placements tried until one meets the bar (1: centred only)
+  int refine_tries = kMaxRefinements;  // finer grids tried after the placements (0: the cell asked)
   std::array<double, 3> grid_shift{0, 0, 0};  // --grid-shift: this placement only, in cells
   bool grid_shift_given = false;
 };

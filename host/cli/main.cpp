@@ -112,6 +112,12 @@ void add_mesh(CLI::App& app, MeshArgs& a) {
                   "common label around them")
       ->capture_default_str()
       ->check(CLI::Range(1, kGridPlacements));
+  cmd->add_option("--refine-tries", a.refine_tries,
+                  "Where no placement meets the bar, finer grids in turn, each with its "
+                  "placements: the cell asked divided by 1.25, 1.5, 1.75, 2 (0: the cell asked "
+                  "only; not for images, nor with --grid-shift)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, kMaxRefinements));
   const CLI::Option* shift =
       cmd->add_option(
              "--grid-shift", a.grid_shift,

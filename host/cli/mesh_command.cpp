@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -81,6 +82,9 @@ bool meets_bar(const QualitySummary& s, double min_quality) {
   return s.inverted == 0 && s.min_js >= min_quality;
 }
 
+// A hex under the bar: inverted, or its Js below min_quality.
+bool below_bar(double js, double min_quality) { return js < min_quality || js <= 0; }
+
 // The bar (--min-quality): no inverted hex and every hex's Js at least min_quality.
 struct QualityBar {
   double min_quality = 0.2;
@@ -94,8 +98,18 @@ QualityBar check_bar(const RankRun& run, double min_quality) {
     bar.below = !meets_bar(run.after, min_quality);
     return bar;
   }
-  for (double js : hex_scaled_jacobians(run.merged)) bar.below += js < min_quality || js <= 0;
+  for (double js : hex_scaled_jacobians(run.merged)) bar.below += below_bar(js, min_quality);
   return bar;
+}
+
+// The centre of hex h.
+std::array<double, 3> hex_centre(const HexMesh& m, int32_t h) {
+  double c[24];
+  std::array<double, 3> centre{0, 0, 0};
+  m.hex_coords(h, c);
+  for (int k = 0; k < 8; ++k)
+    for (int a = 0; a < 3; ++a) centre[size_t(a)] += c[3 * k + a] / 8;
+  return centre;
 }
 
 // The worst hexes of the summary, as "Js at (x, y, z)" by their centres in the merged mesh.
@@ -106,10 +120,7 @@ std::vector<std::string> worst_places(const RankRun& run, size_t count) {
     if (out.size() == count) break;
     const auto at = std::find(m.hex_gid.begin(), m.hex_gid.end(), gid);
     if (at == m.hex_gid.end()) continue;
-    double c[24], centre[3] = {0, 0, 0};
-    m.hex_coords(int32_t(at - m.hex_gid.begin()), c);
-    for (int k = 0; k < 8; ++k)
-      for (int a = 0; a < 3; ++a) centre[a] += c[3 * k + a] / 8;
+    const std::array<double, 3> centre = hex_centre(m, int32_t(at - m.hex_gid.begin()));
     char buf[160];
     std::snprintf(buf, sizeof buf, "%.3f at (%.4g, %.4g, %.4g)", js, centre[0], centre[1],
                   centre[2]);
@@ -127,32 +138,6 @@ void report_missed_bar(const RankRun& run, const QualityBar& bar, const std::str
                "min %.4f)%s%s; the mesh is written for inspection\n",
                output.c_str(), (long long)bar.below, bar.min_quality, (long long)run.after.inverted,
                run.after.min_js, places.empty() ? "" : ", worst ", places.c_str());
-}
-
-void print_json(const Geometry& g, const GridSize& size, const RankRun& run, const QualityBar& bar,
-                const double shift[3], int placement, int64_t relabelled, double seconds) {
-  std::string worst;
-  for (const std::string& p : worst_places(run, 10))
-    worst += std::string(worst.empty() ? "" : ", ") + "\"" + p + "\"";
-  char held[32] = "null";  // not measured (--no-smooth)
-  if (run.report.held_distance >= 0)
-    std::snprintf(held, sizeof held, "%.6g", run.report.held_distance);
-  std::printf(
-      "{\"geometry\": \"%s\", \"cells\": [%d, %d, %d], \"cell_size\": %.17g, \"hexes\": %lld, "
-      "\"min_js\": %.17g, \"mean_js\": %.17g, \"inverted\": %lld, \"min_quality\": %.17g, "
-      "\"below_min_quality\": %lld, \"passed\": %s, \"released_nodes\": %lld, "
-      "\"release_distance_cells\": %.6g, \"boundary_distance_cells\": %s, "
-      "\"unmeasured_boundary_nodes\": %lld, \"backend\": \"%s\", "
-      "\"backend_reason\": \"%s\", "
-      "\"grid_placement\": %d, \"grid_shift\": [%.17g, %.17g, %.17g], "
-      "\"relabelled_voxels\": %lld, \"seconds\": %.4f, \"worst\": [%s]}\n",
-      g.name.c_str(), size.nx, size.ny, size.nz, size.h, (long long)run.after.hexes,
-      run.after.min_js, run.after.mean_js, (long long)run.after.inverted, bar.min_quality,
-      (long long)bar.below, bar.met() ? "true" : "false", (long long)run.report.released_nodes,
-      run.report.release_distance, held, (long long)run.report.unmeasured_nodes,
-      run.report.backend.empty() ? "none" : run.report.backend.c_str(),
-      run.report.backend_reason.c_str(), placement, shift[0], shift[1], shift[2],
-      (long long)relabelled, seconds, worst.c_str());
 }
 
 // How far the boundary nodes are from the geometry: those that kept their curve or surface
@@ -179,6 +164,9 @@ void print_releases(const SmoothReport& rep) {
 // within the grid's cell of padding. The shifts and their order: on the 114 of 600 random-part
 // cases (seeds 1-300, 12 and 20 cells) that missed the bar, each next shift the one that met it
 // on the most of those left (bench/sweep/FINDINGS.md).
+// How much finer each refinement's cell is than the one asked (--refine-tries).
+constexpr double kRefinements[kMaxRefinements + 1] = {1, 1.25, 1.5, 1.75, 2};
+
 constexpr double kGridShifts[kGridPlacements][3] = {{0, 0, 0},
                                                     {0.43, 0.07, -0.29},
                                                     {0.31, -0.43, 0.19},
@@ -190,8 +178,12 @@ constexpr double kGridShifts[kGridPlacements][3] = {{0, 0, 0},
 
 // One placement of the grid, generated and smoothed.
 struct Placement {
-  int index = 0, tries = 1;              // placement index + 1 of tries
-  int made = 1;                          // meshes made to find it (each placement, the best again)
+  int index = 0;                         // the try that made it (Tries)
+  int placement = 0, placements = 1;     // its grid placement (an image's try), of those tried
+  int refinement = 0;                    // its grid's cell: the one asked / kRefinements[this]
+  double asked_h = 0;                    // the cell asked
+  bool image_try = false;                // an image's try: placement counts relabellings
+  int made = 1;                          // meshes made to find it (each try, the best again)
   const double* shift = kGridShifts[0];  // fractions of a cell from the centred grid
   GridSize size;
   RankGeneration mine;
@@ -216,6 +208,46 @@ Placement mesh_on_grid(const Geometry& g, const GridSize& size, const MeshArgs& 
   return p;
 }
 
+void print_json(const Geometry& g, const Placement& p, const QualityBar& bar, double seconds) {
+  const RankRun& run = p.run;
+  const GridSize& size = p.size;
+  const double* shift = p.shift;
+  std::string worst;
+  for (const std::string& w : worst_places(run, 10))
+    worst += std::string(worst.empty() ? "" : ", ") + "\"" + w + "\"";
+  char held[32] = "null";  // not measured (--no-smooth)
+  if (run.report.held_distance >= 0)
+    std::snprintf(held, sizeof held, "%.6g", run.report.held_distance);
+  std::printf(
+      "{\"geometry\": \"%s\", \"cells\": [%d, %d, %d], \"cell_size\": %.17g, \"hexes\": %lld, "
+      "\"min_js\": %.17g, \"mean_js\": %.17g, \"inverted\": %lld, \"min_quality\": %.17g, "
+      "\"below_min_quality\": %lld, \"passed\": %s, \"released_nodes\": %lld, "
+      "\"release_distance_cells\": %.6g, \"boundary_distance_cells\": %s, "
+      "\"unmeasured_boundary_nodes\": %lld, \"backend\": \"%s\", "
+      "\"backend_reason\": \"%s\", "
+      "\"grid_placement\": %d, \"grid_shift\": [%.17g, %.17g, %.17g], \"refinement\": %d, "
+      "\"asked_cell_size\": %.17g, \"relabelled_voxels\": %lld, \"seconds\": %.4f, \"worst\": "
+      "[%s]}\n",
+      g.name.c_str(), size.nx, size.ny, size.nz, size.h, (long long)run.after.hexes,
+      run.after.min_js, run.after.mean_js, (long long)run.after.inverted, bar.min_quality,
+      (long long)bar.below, bar.met() ? "true" : "false", (long long)run.report.released_nodes,
+      run.report.release_distance, held, (long long)run.report.unmeasured_nodes,
+      run.report.backend.empty() ? "none" : run.report.backend.c_str(),
+      run.report.backend_reason.c_str(), p.placement + 1, shift[0], shift[1], shift[2],
+      p.refinement, p.asked_h, (long long)p.relabelled, seconds, worst.c_str());
+}
+
+// The fewest digits that read back as v, so that --grid-shift with the summary's numbers makes
+// the same grid (0.43 stays 0.43, 1/6 needs 17 digits).
+std::string round_trip(double v) {
+  char buf[32];
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
 // Of two placements that miss the bar, the better: fewer inverted hexes, then the larger minimum.
 bool better(const QualitySummary& x, const QualitySummary& y) {
   return x.inverted != y.inverted ? x.inverted < y.inverted : x.min_js > y.min_js;
@@ -232,12 +264,10 @@ GridSize shifted(const GridSize& centred, const double shift[3]) {
   return s;
 }
 
-// Progress: the placement that missed the bar, and what comes next.
-void announce_missed(const Placement& missed, const std::string& next,
-                     const char* what = "grid placement") {
-  std::fprintf(stderr, "%s %d of %d missed the bar (%lld inverted, min Js %.4f): %s\n", what,
-               missed.index + 1, missed.tries, (long long)missed.run.after.inverted,
-               missed.run.after.min_js, next.c_str());
+// Progress: the try that missed the bar, and what comes next.
+void announce_missed(const std::string& name, const Placement& missed, const std::string& next) {
+  std::fprintf(stderr, "%s missed the bar (%lld inverted, min Js %.4f): %s\n", name.c_str(),
+               (long long)missed.run.after.inverted, missed.run.after.min_js, next.c_str());
 }
 
 // Rank 0's verdict on the whole mesh, known to every rank.
@@ -245,44 +275,114 @@ bool placement_met_bar(const Placement& p, double min_quality, Communicator& com
   return comm.max(int64_t(comm.rank() == 0 && meets_bar(p.run.after, min_quality))) != 0;
 }
 
-// The placements in turn until one meets the bar; where none does, the best is made again (the
-// same bits) unless it was the last, so that what is written (pieces too) is the best.
-Placement mesh_on_placements(const Geometry& g, const GridSize& centred, const MeshArgs& a,
-                             const SmoothPlan& plan, const OutputChoice& output,
-                             Communicator& comm) {
-  const int tries = a.no_smooth || a.grid_shift_given ? 1 : a.grid_tries;
+// How a run of tries makes its meshes: try 0, then while the mesh misses the bar the next.
+struct Tries {
+  int count = 1;
+  // Mesh try t into `p`; false where its input leaves nothing to mesh.
+  std::function<bool(int t, Placement& p)> make;
+  // Ready try t after `missed`, saying what comes next; false where there is no try t.
+  std::function<bool(int t, const Placement& missed)> prepare;
+  // Back to try `best`'s input, before it is made again.
+  std::function<void(int best)> restore = [](int) {};
+  std::function<std::string(int t)> name;  // for progress: "grid placement 2 of 8"
+};
+
+// The tries in turn until one meets the bar; where none does, the best (better on rank 0) is made
+// again, the same bits, unless it was the last, so that what is written (pieces too) is the best.
+Placement best_of_tries(const Tries& tries, const MeshArgs& a, Communicator& comm) {
   const bool speaker = comm.rank() == 0 && !a.smooth.quiet;
-  auto place = [&](int t) {
-    const double* shift = shift_of(a, t);
-    Placement p = mesh_on_grid(g, shifted(centred, shift), a, plan, output, comm);
-    p.index = t, p.tries = tries, p.shift = shift;
-    return p;
-  };
-  Placement p = place(0);
+  Placement p;
+  tries.make(0, p);
   int best = 0, made = 1;
+  bool stopped = false;                     // the last try made no mesh
   QualitySummary best_after = p.run.after;  // on rank 0
-  for (int t = 1; t < tries && !placement_met_bar(p, a.min_quality, comm); ++t) {
-    if (speaker) {
-      char next[96];
-      const double* shift = shift_of(a, t);
-      std::snprintf(next, sizeof next, "trying the grid shifted by (%.3g, %.3g, %.3g) cells",
-                    shift[0], shift[1], shift[2]);
-      announce_missed(p, next);
-    }
+  for (int t = 1; t < tries.count && !placement_met_bar(p, a.min_quality, comm); ++t) {
+    if (!tries.prepare(t, p)) break;
     p = Placement();  // the missed mesh goes before the next is made
-    p = place(t);
+    if (!tries.make(t, p)) {
+      stopped = true;
+      break;
+    }
     p.made = ++made;
     if (comm.rank() == 0 && better(p.run.after, best_after)) best = t, best_after = p.run.after;
   }
-  if (tries == 1 || placement_met_bar(p, a.min_quality, comm)) return p;
+  if (!stopped && placement_met_bar(p, a.min_quality, comm)) return p;
   best = int(comm.max(int64_t(comm.rank() == 0 ? best : 0)));
-  if (best == p.index) return p;
+  if (!stopped && best == p.index) return p;
   if (speaker)
-    announce_missed(p, "none met it; placement " + std::to_string(best + 1) + " again, the best");
+    std::fprintf(stderr, "none met the bar: %s again, the best\n", tries.name(best).c_str());
+  tries.restore(best);
   p = Placement();
-  p = place(best);
+  tries.make(best, p);  // made before, so it makes a mesh again
   p.made = made + 1;
   return p;
+}
+
+// The placements tried on each grid: one with --grid-shift (that grid alone) or --no-smooth.
+int placements_per_grid(const MeshArgs& a) {
+  return a.no_smooth || a.grid_shift_given ? 1 : a.grid_tries;
+}
+
+// The grids of a CSG or STL part's tries (--grid-tries placements of each of 1 + --refine-tries
+// cell sizes): the cell asked, then finer ones, each tried where every placement of the one before
+// missed the bar. A wall thinner than a cell (the sweep's pipe tees at 12 cells) leaves hexes no
+// placement and no smoothing make valid; at 1.25-1.75 times finer they are
+// (bench/sweep/FINDINGS.md). A finer grid that would not fit (size_grid refuses it) ends the
+// refinements.
+std::vector<GridSize> refined_grids(const Geometry& g, const GridSize& asked, const MeshArgs& a) {
+  std::vector<GridSize> grids = {asked};
+  const int refinements = a.no_smooth || a.grid_shift_given ? 0 : a.refine_tries;
+  for (int r = 1; r <= refinements; ++r) {
+    try {
+      grids.push_back(size_grid(g, asked.h / kRefinements[r], 0));
+    } catch (const InputError&) {
+      break;
+    }
+  }
+  return grids;
+}
+
+// Try t: grid t / placements (the cell asked, then finer), shifted by the (t % placements)-th
+// shift.
+Placement mesh_on_placements(const Geometry& g, const GridSize& asked, const MeshArgs& a,
+                             const SmoothPlan& plan, const OutputChoice& output,
+                             Communicator& comm) {
+  const int per_grid = placements_per_grid(a);
+  const std::vector<GridSize> grids = refined_grids(g, asked, a);
+  Tries tries;
+  tries.count = per_grid * int(grids.size());
+  tries.make = [&](int t, Placement& p) {
+    const int r = t / per_grid, k = t % per_grid;
+    const double* shift = shift_of(a, k);
+    p = mesh_on_grid(g, shifted(grids[size_t(r)], shift), a, plan, output, comm);
+    p.index = t, p.placement = k, p.placements = per_grid, p.refinement = r, p.shift = shift;
+    p.asked_h = asked.h;
+    return true;
+  };
+  tries.name = [&](int t) {
+    const int r = t / per_grid;
+    std::string name =
+        "grid placement " + std::to_string(t % per_grid + 1) + " of " + std::to_string(per_grid);
+    if (r > 0) name += " of the " + round_trip(kRefinements[r]) + "x finer grid";
+    return name;
+  };
+  tries.prepare = [&](int t, const Placement& missed) {
+    if (comm.rank() != 0 || a.smooth.quiet) return true;
+    const int r = t / per_grid, k = t % per_grid;
+    const double* shift = shift_of(a, k);
+    char next[160];
+    if (k == 0)
+      std::snprintf(next, sizeof next,
+                    "no placement of that grid met it; a finer grid: cell %.4g (%.4gx finer than "
+                    "asked)",
+                    grids[size_t(r)].h, kRefinements[r]);
+    else
+      std::snprintf(next, sizeof next, "trying the grid shifted by (%.3g, %.3g, %.3g) cells",
+                    shift[0], shift[1], shift[2]);
+    announce_missed(tries.name(missed.index), missed, next);
+    return true;
+  };
+  return best_of_tries(tries, a, comm);
 }
 
 // The centres of the hexes below the bar in rank 0's merged mesh (none elsewhere, or without one).
@@ -290,15 +390,8 @@ std::vector<std::array<double, 3>> centres_below_bar(const RankRun& run, double 
   std::vector<std::array<double, 3>> out;
   const HexMesh& m = run.merged;
   const std::vector<double> js = hex_scaled_jacobians(m);
-  for (int32_t h = 0; h < m.num_hexes(); ++h) {
-    if (!(js[size_t(h)] < min_quality || js[size_t(h)] <= 0)) continue;
-    double c[24];
-    std::array<double, 3> centre{0, 0, 0};
-    m.hex_coords(h, c);
-    for (int k = 0; k < 8; ++k)
-      for (int a = 0; a < 3; ++a) centre[size_t(a)] += c[3 * k + a] / 8;
-    out.push_back(centre);
-  }
+  for (int32_t h = 0; h < m.num_hexes(); ++h)
+    if (below_bar(js[size_t(h)], min_quality)) out.push_back(hex_centre(m, h));
   return out;
 }
 
@@ -351,28 +444,38 @@ bool rebuild_image_geometry(const LabelVolume& volume, const ImageOptions& optio
 // it undone. With --grid-shift: that grid, one try. `volume` and `g` end as the returned mesh's.
 Placement mesh_image_tries(LabelVolume& volume, Geometry& g, const MeshArgs& a,
                            const SmoothPlan& plan, const OutputChoice& output, Communicator& comm) {
-  const int tries = a.no_smooth || a.grid_shift_given ? 1 : a.grid_tries;
-  const bool speaker = comm.rank() == 0 && !a.smooth.quiet;
   const double* shift = shift_of(a, 0);
   const int radius =
       std::max(1, int(std::ceil(size_grid(g, a.cell_size, a.cells).h / a.image.voxel_size - 1e-9)));
   std::vector<std::vector<VoxelChange>> changes;  // try t + 1's over try t's image
-  auto make = [&](int t) {
-    Placement p =
-        mesh_on_grid(g, shifted(size_grid(g, a.cell_size, a.cells), shift), a, plan, output, comm);
-    p.index = t, p.tries = tries, p.shift = shift;
+  std::vector<VoxelChange> next;                  // the next try's, once prepared
+  Tries tries;
+  tries.count = placements_per_grid(a);
+  tries.make = [&](int t, Placement& p) {
+    if (t > 0 && int(changes.size()) < t) {  // a new try: its changes made
+      apply_changes(next, false, volume);
+      if (!rebuild_image_geometry(volume, a.image, g)) {  // alike on every rank
+        if (comm.rank() == 0 && !a.smooth.quiet)
+          std::fprintf(stderr, "image try %d: those changes leave no material\n", t + 1);
+        apply_changes(next, true, volume);  // `restore` makes the geometry again
+        return false;
+      }
+      changes.push_back(next);
+    }
+    p = mesh_on_grid(g, shifted(size_grid(g, a.cell_size, a.cells), shift), a, plan, output, comm);
+    p.index = p.placement = t, p.placements = tries.count, p.shift = shift, p.image_try = true;
+    p.asked_h = p.size.h;
     p.relabelled = voxels_relabelled(changes, size_t(t));
-    return p;
+    return true;
   };
-  Placement p = make(0);
-  int best = 0, made = 1;
-  bool stopped = false;                     // the last try made no mesh
-  QualitySummary best_after = p.run.after;  // on rank 0
-  for (int t = 1; t < tries && !placement_met_bar(p, a.min_quality, comm); ++t) {
-    const bool merged = comm.max(int64_t(p.run.merged.num_hexes())) > 0;
+  tries.name = [&](int t) {
+    return "image try " + std::to_string(t + 1) + " of " + std::to_string(tries.count);
+  };
+  tries.prepare = [&](int, const Placement& missed) {
+    const bool merged = comm.max(int64_t(missed.run.merged.num_hexes())) > 0;
     // Where the 3x3x3 majority is already every voxel's label there, the 5x5x5 one.
-    const std::vector<std::array<double, 3>> bad = centres_below_bar(p.run, a.min_quality);
-    std::vector<VoxelChange> next;
+    const std::vector<std::array<double, 3>> bad = centres_below_bar(missed.run, a.min_quality);
+    next.clear();
     for (int reach = 1; reach <= kMajorityReach && next.empty(); ++reach)
       next = from_rank0(majority_changes(volume, a.image, bad, radius, reach), comm);
     const std::string what =
@@ -381,61 +484,40 @@ Placement mesh_image_tries(LabelVolume& volume, Geometry& g, const MeshArgs& a,
                        : std::to_string(next.size()) +
                              " voxels near its hexes below it take the most common label around "
                              "them, and the image is meshed again";
-    if (speaker) announce_missed(p, what, "image try");
-    if (next.empty()) break;
-    apply_changes(next, false, volume);
-    p = Placement();  // the missed mesh goes before the next is made
-    if (!rebuild_image_geometry(volume, a.image, g)) {  // alike on every rank
-      if (speaker) std::fprintf(stderr, "image try %d: those changes leave no material\n", t + 1);
-      apply_changes(next, true, volume);
-      stopped = true;
-      break;
-    }
-    changes.push_back(next);
-    p = make(t);
-    p.made = ++made;
-    if (comm.rank() == 0 && better(p.run.after, best_after)) best = t, best_after = p.run.after;
-  }
-  if (!stopped && placement_met_bar(p, a.min_quality, comm)) return p;
-  best = int(comm.max(int64_t(comm.rank() == 0 ? best : 0)));
-  if (!stopped && best == p.index) return p;
-  if (speaker)
-    std::fprintf(stderr, "image tries: none met the bar; try %d again, the best\n", best + 1);
-  for (size_t t = changes.size(); t > size_t(best); --t)
-    apply_changes(changes[t - 1], true, volume);
-  changes.resize(size_t(best));
-  p = Placement();
-  rebuild_image_geometry(volume, a.image, g);  // an image meshed before
-  p = make(best);
-  p.made = made + 1;
-  return p;
+    if (comm.rank() == 0 && !a.smooth.quiet)
+      announce_missed(tries.name(missed.index), missed, what);
+    return !next.empty();
+  };
+  tries.restore = [&](int best) {
+    for (size_t t = changes.size(); t > size_t(best); --t)
+      apply_changes(changes[t - 1], true, volume);
+    changes.resize(size_t(best));
+    rebuild_image_geometry(volume, a.image, g);  // an image meshed before
+  };
+  return best_of_tries(tries, a, comm);
 }
 
-// The fewest digits that read back as v, so that --grid-shift with the summary's numbers makes
-// the same grid (0.43 stays 0.43, 1/6 needs 17 digits).
-std::string round_trip(double v) {
-  char buf[32];
-  for (int digits = 1; digits <= 17; ++digits) {
-    std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-    if (std::strtod(buf, nullptr) == v) break;
-  }
-  return buf;
-}
-
-// The summary's line on the placement, where it is not the centred grid or others were tried.
-void print_placement(const Placement& p, bool met, bool image) {
-  if (image && p.made > 1) {
-    std::printf("image try %d of %d: %lld voxels near hexes below the bar relabelled%s\n",
-                p.index + 1, p.tries, (long long)p.relabelled,
-                met ? "" : " (none met the bar; this one came closest)");
+// The summary's lines on the try kept, where it is not the centred grid of the cell asked or others
+// were tried: the refinement (with --cell-size that makes its grid again), the placement.
+void print_placement(const Placement& p, bool met) {
+  const char* closest = met ? "" : " (none met the bar; this one came closest)";
+  if (p.image_try) {
+    if (p.made > 1)
+      std::printf("image try %d of %d: %lld voxels near hexes below the bar relabelled%s\n",
+                  p.placement + 1, p.placements, (long long)p.relabelled, closest);
     return;
   }
+  if (p.refinement > 0)
+    std::printf(
+        "grid refined %sx: cell %s for the %s asked (no placement of a coarser grid met the "
+        "bar; --cell-size %s makes this grid)\n",
+        round_trip(kRefinements[p.refinement]).c_str(), round_trip(p.size.h).c_str(),
+        round_trip(p.asked_h).c_str(), round_trip(p.size.h).c_str());
   const double* shift = p.shift;
   if (p.made == 1 && shift[0] == 0 && shift[1] == 0 && shift[2] == 0) return;
-  std::printf("grid placement %d of %d: shifted by (%s, %s, %s) cells%s\n", p.index + 1, p.tries,
-              round_trip(shift[0]).c_str(), round_trip(shift[1]).c_str(),
-              round_trip(shift[2]).c_str(),
-              met || p.made == 1 ? "" : " (none met the bar; this one came closest)");
+  std::printf("grid placement %d of %d: shifted by (%s, %s, %s) cells%s\n", p.placement + 1,
+              p.placements, round_trip(shift[0]).c_str(), round_trip(shift[1]).c_str(),
+              round_trip(shift[2]).c_str(), p.made == 1 ? "" : closest);
 }
 
 }  // namespace
@@ -501,14 +583,14 @@ int run_mesh(MeshArgs a, Communicator& comm) {
   const QualityBar bar = a.no_smooth ? QualityBar{} : check_bar(run, a.min_quality);
   const int status = bar.met() ? 0 : kExitBelowQualityBar;
   if (a.json) {
-    print_json(g, size, run, bar, p.shift, p.index + 1, p.relabelled, seconds_since(start));
+    print_json(g, p, bar, seconds_since(start));
   } else if (!comm.distributed()) {
     Phases before = {{"geometry", parse_s}};
     if (p.made > 1) before.push_back({g.image ? "tries missed" : "placements missed", missed_s});
     before.push_back({"generate", p.generate_s});
     print_serial_run(run, g, output, before, {{"write", write_s}});
     print_releases(run.report);
-    print_placement(p, bar.met(), bool(g.image));
+    print_placement(p, bar.met());
   }
   if (!bar.met()) report_missed_bar(run, bar, output.paths[0]);
   if (a.json || !comm.distributed()) return status;
@@ -519,7 +601,7 @@ int run_mesh(MeshArgs a, Communicator& comm) {
               (long long)most_hexes, (long long)run.after.hexes,
               100.0 * double(most_hexes) / double(run.after.hexes));
   print_releases(run.report);
-  print_placement(p, bar.met(), bool(g.image));
+  print_placement(p, bar.met());
   return status;
 }
 

@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -61,7 +62,8 @@ TEST(MeshCli, TheQualityBarDecidesTheExitStatus) {
   EXPECT_GE(p["min_js"].get<double>(), 0.5);
   EXPECT_EQ(p["released_nodes"].get<int64_t>(), 0);
   // The same mesh against a bar it misses: still written, exit 3, one line saying where.
-  const auto miss = run_cli("mesh -q " + example("sphere") + " --cells 16 --min-quality 0.99 -o " +
+  const auto miss = run_cli("mesh -q " + example("sphere") +
+                            " --cells 16 --min-quality 0.99 --grid-tries 1 --refine-tries 0 -o " +
                             d + "/miss.vtu --backend reference");
   EXPECT_EQ(miss.exit_code, 3) << miss.output;
   EXPECT_TRUE(exists(d + "/miss.vtu"));
@@ -74,8 +76,8 @@ TEST(MeshCli, InvertedHexesReleaseConstraintsAndAreReported) {
   // are released, reported in --json and as a point field, and the bar is missed (exit 3).
   const std::string d = dir_for("release");
   const std::string part = std::string(HEXSMOOTH_SOURCE_DIR) + "/tests/data/parts/cone-plate.json";
-  const auto r = run_cli("mesh " + part + " --cells 24 --json --grid-tries 1 -o " + d +
-                         "/out.vtu --backend reference");
+  const auto r = run_cli("mesh " + part + " --cells 24 --json --grid-tries 1 --refine-tries 0 -o " +
+                         d + "/out.vtu --backend reference");
   const auto j = json_line(r.output);
   EXPECT_GT(j["released_nodes"].get<int64_t>(), 0) << r.output;
   EXPECT_GT(j["release_distance_cells"].get<double>(), 0) << r.output;
@@ -93,7 +95,7 @@ TEST(MeshCli, ShiftedGridPlacementsAreTriedUntilTheBarIsMet) {
   const std::string d = dir_for("placements");
   const std::string part = std::string(HEXSMOOTH_SOURCE_DIR) + "/tests/sweep/parts/part-2-0.json";
   const std::string run = "mesh " + part + " --cells 12 -q --backend reference -o " + d;
-  const auto centred = run_cli(run + "/centred.vtu --grid-tries 1 --json");
+  const auto centred = run_cli(run + "/centred.vtu --grid-tries 1 --refine-tries 0 --json");
   EXPECT_EQ(centred.exit_code, 3) << centred.output;
   const auto c = json_line(centred.output);
   EXPECT_GT(c["inverted"].get<int64_t>(), 0);
@@ -109,6 +111,35 @@ TEST(MeshCli, ShiftedGridPlacementsAreTriedUntilTheBarIsMet) {
   const auto sum = [](const std::string& out) { return out.substr(out.find("checksum ")); };
   EXPECT_EQ(sum(placed.output).substr(0, 25), sum(again.output).substr(0, 25));
   EXPECT_TRUE(test::slurp(d + "/placed.vtu") == test::slurp(d + "/again.vtu")) << "files differ";
+}
+
+TEST(MeshCli, AFinerGridIsTriedWhereNoPlacementMeetsTheBar) {
+  // A random pipe tee (bench/sweep part-115-0) whose wall is thinner than a cell at 12 cells:
+  // no placement of that grid meets the bar, the centred one 1.25x finer does.
+  const std::string d = dir_for("refine");
+  const std::string part = std::string(HEXSMOOTH_SOURCE_DIR) + "/tests/data/parts/thin-tee.json";
+  const std::string run = "mesh " + part + " --cells 12 -q --backend reference -o " + d;
+  const auto asked = run_cli(run + "/asked.vtu --refine-tries 0 --json");
+  EXPECT_EQ(asked.exit_code, 3) << asked.output;
+  const auto a = json_line(asked.output);
+  EXPECT_EQ(a["refinement"].get<int>(), 0);
+  EXPECT_EQ(a["cell_size"].get<double>(), a["asked_cell_size"].get<double>());
+  const auto refined = run_cli(run + "/refined.vtu --json");
+  ASSERT_EQ(refined.exit_code, 0) << refined.output;
+  const auto r = json_line(refined.output);
+  EXPECT_EQ(r["refinement"].get<int>(), 1);
+  EXPECT_EQ(r["inverted"].get<int>(), 0);
+  EXPECT_GE(r["min_js"].get<double>(), 0.2);
+  EXPECT_EQ(r["asked_cell_size"].get<double>(), a["cell_size"].get<double>());
+  EXPECT_EQ(r["cell_size"].get<double>(), a["cell_size"].get<double>() / 1.25);
+  // --cell-size with the cell it gives makes the refined grid again, to the bit.
+  char cell[32];
+  std::snprintf(cell, sizeof cell, "%.17g", r["cell_size"].get<double>());
+  const auto again =
+      run_cli("mesh " + part + " --cell-size " + std::string(cell) +
+              " -q --backend reference --checksum --grid-shift 0 0 0 -o " + d + "/again.vtu");
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_TRUE(test::slurp(d + "/refined.vtu") == test::slurp(d + "/again.vtu")) << "files differ";
 }
 
 struct BadMesh {

@@ -58,7 +58,8 @@ TEST(Tessellate, SphereIsClosedAndMeshesAsItsSpec) {
 TEST(Tessellate, BracketMeshesAsItsSpec) {
   const std::string stl = tessellated("bracket", 64);
   const std::string d = test::fresh_dir("tessellate_bracket_mesh");
-  const std::string opts = " --cells 32 --json --backend reference --grid-tries 1 -o " + d;
+  const std::string opts =
+      " --cells 32 --json --backend reference --grid-tries 1 --refine-tries 0 -o " + d;
   const auto from_stl = json_line(run_cli("mesh " + stl + opts + "/stl.vtk").output);
   const auto from_spec =
       json_line(run_cli("mesh " + example("bracket") + opts + "/spec.vtk").output);

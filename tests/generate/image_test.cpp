@@ -517,7 +517,7 @@ TEST(ImageMesh, NoTryMeetsTheBarSoTheBestIsMadeAgain) {
   const std::string common = "mesh " + image + " --cells 12 --min-quality 0.6 --json -o " + d;
   const auto all = run_cli(common + "/all.vtk");
   ASSERT_EQ(all.exit_code, 3) << all.output;
-  EXPECT_NE(all.output.find("none met the bar; try"), std::string::npos) << all.output;
+  EXPECT_NE(all.output.find("none met the bar: image try"), std::string::npos) << all.output;
   const auto j = json_line(all.output);
   const int best = j["grid_placement"];
   ASSERT_LT(best, 8);

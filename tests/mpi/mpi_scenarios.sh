@@ -27,7 +27,7 @@ list() {
     per-rank-pave2.e-np3 merge-missing-piece hex_5_tangled-np11 node-in-no-hex failing-rank \
     bad-input smooth-three-blocks-np3 mesh-release-np3 mesh-stl-bunny-np2 mesh-stl-bunny-np4 \
     mesh-image-np2 mesh-image-np3 mesh-image-np4 mesh-image-tries-np3 mesh-image-best-try-np3 auto-global-count-np2 mesh-placements-np3 \
-    per-rank-best-placement-np3
+    per-rank-best-placement-np3 mesh-refined-np3
 }
 
 if [ "${1:-}" = --list ]; then
@@ -241,15 +241,20 @@ case $name in
     same_as_serial "${name##*-np}" mesh "$bunny" --cells 20 --backend opencl ;;
   mesh-release-np3)  # constraint release (exit 3: below the bar) decided on owners' flags
     below_bar_same_as_serial 3 mesh "$(dirname "$0")/../data/parts/cone-plate.json" --cells 24 \
-      --grid-tries 1
+      --grid-tries 1 --refine-tries 0
     grep -q "released_constraint" "$work/serial.vtk" || fail "nothing released" ;;
   mesh-placements-np3)  # the centred grid misses the bar, the second placement meets it
     part=$(dirname "$0")/../sweep/parts/part-2-0.json
     serial mesh "$part" --cells 12 --backend reference
     grep -q "grid placement 2 of 8" "$work/serial.txt" || fail "not the second placement"
     same_as_serial 3 mesh "$part" --cells 12 --backend opencl ;;
+  mesh-refined-np3)  # no placement of the cell asked meets the bar, a 1.25x finer grid does
+    part=$(dirname "$0")/../data/parts/thin-tee.json
+    serial mesh "$part" --cells 12 --backend reference
+    grep -q "grid refined 1.25x" "$work/serial.txt" || fail "not the finer grid"
+    same_as_serial 3 mesh "$part" --cells 12 --backend opencl ;;
   per-rank-best-placement-np3)  # no placement meets a bar of 0.7: the best (7 of 8) made again
-    bar=(--cells 8 --min-quality 0.7)
+    bar=(--cells 8 --min-quality 0.7 --refine-tries 0)
     "$exe" mesh "$examples/sphere.json" "${bar[@]}" -o "$work/serial.exo" -q --checksum \
       > "$work/serial.txt" 2>&1
     rc=$?
