@@ -97,10 +97,11 @@ void hexes_around(const HexMesh& mesh, const MeshAdjacency& adj, int32_t n,
 // Node n's step towards q (the whole way, else a half, a quarter, an eighth of it; the whole way
 // only where `whole_only`), the longest that keeps each hex around it at least min(its Js now,
 // floor); 0 when none does. Leaves the node where it ends up and returns the fraction taken.
+// `before` and `after` are scratch, kept by the caller so that no node allocates.
 double step_towards(HexMesh& mesh, const MeshAdjacency& adj, int32_t n, const double q[3],
-                    double floor, bool whole_only) {
+                    double floor, bool whole_only, std::vector<double>& before,
+                    std::vector<double>& after) {
   const double p[3] = {mesh.x[n], mesh.y[n], mesh.z[n]};
-  std::vector<double> before, after;
   hexes_around(mesh, adj, n, before);
   for (double& js : before) js = std::min(js, floor);
   for (double t = 1.0; t >= (whole_only ? 1.0 : 0.125); t *= 0.5) {
@@ -125,6 +126,7 @@ int64_t return_released_nodes(HexMesh& mesh, const MeshAdjacency& adj,
                               const ShareCoordinates& share) {
   const hs_geometry g = original.geometry.view();
   int64_t moved = 0;
+  std::vector<double> before, after;  // step_towards' scratch
   for (const std::vector<int32_t>& colour : colours) {
     for (int32_t n : colour) {
       if (level[n] == kNotReleased || !(count.empty() || count[n])) continue;
@@ -133,7 +135,7 @@ int64_t return_released_nodes(HexMesh& mesh, const MeshAdjacency& adj,
       if (!entity_point(g, original, n, p, q)) continue;  // no point to return to
       // A curve node released to its surface is on that surface: a part step towards the curve
       // would take it off it (a chord), so it goes the whole way or stays.
-      const double t = step_towards(mesh, adj, n, q, floor, level[n] == kToSurface);
+      const double t = step_towards(mesh, adj, n, q, floor, level[n] == kToSurface, before, after);
       moved += t > 0;
       if (t == 1.0) level[n] = kNotReleased;
     }

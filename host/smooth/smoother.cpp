@@ -277,7 +277,8 @@ void return_released(Rebuild& rebuild, const SmoothPlan& plan, double min_js,
   const auto& colours = plan.colour_sub_passes ? rebuild.colours : own_colours;
   ShareCoordinates share;
   if (spread_over_ranks(par)) share = [par](HexMesh& m) { par->exchange->exchange(m.x, m.y, m.z); };
-  const std::vector<uint8_t> owned = par ? par->owned_node : std::vector<uint8_t>{};
+  const std::vector<uint8_t> every;  // a serial run's nodes are all its own
+  const std::vector<uint8_t>& owned = par ? par->owned_node : every;
   PhaseReport phase{"return"};
   for (int pass = 1; pass <= kReturnPasses; ++pass) {
     const int64_t moved =
@@ -303,7 +304,8 @@ void untangle_and_release(Rebuild& rebuild, const SmoothPlan& plan, const Parall
   HexMesh& mesh = rebuild.mesh;
   std::unique_ptr<SmoothBackend>& backend = rebuild.backend;
   const BoundaryModel original = model;
-  const std::vector<uint8_t> owned = par ? par->owned_node : std::vector<uint8_t>{};
+  const std::vector<uint8_t> every;  // a serial run's nodes are all its own
+  const std::vector<uint8_t>& owned = par ? par->owned_node : every;
   std::vector<uint8_t> level(size_t(mesh.num_nodes()), kNotReleased);
   PhaseReport phase{"untangle"};
   const int rounds = model.releasable ? kReleaseRounds + 1 : 1;
