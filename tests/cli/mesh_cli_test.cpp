@@ -188,7 +188,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadMesh{"shift_of_two", R"({"geometry": {"sphere": {"radius": 1}}})",
                 "--grid-shift 0.1 0.2", "--grid-shift"},
         BadMesh{"no_tries", R"({"geometry": {"sphere": {"radius": 1}}})", "--grid-tries 0",
-                "--grid-tries"}),
+                "--grid-tries"},
+        BadMesh{"refinements_beyond_two", R"({"geometry": {"sphere": {"radius": 1}}})",
+                "--refine-tries 5", "--refine-tries: Value 5 not in range 0 to 4"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
