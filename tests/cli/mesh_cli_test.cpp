@@ -189,7 +189,7 @@ INSTANTIATE_TEST_SUITE_P(
                 "--grid-shift 0.1 0.2", "--grid-shift"},
         BadMesh{"no_tries", R"({"geometry": {"sphere": {"radius": 1}}})", "--grid-tries 0",
                 "--grid-tries"},
-        BadMesh{"refinements_beyond_two", R"({"geometry": {"sphere": {"radius": 1}}})",
+        BadMesh{"refinements_beyond_four", R"({"geometry": {"sphere": {"radius": 1}}})",
                 "--refine-tries 5", "--refine-tries: Value 5 not in range 0 to 4"}),
     [](const auto& info) { return std::string(info.param.name); });
 
