@@ -507,14 +507,18 @@ void print_placement(const Placement& p, bool met) {
                   p.placement + 1, p.placements, (long long)p.relabelled, closest);
     return;
   }
-  if (p.refinement > 0)
-    std::printf(
-        "grid refined %sx: cell %s for the %s asked (no placement of a coarser grid met the "
-        "bar; --cell-size %s makes this grid)\n",
-        round_trip(kRefinements[p.refinement]).c_str(), round_trip(p.size.h).c_str(),
-        round_trip(p.asked_h).c_str(), round_trip(p.size.h).c_str());
+  if (p.refinement > 0) {
+    std::printf("grid refined %sx: cell %s for the %s asked (%s; --cell-size %s makes this grid)\n",
+                round_trip(kRefinements[p.refinement]).c_str(), round_trip(p.size.h).c_str(),
+                round_trip(p.asked_h).c_str(),
+                met ? "no placement of a coarser grid met the bar"
+                    : "none met the bar; this one came closest",
+                round_trip(p.size.h).c_str());
+    closest = "";  // said once
+  }
   const double* shift = p.shift;
-  if (p.made == 1 && shift[0] == 0 && shift[1] == 0 && shift[2] == 0) return;
+  const bool centred = shift[0] == 0 && shift[1] == 0 && shift[2] == 0;
+  if (centred && (p.made == 1 || p.placements == 1)) return;  // nothing to tell apart
   std::printf("grid placement %d of %d: shifted by (%s, %s, %s) cells%s\n", p.placement + 1,
               p.placements, round_trip(shift[0]).c_str(), round_trip(shift[1]).c_str(),
               round_trip(shift[2]).c_str(), p.made == 1 ? "" : closest);

@@ -248,11 +248,12 @@ case $name in
     serial mesh "$part" --cells 12 --backend reference
     grep -q "grid placement 2 of 8" "$work/serial.txt" || fail "not the second placement"
     same_as_serial 3 mesh "$part" --cells 12 --backend opencl ;;
-  mesh-refined-np3)  # no placement of the cell asked meets the bar, a 1.25x finer grid does
+  mesh-refined-np3)  # the centred grid of the cell asked misses the bar, that of a 1.25x finer
+    # grid meets it (one placement per grid: two meshes, not the nine of the default)
     part=$(dirname "$0")/../data/parts/thin-tee.json
-    serial mesh "$part" --cells 12 --backend reference
+    serial mesh "$part" --cells 12 --grid-tries 1 --backend reference
     grep -q "grid refined 1.25x" "$work/serial.txt" || fail "not the finer grid"
-    same_as_serial 3 mesh "$part" --cells 12 --backend opencl ;;
+    same_as_serial 3 mesh "$part" --cells 12 --grid-tries 1 --backend opencl ;;
   per-rank-best-placement-np3)  # no placement meets a bar of 0.7: the best (7 of 8) made again
     bar=(--cells 8 --min-quality 0.7 --refine-tries 0)
     "$exe" mesh "$examples/sphere.json" "${bar[@]}" -o "$work/serial.exo" -q --checksum \
