@@ -164,9 +164,6 @@ void print_releases(const SmoothReport& rep) {
 // within the grid's cell of padding. The shifts and their order: on the 114 of 600 random-part
 // cases (seeds 1-300, 12 and 20 cells) that missed the bar, each next shift the one that met it
 // on the most of those left (bench/sweep/FINDINGS.md).
-// How much finer each refinement's cell is than the one asked (--refine-tries).
-constexpr double kRefinements[kMaxRefinements + 1] = {1, 1.25, 1.5, 1.75, 2};
-
 constexpr double kGridShifts[kGridPlacements][3] = {{0, 0, 0},
                                                     {0.43, 0.07, -0.29},
                                                     {0.31, -0.43, 0.19},
@@ -175,6 +172,9 @@ constexpr double kGridShifts[kGridPlacements][3] = {{0, 0, 0},
                                                     {0.5, 0.5, 0.5},
                                                     {1.0 / 12, 1.0 / 6, 0.25},
                                                     {-1.0 / 6, -1.0 / 3, -0.5}};
+
+// How much finer each refinement's cell is than the one asked (--refine-tries).
+constexpr double kRefinements[kMaxRefinements + 1] = {1, 1.25, 1.5, 1.75, 2};
 
 // One placement of the grid, generated and smoothed.
 struct Placement {
@@ -318,10 +318,11 @@ Placement best_of_tries(const Tries& tries, const MeshArgs& a, Communicator& com
   return p;
 }
 
-// The placements tried on each grid: one with --grid-shift (that grid alone) or --no-smooth.
-int placements_per_grid(const MeshArgs& a) {
-  return a.no_smooth || a.grid_shift_given ? 1 : a.grid_tries;
-}
+// --grid-shift (that grid alone) and --no-smooth (the mesh as generated) mesh one grid once.
+bool one_grid_only(const MeshArgs& a) { return a.no_smooth || a.grid_shift_given; }
+
+// The placements tried on each grid.
+int placements_per_grid(const MeshArgs& a) { return one_grid_only(a) ? 1 : a.grid_tries; }
 
 // The grids of a CSG or STL part's tries (--grid-tries placements of each of 1 + --refine-tries
 // cell sizes): the cell asked, then finer ones, each tried where every placement of the one before
@@ -331,7 +332,7 @@ int placements_per_grid(const MeshArgs& a) {
 // refinements.
 std::vector<GridSize> refined_grids(const Geometry& g, const GridSize& asked, const MeshArgs& a) {
   std::vector<GridSize> grids = {asked};
-  const int refinements = a.no_smooth || a.grid_shift_given ? 0 : a.refine_tries;
+  const int refinements = one_grid_only(a) ? 0 : a.refine_tries;
   for (int r = 1; r <= refinements; ++r) {
     try {
       grids.push_back(size_grid(g, asked.h / kRefinements[r], 0));
