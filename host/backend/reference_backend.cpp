@@ -84,7 +84,9 @@ class ReferenceBackend final : public SmoothBackend {
         touches_bad_(mesh_.num_nodes(), 0),
         geom_(in_.model.geometry.view()),
         pool_(WorkerPool::default_workers()),
-        parts_(size_t(pool_.workers())) {}
+        parts_(size_t(pool_.workers())),
+        next_(mesh_.num_nodes()),
+        commit_at_(mesh_.num_nodes(), 0) {}
 
   const char* name() const override { return "reference"; }
 
@@ -94,12 +96,12 @@ class ReferenceBackend final : public SmoothBackend {
     PassResult r;
     using Sets = SubPassPlan::Pass;
     for (int id : in_.sub_passes.ids(plain ? Sets::kPlain : Sets::kColoured)) {
+      const std::vector<int32_t>& set = in_.sub_passes.nodes(id);
       if (plain)
-        laplace_sub_pass<false>(in_.sub_passes.nodes(id), nullptr);
+        laplace_sub_pass<false>(set, nullptr);
       else
-        laplace_sub_pass<true>(in_.sub_passes.nodes(id),
-                               step == LaplaceStep::kGuarded ? marked_.data() : nullptr);
-      end_sub_pass(id, r);
+        laplace_sub_pass<true>(set, step == LaplaceStep::kGuarded ? marked_.data() : nullptr);
+      end_sub_pass(id, set, r);
     }
     return r;
   }
@@ -134,10 +136,8 @@ class ReferenceBackend final : public SmoothBackend {
   PassResult optimize_pass() override {
     clock_.enter(Pass::kOptimize);
     PassResult r;
-    for (int id : in_.sub_passes.ids(SubPassPlan::Pass::kColoured)) {
-      optimize_sub_pass(in_.sub_passes.nodes(id));
-      end_sub_pass(id, r);
-    }
+    for (int id : in_.sub_passes.ids(SubPassPlan::Pass::kColoured))
+      end_sub_pass(id, optimize_sub_pass(in_.sub_passes.nodes(id)), r);
     return r;
   }
 
@@ -145,15 +145,16 @@ class ReferenceBackend final : public SmoothBackend {
 
   QualityStats quality_stats() override {
     const std::vector<double>& js = current_js();
-    std::vector<QualityStats> per_worker(parts_.size());
+    std::vector<WorkerSlot<QualityStats>> per_worker(parts_.size());
     for_each(js.size(), [&](int w, size_t h) {
       if (!in_.owned_hex.empty() && !in_.owned_hex[h]) return;  // another rank counts it
-      per_worker[w].min_js = std::min(per_worker[w].min_js, js[h]);
-      per_worker[w].inverted += js[h] <= 0.0;
+      QualityStats& s = per_worker[w].value;
+      s.min_js = std::min(s.min_js, js[h]);
+      s.inverted += js[h] <= 0.0;
     });
     QualityStats q;
-    for (const QualityStats& s : per_worker)
-      q.min_js = std::min(q.min_js, s.min_js), q.inverted += s.inverted;
+    for (const WorkerSlot<QualityStats>& s : per_worker)
+      q.min_js = std::min(q.min_js, s.value.min_js), q.inverted += s.value.inverted;
     return q;
   }
 
@@ -169,15 +170,14 @@ class ReferenceBackend final : public SmoothBackend {
  private:
   using Pass = ActiveClock::Pass;
 
-  struct Move {
-    int32_t node;
-    double p[3];
-  };
-  // What one worker's chunk of a sub-pass did: its moves (only those that change bits) and its
-  // share of the result.
-  struct Part {
-    std::vector<Move> moves;
+  // What one worker's chunks of a sub-pass did: its share of the result and how many of its
+  // moves change bits; on a cache line of its own (WorkerSlot).
+  struct alignas(64) Part {
     PassResult r;
+    size_t commits = 0;
+  };
+  struct Position {
+    double p[3];
   };
 
   // fn(worker, item) for every item of [0, count), chunked over the workers.
@@ -234,13 +234,13 @@ class ReferenceBackend final : public SmoothBackend {
       touches_bad_[n] = static_cast<uint8_t>(hs_node_touches_bad_hex(
           adj_.nh_offsets.data(), adj_.nh_hexes.data(), js.data(), threshold, int(n)));
     });
-    std::vector<int64_t> counts(parts_.size(), 0);
+    std::vector<WorkerSlot<int64_t>> counts(parts_.size());
     for_each(size_t(mesh_.num_nodes()), [&](int w, size_t n) {
       marked_[n] = uint8_t(is_target(boundary_nodes, int32_t(n)));
-      counts[w] += marked_[n] && owned(int32_t(n));
+      counts[w].value += marked_[n] && owned(int32_t(n));
     });
     marks_.count = 0;
-    for (int64_t c : counts) marks_.count += c;
+    for (const WorkerSlot<int64_t>& c : counts) marks_.count += c.value;
   }
 
   // A node's mark can change only where touches_bad changed at a corner of one of its hexes, and
@@ -274,7 +274,7 @@ class ReferenceBackend final : public SmoothBackend {
 
   void begin_sub_pass() {
     clock_.next_sub_pass();
-    for (Part& part : parts_) part.moves.clear(), part.r = PassResult{};
+    for (Part& part : parts_) part = Part{};
   }
 
   // One Laplacian sub-pass over `set`, smart or plain as the two kernels are (laplace.cl). The
@@ -294,99 +294,107 @@ class ReferenceBackend final : public SmoothBackend {
     int32_t* seen = seen_.data();
     uint8_t* last_moved = last_moved_.data();
     const int mode = plan_.objective_mode, tick = clock_.tick(), epoch = clock_.epoch();
-    const size_t per_worker =
-        kSmart && !smart_at ? kCostlyStepsPerWorker : kCheapStepsPerWorker;
-    pool_.run(set.size(), [&](int w, size_t begin, size_t end) {
-      Part& part = parts_[size_t(w)];
-      for (size_t i = begin; i < end; ++i) {
-        const int32_t n = set[i];
-        double p[3], rel2;
-        int moved;
-        if (hs_laplace_due(changed, seen, epoch, nn_offsets, nn_nodes, gn_offsets, gn_nodes,
-                           hex_nodes, nh_offsets, nh_hexes, kSmart, n)) {
-          const int smart = kSmart && (!smart_at || hs_guarded_smart(smart_at, kind, n));
-          moved = hs_laplace_step(x, y, z, hex_nodes, nh_offsets, nh_hexes, nh_corner, nn_offsets,
-                                  nn_nodes, gn_offsets, gn_nodes, edge2, &geom_, kind, sa, sb,
-                                  smart, mode, n, p, &rel2);
-          hs_note_evaluation(seen, last_moved, n, tick, moved);
-          ++part.r.visited;
-        } else {
-          moved = hs_step_not_due(x, y, z, last_moved, n, p, &rel2);
-        }
-        if (moved) record(part, n, p, rel2);
-      }
-    }, per_worker);
+    const size_t per_worker = kSmart && !smart_at ? kCostlyStepsPerWorker : kCheapStepsPerWorker;
+    pool_.run(
+        set.size(),
+        [&](int w, size_t begin, size_t end) {
+          Part& part = parts_[size_t(w)];
+          for (size_t i = begin; i < end; ++i) {
+            const int32_t n = set[i];
+            double p[3], rel2;
+            int moved;
+            if (hs_laplace_due(changed, seen, epoch, nn_offsets, nn_nodes, gn_offsets, gn_nodes,
+                               hex_nodes, nh_offsets, nh_hexes, kSmart, n)) {
+              const int smart = kSmart && (!smart_at || hs_guarded_smart(smart_at, kind, n));
+              moved = hs_laplace_step(x, y, z, hex_nodes, nh_offsets, nh_hexes, nh_corner,
+                                      nn_offsets, nn_nodes, gn_offsets, gn_nodes, edge2, &geom_,
+                                      kind, sa, sb, smart, mode, n, p, &rel2);
+              hs_note_evaluation(seen, last_moved, n, tick, moved);
+              ++part.r.visited;
+            } else {
+              moved = hs_step_not_due(x, y, z, last_moved, n, p, &rel2);
+            }
+            commit_at_[i] = moved && record(part, i, n, p, rel2);
+          }
+        },
+        per_worker);
   }
 
-  // One optimization sub-pass over the marked nodes of `set`, gathered first: they cluster around
-  // the bad hexes, and chunks of the whole set would give one worker nearly all of them.
-  void optimize_sub_pass(const std::vector<int32_t>& set) {
+  // One optimization sub-pass over the marked nodes of `set`, gathered first (and returned: the
+  // sub-pass's items): they cluster around the bad hexes, and chunks of the whole set would give
+  // one worker nearly all of them.
+  std::vector<int32_t> optimize_sub_pass(const std::vector<int32_t>& set) {
     begin_sub_pass();
     const int tick = clock_.tick(), epoch = clock_.epoch();
     std::vector<int32_t> targets;
     for (int32_t n : set)
       if (marked_[n]) targets.push_back(n);
-    pool_.run(targets.size(), [&](int w, size_t begin, size_t end) {
-      Part& part = parts_[size_t(w)];
-      for (size_t i = begin; i < end; ++i) {
-        const int32_t n = targets[i];
-        double p[3] = {0, 0, 0}, rel2 = 0.0;
-        int moved;
-        if (hs_optimize_due(changed_.data(), seen_.data(), epoch, mesh_.hex_nodes.data(),
-                            adj_.nh_offsets.data(), adj_.nh_hexes.data(), n)) {
-          moved = hs_optimize_step(ARGS, KIND_ARGS, n, target_[n], alpha_[n], plan_.eps_rel,
-                                   plan_.line_search_steps, plan_.objective_mode, p);
-          hs_note_evaluation(seen_.data(), last_moved_.data(), n, tick, moved);
-          ++part.r.visited;
-        } else {
-          moved = hs_step_not_due(x_.data(), y_.data(), z_.data(), last_moved_.data(), n, p, &rel2);
-        }
-        if (moved) record(part, n, p, 0.0);
-      }
-    }, kCostlyStepsPerWorker);
+    pool_.run(
+        targets.size(),
+        [&](int w, size_t begin, size_t end) {
+          Part& part = parts_[size_t(w)];
+          for (size_t i = begin; i < end; ++i) {
+            const int32_t n = targets[i];
+            double p[3] = {0, 0, 0}, rel2 = 0.0;
+            int moved;
+            if (hs_optimize_due(changed_.data(), seen_.data(), epoch, mesh_.hex_nodes.data(),
+                                adj_.nh_offsets.data(), adj_.nh_hexes.data(), n)) {
+              moved = hs_optimize_step(ARGS, KIND_ARGS, n, target_[n], alpha_[n], plan_.eps_rel,
+                                       plan_.line_search_steps, plan_.objective_mode, p);
+              hs_note_evaluation(seen_.data(), last_moved_.data(), n, tick, moved);
+              ++part.r.visited;
+            } else {
+              moved =
+                  hs_step_not_due(x_.data(), y_.data(), z_.data(), last_moved_.data(), n, p, &rel2);
+            }
+            commit_at_[i] = moved && record(part, i, n, p, 0.0);
+          }
+        },
+        kCostlyStepsPerWorker);
+    return targets;
   }
 
-  // A move counts whatever it does; only one that changes bits needs committing.
-  void record(Part& part, int32_t n, const double p[3], double rel_move2) {
+  // A move counts whatever it does; only one that changes bits needs committing: it waits as
+  // item i of the sub-pass (Jacobi). Returns whether it does.
+  bool record(Part& part, size_t i, int32_t n, const double p[3], double rel_move2) {
     part.r.max_rel_move2 = std::max(part.r.max_rel_move2, rel_move2);
     ++part.r.moved;
-    if (hs_position_changes(x_[n], y_[n], z_[n], p[0], p[1], p[2]))
-      part.moves.push_back({n, {p[0], p[1], p[2]}});
+    if (!hs_position_changes(x_[n], y_[n], z_[n], p[0], p[1], p[2])) return false;
+    next_[i] = {{p[0], p[1], p[2]}};
+    ++part.commits;
+    return true;
   }
 
-  // Ends the sub-pass of set `id` (Jacobi: every move at once), adding its parts to r; ghosts of
-  // its nodes then take their owners' new positions (and count as changed). Each part holds other
-  // nodes, so a large commit runs on every worker (the change list is "all" by then anyway).
-  void end_sub_pass(int id, PassResult& r) {
+  // Ends the sub-pass of set `id` over `nodes` (Jacobi: every move at once), adding its parts to
+  // r; ghosts of its nodes then take their owners' new positions (and count as changed). A commit
+  // too large to list runs on every worker (the change list is "all" then anyway).
+  void end_sub_pass(int id, const std::vector<int32_t>& nodes, PassResult& r) {
     size_t commits = 0;
     for (const Part& part : parts_) {
       r.moved += part.r.moved, r.visited += part.r.visited;
       r.max_rel_move2 = std::max(r.max_rel_move2, part.r.max_rel_move2);
-      commits += part.moves.size();
+      commits += part.commits;
     }
-    if (node_changes_.fits(commits)) {
-      for (const Part& part : parts_) commit(part, true);
+    if (commits == 0) {
+    } else if (node_changes_.fits(commits)) {
+      for (size_t i = 0; i < nodes.size(); ++i)
+        if (commit_at_[i]) commit(i, nodes[i]), node_changes_.add(nodes[i]);
     } else {
       node_changes_.set_all();
-      pool_.run(
-          parts_.size(),
-          [&](int, size_t begin, size_t end) {
-            for (size_t i = begin; i < end; ++i) commit(parts_[i], false);
-          },
-          1);
+      pool_.run(nodes.size(), [&](int, size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i)
+          if (commit_at_[i]) commit(i, nodes[i]);
+      });
     }
     if (!in_.parallel) return;
     in_.parallel->exchange(x_, y_, z_, id);
-    for (int32_t n : in_.parallel->recv_nodes(id)) changed_[n] = clock_.tick(), node_changes_.add(n);
+    for (int32_t n : in_.parallel->recv_nodes(id))
+      changed_[n] = clock_.tick(), node_changes_.add(n);
   }
 
-  void commit(const Part& part, bool list_changes) {
-    const int tick = clock_.tick();
-    for (const Move& m : part.moves) {
-      x_[m.node] = m.p[0], y_[m.node] = m.p[1], z_[m.node] = m.p[2];
-      changed_[m.node] = tick;
-      if (list_changes) node_changes_.add(m.node);
-    }
+  void commit(size_t i, int32_t n) {
+    x_[n] = next_[i].p[0], y_[n] = next_[i].p[1], z_[n] = next_[i].p[2];
+    changed_[n] = clock_.tick();
   }
 
   const BackendInput in_;
@@ -401,10 +409,10 @@ class ReferenceBackend final : public SmoothBackend {
   std::vector<int32_t> changed_, seen_;
   std::vector<uint8_t> last_moved_;
   ActiveClock clock_;
-  std::vector<double> js_;  // per hex: its Js (current_js)
-  bool js_cached_ = false;  // not before the first call, nor after a restore
-  ChangeList node_changes_;  // nodes whose bits changed since the last current_js
-  ChangeList js_changed_;    // hexes whose Js changed since the last mark_targets
+  std::vector<double> js_;           // per hex: its Js (current_js)
+  bool js_cached_ = false;           // not before the first call, nor after a restore
+  ChangeList node_changes_;          // nodes whose bits changed since the last current_js
+  ChangeList js_changed_;            // hexes whose Js changed since the last mark_targets
   std::vector<int32_t> hex_listed_;  // hexes_of: the listing that took the hex
   int32_t listing_ = 0;
   std::vector<uint8_t> touches_bad_;  // per node, for marks_'s settings
@@ -416,6 +424,9 @@ class ReferenceBackend final : public SmoothBackend {
   const hs_geometry geom_;  // a view of in_.model.geometry
   WorkerPool pool_;
   std::vector<Part> parts_;  // one per worker
+  // The current sub-pass's moves that change bits, by item (commit_at_[i]: item i has one).
+  std::vector<Position> next_;
+  std::vector<uint8_t> commit_at_;
 };
 
 #undef ARGS

@@ -8,14 +8,22 @@
 
 #include <atomic>
 #include <condition_variable>
-#include <cstdint>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <mutex>
 #include <thread>
 #include <vector>
 
 namespace hexsmooth {
+
+// One worker's accumulator, alone on its cache line: two workers' counters in one line would
+// move the line between cores on every item (false sharing; it took most of a plain Laplacian
+// pass's time at 160 cells).
+template <typename T>
+struct alignas(64) WorkerSlot {
+  T value{};
+};
 
 class WorkerPool {
  public:
@@ -52,9 +60,9 @@ class WorkerPool {
   std::condition_variable start_, done_;
   const ChunkFn* fn_ = nullptr;
   size_t count_ = 0;
-  uint32_t generation_ = 0;         // one per run
-  std::atomic<uint64_t> next_{0};   // generation << 32 | the next chunk to take
-  std::atomic<int> in_flight_{0};   // workers between trying to take a chunk and finishing it
+  uint32_t generation_ = 0;        // one per run
+  std::atomic<uint64_t> next_{0};  // generation << 32 | the next chunk to take
+  std::atomic<int> in_flight_{0};  // workers between trying to take a chunk and finishing it
   bool stop_ = false;
 };
 
