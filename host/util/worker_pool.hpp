@@ -18,8 +18,7 @@
 namespace hexsmooth {
 
 // One worker's accumulator, alone on its cache line: two workers' counters in one line would
-// move the line between cores on every item (false sharing; it took most of a plain Laplacian
-// pass's time at 160 cells).
+// move the line between cores on every item they count (false sharing).
 template <typename T>
 struct alignas(64) WorkerSlot {
   T value{};
