@@ -45,11 +45,14 @@ bool fix_non_manifold_once(OverlayGrid& g) {
       for (int i = 0; i <= s.nx; ++i) {
         int block[8];
         int cells[8][3];
+        int kept_cells = 0;
         for (int c = 0; c < 8; ++c) {
           cells[c][0] = i - 1 + (c & 1), cells[c][1] = j - 1 + ((c >> 1) & 1),
           cells[c][2] = k - 1 + ((c >> 2) & 1);
           block[c] = kept(g, cells[c][0], cells[c][1], cells[c][2]);
+          kept_cells += block[c];
         }
+        if (kept_cells == 0 || kept_cells == 8) continue;  // one group: most points
         if (groups_in_block(block, 1) > 1 || groups_in_block(block, 0) > 1) fill_best(g, cells, 8);
       }
   // Edges: two cells meeting only along an edge (a diagonal pair in the 4 around it).

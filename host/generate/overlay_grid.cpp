@@ -8,6 +8,7 @@
 #include <string>
 
 #include "util/errors.hpp"
+#include "util/worker_pool.hpp"
 
 namespace hexsmooth {
 namespace {
@@ -120,9 +121,33 @@ namespace {
 constexpr int kSub = 4;  // sub-samples per axis
 constexpr uint8_t kAll = kSub * kSub * kSub;
 
-// Sub-samples inside per cell, for the layers of cells k0 <= k < k1 (the others stay 0). Each
-// layer's cell centres are one lattice, each cell's sub-samples another, so what a cell gets does
-// not depend on how the layers are shared among ranks.
+// Sub-samples inside per cell of layer k, from the cell centres' phi (`centres`: the layer's x
+// and y axes). Each layer's cell centres are one lattice, each cell's sub-samples another, so what
+// a cell gets does not depend on how the layers are shared among ranks or threads.
+void classify_layer(const Geometry& g, GridAxes centres, int k, OverlayGrid& grid) {
+  const GridSize& s = grid.size;
+  centres[2] = {s.origin[2] + (k + 0.5) * s.h};
+  const std::vector<double> phi = g.phi_on_grid(centres, s.h);
+  for (int j = 0; j < s.ny; ++j)
+    for (int i = 0; i < s.nx; ++i) {
+      const double p = phi[i + size_t(s.nx) * j];
+      uint8_t inside = 0;
+      if (std::fabs(p) > s.h) {  // phi is a distance bound: the whole cell is on one side
+        inside = p < 0 ? kAll : 0;
+      } else {
+        GridAxes sub;
+        const int cell[3] = {i, j, k};
+        for (int a = 0; a < 3; ++a)
+          for (int m = 0; m < kSub; ++m)
+            sub[a].push_back(s.origin[a] + (cell[a] + (m + 0.5) / kSub) * s.h);
+        for (double q : g.phi_on_grid(sub, 0.0)) inside += q < 0;
+      }
+      grid.inside[s.cell(i, j, k)] = inside;
+    }
+}
+
+// The layers of cells k0 <= k < k1 (the others stay 0), spread over the worker threads: each
+// writes only its own layers' cells.
 void classify_layers(const Geometry& g, OverlayGrid& grid, int k0, int k1) {
   const GridSize& s = grid.size;
   grid.inside.assign(s.cells(), 0);
@@ -130,26 +155,13 @@ void classify_layers(const Geometry& g, OverlayGrid& grid, int k0, int k1) {
   for (int a = 0; a < 2; ++a)
     for (int i = 0; i < (a == 0 ? s.nx : s.ny); ++i)
       centres[a].push_back(s.origin[a] + (i + 0.5) * s.h);
-  for (int k = k0; k < k1; ++k) {
-    centres[2] = {s.origin[2] + (k + 0.5) * s.h};
-    const std::vector<double> phi = g.phi_on_grid(centres, s.h);
-    for (int j = 0; j < s.ny; ++j)
-      for (int i = 0; i < s.nx; ++i) {
-        const double p = phi[i + size_t(s.nx) * j];
-        uint8_t inside = 0;
-        if (std::fabs(p) > s.h) {  // phi is a distance bound: the whole cell is on one side
-          inside = p < 0 ? kAll : 0;
-        } else {
-          GridAxes sub;
-          const int cell[3] = {i, j, k};
-          for (int a = 0; a < 3; ++a)
-            for (int m = 0; m < kSub; ++m)
-              sub[a].push_back(s.origin[a] + (cell[a] + (m + 0.5) / kSub) * s.h);
-          for (double q : g.phi_on_grid(sub, 0.0)) inside += q < 0;
-        }
-        grid.inside[s.cell(i, j, k)] = inside;
-      }
-  }
+  WorkerPool pool(WorkerPool::default_workers());
+  pool.run(
+      size_t(std::max(0, k1 - k0)),
+      [&](int, size_t begin, size_t end) {
+        for (size_t k = begin; k < end; ++k) classify_layer(g, centres, k0 + int(k), grid);
+      },
+      1);
 }
 
 }  // namespace

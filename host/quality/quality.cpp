@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "util/worker_pool.hpp"
+
 extern "C" {
 #include "common/hex_metrics.h"
 #include "common/hex_quality.h"
@@ -14,11 +16,14 @@ namespace hexsmooth {
 
 std::vector<double> hex_scaled_jacobians(const HexMesh& mesh) {
   std::vector<double> js(mesh.num_hexes());
-  double c[24];
-  for (int32_t h = 0; h < mesh.num_hexes(); ++h) {
-    mesh.hex_coords(h, c);
-    js[h] = hs_hex_scaled_jacobian(c);
-  }
+  WorkerPool pool(WorkerPool::default_workers());
+  pool.run(js.size(), [&](int, size_t begin, size_t end) {
+    double c[24];
+    for (size_t h = begin; h < end; ++h) {
+      mesh.hex_coords(int32_t(h), c);
+      js[h] = hs_hex_scaled_jacobian(c);
+    }
+  });
   return js;
 }
 
@@ -129,7 +134,10 @@ std::string format_blocks(const std::vector<BlockSummary>& blocks) {
 std::string blocks_json(const std::vector<BlockSummary>& blocks) {
   nlohmann::json out = nlohmann::json::array();
   for (const BlockSummary& b : blocks)
-    out.push_back({{"id", b.id}, {"name", b.name}, {"hexes", b.hexes}, {"min_js", b.min_js},
+    out.push_back({{"id", b.id},
+                   {"name", b.name},
+                   {"hexes", b.hexes},
+                   {"min_js", b.min_js},
                    {"volume", b.volume}});
   return out.dump();
 }
