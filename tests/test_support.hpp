@@ -119,6 +119,14 @@ inline std::string fresh_dir(const std::string& name) {
   return d;
 }
 
+// The worker pools (util/worker_pool.hpp) read HEXSMOOTH_THREADS when they are built; this sets
+// it for one scope.
+class ThreadsFor {
+ public:
+  explicit ThreadsFor(int n) { setenv("HEXSMOOTH_THREADS", std::to_string(n).c_str(), 1); }
+  ~ThreadsFor() { unsetenv("HEXSMOOTH_THREADS"); }
+};
+
 inline bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
 }

@@ -18,17 +18,11 @@ namespace {
 using test::mesquite;
 using test::same_bits;
 using test::test_name;
+using test::ThreadsFor;
 
 struct Run {
   HexMesh mesh;
   SmoothReport report;
-};
-
-// The reference backend reads HEXSMOOTH_THREADS when it is built; this sets it for one run.
-class ThreadsFor {
- public:
-  explicit ThreadsFor(int n) { setenv("HEXSMOOTH_THREADS", std::to_string(n).c_str(), 1); }
-  ~ThreadsFor() { unsetenv("HEXSMOOTH_THREADS"); }
 };
 
 struct Variant {

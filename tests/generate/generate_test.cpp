@@ -10,6 +10,7 @@
 
 #include "generate/hex_generator.hpp"
 #include "quality/quality.hpp"
+#include "test_support.hpp"
 #include "util/errors.hpp"
 
 extern "C" {
@@ -98,7 +99,8 @@ TEST_P(Generated, ProjectionTopologyAndManifold) {
         break;
       case NodeKind::kVertex:
         ASSERT_LE(std::fabs(phi), tol) << "vertex node " << n;
-        for (int s : gen.vertices[gen.entity[n]]) ASSERT_LE(std::fabs(g.surface_distance(s, p, grad)), tol);
+        for (int s : gen.vertices[gen.entity[n]])
+          ASSERT_LE(std::fabs(g.surface_distance(s, p, grad)), tol);
         break;
     }
     EXPECT_EQ(m.fixed[n] != 0, gen.kind[n] != NodeKind::kVolume);
@@ -173,6 +175,28 @@ TEST(Generated, GlobalIdsDoNotDependOnTheMeshOnlyOnTheGrid) {
       }
     }
     (void)j;
+  }
+}
+
+// Generation's threads (the overlay grid's layers, the quality report's hexes) each write their
+// own items: the same mesh and the same Js at one thread and at three, for a CSG part and an STL.
+TEST(Generated, SameMeshAtOneAndThreeThreads) {
+  const Geometry parts[] = {
+      example("rimmed-hole"),
+      load_geometry(std::string(HEXSMOOTH_SOURCE_DIR) + "/tests/data/stl/bunny_3K.stl")};
+  for (const Geometry& g : parts) {
+    SCOPED_TRACE(g.name);
+    const GridSize size = size_grid(g, 0, 20);
+    auto generated = [&](int threads) {
+      test::ThreadsFor t(threads);
+      GeneratedMesh gen = generate_hex_mesh(g, size);
+      std::vector<double> js = hex_scaled_jacobians(gen.mesh);
+      return std::make_pair(std::move(gen.mesh), std::move(js));
+    };
+    const auto one = generated(1), three = generated(3);
+    test::expect_same_mesh(one.first, three.first);
+    EXPECT_TRUE(test::same_bits(one.second, three.second));
+    EXPECT_GT(one.first.num_hexes(), 1000);
   }
 }
 
