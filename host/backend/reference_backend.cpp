@@ -366,8 +366,7 @@ class ReferenceBackend final : public SmoothBackend {
   }
 
   // Ends the sub-pass of set `id` over `nodes` (Jacobi: every move at once), adding its parts to
-  // r; ghosts of its nodes then take their owners' new positions (and count as changed). A commit
-  // too large to list runs on every worker (the change list is "all" then anyway).
+  // r; ghosts of its nodes then take their owners' new positions (and count as changed).
   void end_sub_pass(int id, const std::vector<int32_t>& nodes, PassResult& r) {
     size_t commits = 0;
     for (const Part& part : parts_) {
@@ -375,21 +374,26 @@ class ReferenceBackend final : public SmoothBackend {
       r.max_rel_move2 = std::max(r.max_rel_move2, part.r.max_rel_move2);
       commits += part.commits;
     }
-    if (commits == 0) {
-    } else if (node_changes_.fits(commits)) {
-      for (size_t i = 0; i < nodes.size(); ++i)
-        if (commit_at_[i]) commit(i, nodes[i]), node_changes_.add(nodes[i]);
-    } else {
-      node_changes_.set_all();
-      pool_.run(nodes.size(), [&](int, size_t begin, size_t end) {
-        for (size_t i = begin; i < end; ++i)
-          if (commit_at_[i]) commit(i, nodes[i]);
-      });
-    }
+    if (commits > 0) commit_moves(nodes, commits);
     if (!in_.parallel) return;
     in_.parallel->exchange(x_, y_, z_, id);
     for (int32_t n : in_.parallel->recv_nodes(id))
       changed_[n] = clock_.tick(), node_changes_.add(n);
+  }
+
+  // The `commits` moves waiting among the items of `nodes`: listed as changes where they fit,
+  // on every worker otherwise.
+  void commit_moves(const std::vector<int32_t>& nodes, size_t commits) {
+    if (node_changes_.fits(commits)) {
+      for (size_t i = 0; i < nodes.size(); ++i)
+        if (commit_at_[i]) commit(i, nodes[i]), node_changes_.add(nodes[i]);
+      return;
+    }
+    node_changes_.set_all();
+    pool_.run(nodes.size(), [&](int, size_t begin, size_t end) {
+      for (size_t i = begin; i < end; ++i)
+        if (commit_at_[i]) commit(i, nodes[i]);
+    });
   }
 
   void commit(size_t i, int32_t n) {
