@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "util/worker_pool.hpp"
+
 namespace hexsmooth {
 
 uint64_t hash_global_id(int64_t gid) {
@@ -29,26 +31,66 @@ class GreedyOrder {
   std::vector<uint64_t> priority_;
 };
 
-// Node n's greedy colour: the smallest colour not taken by a free neighbour (a node sharing a hex)
-// that comes before it; or -1 when such a neighbour has no colour yet (< 0), which *waiting_on
-// then names.
-int32_t greedy_colour(const HexMesh& mesh, const MeshAdjacency& adj, const GreedyOrder& order,
-                      const std::vector<int32_t>& colour, int32_t n, std::vector<uint8_t>& used,
-                      int32_t* waiting_on) {
-  std::fill(used.begin(), used.end(), 0);
-  for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i) {
-    const int32_t* corners = &mesh.hex_nodes[8 * size_t(adj.nh_hexes[i])];
-    for (int a = 0; a < 8; ++a) {
-      const int32_t m = corners[a];
-      if (m == n || mesh.fixed[m] || !order.before(m, n)) continue;
-      if (colour[m] < 0) {
-        *waiting_on = m;
-        return -1;
+// Each free node's free neighbours (nodes sharing a hex) that come before it in the greedy order,
+// each once, in the order its hexes' corners list them: all that its colour depends on. Built on
+// the worker threads (each node's list is its own); a stamp per node and worker drops repeats.
+class EarlierNeighbours {
+ public:
+  EarlierNeighbours(const HexMesh& mesh, const MeshAdjacency& adj, const GreedyOrder& order) {
+    const int32_t nn = mesh.num_nodes();
+    WorkerPool pool(WorkerPool::default_workers());
+    std::vector<std::vector<int32_t>> stamps(size_t(pool.workers()));
+    // fn(m) for each earlier neighbour m of n (seen[m] == n: m was listed for n).
+    auto each_earlier = [&](int w, int32_t n, auto&& fn) {
+      std::vector<int32_t>& seen = stamps[size_t(w)];
+      if (seen.empty()) seen.assign(size_t(nn), -1);
+      if (mesh.fixed[n]) return;
+      for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i) {
+        const int32_t* corners = &mesh.hex_nodes[8 * size_t(adj.nh_hexes[i])];
+        for (int a = 0; a < 8; ++a) {
+          const int32_t m = corners[a];
+          if (seen[m] == n || m == n || mesh.fixed[m] || !order.before(m, n)) continue;
+          seen[m] = n;
+          fn(m);
+        }
       }
-      const size_t c = size_t(colour[m]);
-      if (c >= used.size()) used.resize(c + 1, 0);
-      used[c] = 1;
+    };
+    offsets_.assign(size_t(nn) + 1, 0);
+    pool.run(size_t(nn), [&](int w, size_t begin, size_t end) {
+      for (size_t n = begin; n < end; ++n)
+        each_earlier(w, int32_t(n), [&](int32_t) { ++offsets_[n + 1]; });
+    });
+    for (int32_t n = 0; n < nn; ++n) offsets_[n + 1] += offsets_[n];
+    for (std::vector<int32_t>& seen : stamps) seen.assign(seen.size(), -1);  // a second pass
+    nodes_.resize(size_t(offsets_[nn]));
+    pool.run(size_t(nn), [&](int w, size_t begin, size_t end) {
+      for (size_t n = begin; n < end; ++n) {
+        int64_t k = offsets_[n];
+        each_earlier(w, int32_t(n), [&](int32_t m) { nodes_[k++] = m; });
+      }
+    });
+  }
+  const int32_t* begin(int32_t n) const { return nodes_.data() + offsets_[n]; }
+  const int32_t* end(int32_t n) const { return nodes_.data() + offsets_[n + 1]; }
+
+ private:
+  std::vector<int64_t> offsets_;
+  std::vector<int32_t> nodes_;
+};
+
+// Node n's greedy colour: the smallest colour not taken by an earlier neighbour; or -1 when one
+// has no colour yet (< 0), which *waiting_on then names (the first in the list).
+int32_t greedy_colour(const EarlierNeighbours& earlier, const std::vector<int32_t>& colour,
+                      int32_t n, std::vector<uint8_t>& used, int32_t* waiting_on) {
+  std::fill(used.begin(), used.end(), 0);
+  for (const int32_t* m = earlier.begin(n); m != earlier.end(n); ++m) {
+    if (colour[*m] < 0) {
+      *waiting_on = *m;
+      return -1;
     }
+    const size_t c = size_t(colour[*m]);
+    if (c >= used.size()) used.resize(c + 1, 0);
+    used[c] = 1;
   }
   return static_cast<int32_t>(std::find(used.begin(), used.end(), 0) - used.begin());
 }
@@ -74,7 +116,7 @@ std::vector<std::vector<int32_t>> colour_free_nodes(const HexMesh& mesh, const M
   // node in storage order towards its higher-priority neighbours, so every step touches nodes that
   // are close in the mesh (and in memory); the result is the same as sorting by priority.
   const int32_t nn = mesh.num_nodes();
-  const GreedyOrder order(mesh);
+  const EarlierNeighbours earlier(mesh, adj, GreedyOrder(mesh));
   std::vector<int32_t> colour(nn, -1);
   std::vector<uint8_t> used;
   std::vector<int32_t> stack;
@@ -84,7 +126,7 @@ std::vector<std::vector<int32_t>> colour_free_nodes(const HexMesh& mesh, const M
     while (!stack.empty()) {
       const int32_t n = stack.back();
       int32_t waiting_on = -1;  // a higher-priority neighbour that still needs its colour
-      const int32_t c = greedy_colour(mesh, adj, order, colour, n, used, &waiting_on);
+      const int32_t c = greedy_colour(earlier, colour, n, used, &waiting_on);
       if (c < 0) {
         stack.push_back(waiting_on);
         continue;
@@ -101,7 +143,7 @@ std::vector<std::vector<int32_t>> colour_in_rounds(const HexMesh& m, const MeshA
                                                    GhostExchange& exchange) {
   const int32_t nn = m.num_nodes();
   Communicator& comm = exchange.comm();
-  const GreedyOrder order(m);
+  const EarlierNeighbours earlier(m, adj, GreedyOrder(m));
   std::vector<int32_t> colour(nn, -1);
   std::vector<int32_t> pending;
   for (int32_t n = 0; n < nn; ++n)
@@ -112,7 +154,7 @@ std::vector<std::vector<int32_t>> colour_in_rounds(const HexMesh& m, const MeshA
     std::vector<int32_t> waiting;
     for (int32_t n : pending) {
       int32_t waiting_on = -1;
-      const int32_t c = greedy_colour(m, adj, order, colour, n, used, &waiting_on);
+      const int32_t c = greedy_colour(earlier, colour, n, used, &waiting_on);
       if (c < 0)
         waiting.push_back(n);
       else
