@@ -171,8 +171,8 @@ class ReferenceBackend final : public SmoothBackend {
   using Pass = ActiveClock::Pass;
 
   // What one worker's chunks of a sub-pass did: its share of the result and how many of its
-  // moves change bits; on a cache line of its own (WorkerSlot).
-  struct alignas(64) Part {
+  // moves change bits.
+  struct Part {
     PassResult r;
     size_t commits = 0;
   };
@@ -274,12 +274,41 @@ class ReferenceBackend final : public SmoothBackend {
 
   void begin_sub_pass() {
     clock_.next_sub_pass();
-    for (Part& part : parts_) part = Part{};
+    for (WorkerSlot<Part>& part : parts_) part.value = Part{};
+  }
+
+  // The items of a sub-pass on the workers (chunks of at least per_worker): each evaluated by
+  // step(n, p, &rel2) where due(n) (active_set.h), else as its last evaluation left it; its move
+  // then waits for the commit where it changes bits.
+  template <typename Due, typename Step>
+  void evaluate_items(const std::vector<int32_t>& items, size_t per_worker, Due due, Step step) {
+    const double *x = x_.data(), *y = y_.data(), *z = z_.data();
+    int32_t* seen = seen_.data();
+    uint8_t *last_moved = last_moved_.data(), *commit_at = commit_at_.data();
+    const int tick = clock_.tick();
+    pool_.run(
+        items.size(),
+        [&](int w, size_t begin, size_t end) {
+          Part& part = parts_[size_t(w)].value;
+          for (size_t i = begin; i < end; ++i) {
+            const int32_t n = items[i];
+            double p[3] = {0, 0, 0}, rel2 = 0.0;
+            int moved;
+            if (due(n)) {
+              moved = step(n, p, &rel2);
+              hs_note_evaluation(seen, last_moved, n, tick, moved);
+              ++part.r.visited;
+            } else {
+              moved = hs_step_not_due(x, y, z, last_moved, n, p, &rel2);
+            }
+            commit_at[i] = moved && record(part, i, n, p, rel2);
+          }
+        },
+        per_worker);
   }
 
   // One Laplacian sub-pass over `set`, smart or plain as the two kernels are (laplace.cl). The
-  // arrays are taken once, before the loop: the moves' push_back would make the compiler load
-  // them again from the members for every node.
+  // arrays are taken once, before the loop, so that the steps read locals, not members.
   // kSmart with `smart_at` (a guarded pass): the acceptance only where hs_guarded_smart says.
   template <bool kSmart>
   void laplace_sub_pass(const std::vector<int32_t>& set, const uint8_t* smart_at) {
@@ -289,35 +318,22 @@ class ReferenceBackend final : public SmoothBackend {
                   *nh_hexes = adj_.nh_hexes.data(), *nn_offsets = adj_.nn_offsets.data(),
                   *nn_nodes = adj_.nn_nodes.data(), *gn_offsets = in_.entity.offsets.data(),
                   *gn_nodes = in_.entity.nodes.data(), *sa = in_.model.sa.data(),
-                  *sb = in_.model.sb.data(), *changed = changed_.data();
+                  *sb = in_.model.sb.data(), *changed = changed_.data(), *seen = seen_.data();
     const uint8_t *nh_corner = adj_.nh_corner.data(), *kind = in_.model.kind.data();
-    int32_t* seen = seen_.data();
-    uint8_t* last_moved = last_moved_.data();
-    const int mode = plan_.objective_mode, tick = clock_.tick(), epoch = clock_.epoch();
+    const int mode = plan_.objective_mode, epoch = clock_.epoch();
     const size_t per_worker = kSmart && !smart_at ? kCostlyStepsPerWorker : kCheapStepsPerWorker;
-    pool_.run(
-        set.size(),
-        [&](int w, size_t begin, size_t end) {
-          Part& part = parts_[size_t(w)];
-          for (size_t i = begin; i < end; ++i) {
-            const int32_t n = set[i];
-            double p[3], rel2;
-            int moved;
-            if (hs_laplace_due(changed, seen, epoch, nn_offsets, nn_nodes, gn_offsets, gn_nodes,
-                               hex_nodes, nh_offsets, nh_hexes, kSmart, n)) {
-              const int smart = kSmart && (!smart_at || hs_guarded_smart(smart_at, kind, n));
-              moved = hs_laplace_step(x, y, z, hex_nodes, nh_offsets, nh_hexes, nh_corner,
-                                      nn_offsets, nn_nodes, gn_offsets, gn_nodes, edge2, &geom_,
-                                      kind, sa, sb, smart, mode, n, p, &rel2);
-              hs_note_evaluation(seen, last_moved, n, tick, moved);
-              ++part.r.visited;
-            } else {
-              moved = hs_step_not_due(x, y, z, last_moved, n, p, &rel2);
-            }
-            commit_at_[i] = moved && record(part, i, n, p, rel2);
-          }
+    evaluate_items(
+        set, per_worker,
+        [&](int32_t n) {
+          return hs_laplace_due(changed, seen, epoch, nn_offsets, nn_nodes, gn_offsets, gn_nodes,
+                                hex_nodes, nh_offsets, nh_hexes, kSmart, n);
         },
-        per_worker);
+        [&](int32_t n, double p[3], double* rel2) {
+          const int smart = kSmart && (!smart_at || hs_guarded_smart(smart_at, kind, n));
+          return hs_laplace_step(x, y, z, hex_nodes, nh_offsets, nh_hexes, nh_corner, nn_offsets,
+                                 nn_nodes, gn_offsets, gn_nodes, edge2, &geom_, kind, sa, sb, smart,
+                                 mode, n, p, rel2);
+        });
   }
 
   // One optimization sub-pass over the marked nodes of `set`, gathered first (and returned: the
@@ -325,32 +341,20 @@ class ReferenceBackend final : public SmoothBackend {
   // one worker nearly all of them.
   std::vector<int32_t> optimize_sub_pass(const std::vector<int32_t>& set) {
     begin_sub_pass();
-    const int tick = clock_.tick(), epoch = clock_.epoch();
     std::vector<int32_t> targets;
     for (int32_t n : set)
       if (marked_[n]) targets.push_back(n);
-    pool_.run(
-        targets.size(),
-        [&](int w, size_t begin, size_t end) {
-          Part& part = parts_[size_t(w)];
-          for (size_t i = begin; i < end; ++i) {
-            const int32_t n = targets[i];
-            double p[3] = {0, 0, 0}, rel2 = 0.0;
-            int moved;
-            if (hs_optimize_due(changed_.data(), seen_.data(), epoch, mesh_.hex_nodes.data(),
-                                adj_.nh_offsets.data(), adj_.nh_hexes.data(), n)) {
-              moved = hs_optimize_step(ARGS, KIND_ARGS, n, target_[n], alpha_[n], plan_.eps_rel,
-                                       plan_.line_search_steps, plan_.objective_mode, p);
-              hs_note_evaluation(seen_.data(), last_moved_.data(), n, tick, moved);
-              ++part.r.visited;
-            } else {
-              moved =
-                  hs_step_not_due(x_.data(), y_.data(), z_.data(), last_moved_.data(), n, p, &rel2);
-            }
-            commit_at_[i] = moved && record(part, i, n, p, 0.0);
-          }
+    const int epoch = clock_.epoch();
+    evaluate_items(
+        targets, kCostlyStepsPerWorker,
+        [&](int32_t n) {
+          return hs_optimize_due(changed_.data(), seen_.data(), epoch, mesh_.hex_nodes.data(),
+                                 adj_.nh_offsets.data(), adj_.nh_hexes.data(), n);
         },
-        kCostlyStepsPerWorker);
+        [&](int32_t n, double p[3], double*) {
+          return hs_optimize_step(ARGS, KIND_ARGS, n, target_[n], alpha_[n], plan_.eps_rel,
+                                  plan_.line_search_steps, plan_.objective_mode, p);
+        });
     return targets;
   }
 
@@ -369,7 +373,8 @@ class ReferenceBackend final : public SmoothBackend {
   // r; ghosts of its nodes then take their owners' new positions (and count as changed).
   void end_sub_pass(int id, const std::vector<int32_t>& nodes, PassResult& r) {
     size_t commits = 0;
-    for (const Part& part : parts_) {
+    for (const WorkerSlot<Part>& slot : parts_) {
+      const Part& part = slot.value;
       r.moved += part.r.moved, r.visited += part.r.visited;
       r.max_rel_move2 = std::max(r.max_rel_move2, part.r.max_rel_move2);
       commits += part.commits;
@@ -427,7 +432,7 @@ class ReferenceBackend final : public SmoothBackend {
   } marks_;
   const hs_geometry geom_;  // a view of in_.model.geometry
   WorkerPool pool_;
-  std::vector<Part> parts_;  // one per worker
+  std::vector<WorkerSlot<Part>> parts_;  // one per worker
   // The current sub-pass's moves that change bits, by item (commit_at_[i]: item i has one).
   std::vector<Position> next_;
   std::vector<uint8_t> commit_at_;
