@@ -6,7 +6,9 @@
 namespace hexsmooth {
 
 WorkerPool::WorkerPool(int workers)
-    : workers_(std::max(1, workers)), chunks_(uint32_t(workers_) * kChunksPerWorker) {
+    : workers_(std::max(1, workers)), chunks_(uint32_t(workers_) * kChunksPerWorker) {}
+
+void WorkerPool::start_threads() {
   for (int w = 1; w < workers_; ++w) threads_.emplace_back([this, w] { work(w); });
 }
 
@@ -24,6 +26,7 @@ void WorkerPool::run(size_t count, const ChunkFn& fn, size_t min_per_worker) {
     fn(0, 0, count);
     return;
   }
+  if (threads_.empty()) start_threads();
   uint32_t generation;
   {
     std::lock_guard<std::mutex> lock(mutex_);

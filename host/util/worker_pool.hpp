@@ -29,7 +29,9 @@ class WorkerPool {
   // fn(worker, begin, end): the items [begin, end) of one chunk, run by thread `worker`.
   using ChunkFn = std::function<void(int, size_t, size_t)>;
 
-  explicit WorkerPool(int workers);  // workers >= 1; the calling thread is worker 0
+  // workers >= 1; the calling thread is worker 0. The other threads start at the first run that
+  // splits, so a pool whose loops all stay small (a small mesh) starts none.
+  explicit WorkerPool(int workers);
   ~WorkerPool();
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
@@ -45,6 +47,7 @@ class WorkerPool {
  private:
   static constexpr uint32_t kChunksPerWorker = 4;
 
+  void start_threads();
   void work(int worker);
   // Takes the next chunk of run `generation`; false when that run has none left (or is over).
   bool take(uint32_t generation, uint32_t& chunk);
