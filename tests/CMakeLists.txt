@@ -29,7 +29,7 @@ hexsmooth_add_test(test_cli cli/cli_test.cpp cli/devices_test.cpp cli/mesh_cli_t
 hexsmooth_add_test(test_malformed cli/malformed_inputs_test.cpp cli/signal_test.cpp)
 hexsmooth_add_test(test_backend backend/opencl_test.cpp backend/sub_passes_test.cpp
                    backend/cl_errors_test.cpp backend/active_set_test.cpp
-                   backend/backend_rule_test.cpp)
+                   backend/backend_rule_test.cpp backend/js_bounds_test.cpp)
 hexsmooth_add_test(test_geometry geometry/geometry_test.cpp)
 hexsmooth_add_test(test_stl geometry/stl_reader_test.cpp geometry/triangle_geometry_test.cpp
                    geometry/triangle_surface_test.cpp geometry/triangle_opencl_test.cpp)

@@ -8,6 +8,7 @@
 
 #include "backend/active_clock.hpp"
 #include "backend/backend.hpp"
+#include "backend/js_bounds.hpp"
 #include "util/worker_pool.hpp"
 
 extern "C" {
@@ -23,6 +24,7 @@ namespace {
   x_.data(), y_.data(), z_.data(), mesh_.hex_nodes.data(), adj_.nh_offsets.data(), \
       adj_.nh_hexes.data(), adj_.nh_corner.data()
 #define KIND_ARGS &geom_, in_.model.kind.data(), in_.model.sa.data(), in_.model.sb.data()
+#define ARGS_XYZ_HEX x_.data(), y_.data(), z_.data(), mesh_.hex_nodes.data()
 
 // The ids (nodes or hexes) that changed since the last clear(), each once; past an eighth of
 // them, just "all" (a Laplacian pass moves nearly every node: a list would cost more than it
@@ -78,6 +80,7 @@ class ReferenceBackend final : public SmoothBackend {
         last_moved_(mesh_.num_nodes(), 0),
         clock_(plan_.active_sets),
         js_(mesh_.num_hexes(), 0.0),
+        bounds_(mesh_.num_nodes(), mesh_.num_hexes()),
         node_changes_(mesh_.num_nodes()),
         js_changed_(mesh_.num_hexes()),
         hex_listed_(mesh_.num_hexes(), 0),
@@ -143,15 +146,28 @@ class ReferenceBackend final : public SmoothBackend {
 
   std::vector<double> hex_quality() override { return current_js(); }
 
+  // The owned hexes' (min Js, inverted). After moves too many to list (Laplacian passes), only
+  // the hexes that could be the minimum or inverted are computed (js_bounds.hpp).
   QualityStats quality_stats() override {
-    const std::vector<double>& js = current_js();
     std::vector<WorkerSlot<QualityStats>> per_worker(parts_.size());
-    for_each(js.size(), [&](int w, size_t h) {
-      if (!in_.owned_hex.empty() && !in_.owned_hex[h]) return;  // another rank counts it
+    const auto count = [&](int w, double js) {
       QualityStats& s = per_worker[w].value;
-      s.min_js = std::min(s.min_js, js[h]);
-      s.inverted += js[h] <= 0.0;
-    });
+      s.min_js = std::min(s.min_js, js), s.inverted += js <= 0.0;
+    };
+    if (js_cached_ && node_changes_.all) {
+      js_stale_ = true;  // the hexes skipped keep older values
+      const double cut = std::max(0.0, least_highest_js());
+      for_each(js_.size(), [&](int w, size_t h) {
+        if (!owned_hex(h) || bounds_.low(int32_t(h), js_[h]) > cut) return;
+        if (!bounds_.exact(int32_t(h))) compute_js(h);
+        count(w, js_[h]);
+      });
+    } else {
+      const std::vector<double>& js = current_js();
+      for_each(js.size(), [&](int w, size_t h) {
+        if (owned_hex(h)) count(w, js[h]);
+      });
+    }
     QualityStats q;
     for (const WorkerSlot<QualityStats>& s : per_worker)
       q.min_js = std::min(q.min_js, s.value.min_js), q.inverted += s.value.inverted;
@@ -192,17 +208,39 @@ class ReferenceBackend final : public SmoothBackend {
   // whose bits changed since the last call (or every hex without a valid cache, or after passes
   // that moved most nodes). The hexes whose Js changed are noted for mark_targets.
   const std::vector<double>& current_js() {
-    const bool all = !js_cached_ || !clock_.active() || node_changes_.all;
+    const bool all = !js_cached_ || !clock_.active() || node_changes_.all || js_stale_;
     if (all) {
-      for_each(js_.size(), [&](int, size_t h) { js_[h] = js_now(int(h)); });
+      for_each(js_.size(), [&](int, size_t h) { compute_js(h); });
+      for_each(size_t(mesh_.num_nodes()), [&](int, size_t n) { bounds_.forget_drift(int32_t(n)); });
       js_changed_.set_all();
     } else {
       recompute_js(hexes_of(node_changes_.items));
+      for (int32_t n : node_changes_.items) bounds_.forget_drift(n);
     }
     node_changes_.clear();
-    js_cached_ = true;
+    js_cached_ = true, js_stale_ = false;
     return js_;
   }
+
+  // Every hex's bound takes its nodes' drift; an owned hex that could be inverted is computed
+  // (quality_stats would anyway). Returns the least highest Js of an owned hex (+inf without
+  // one): the mesh's minimum is at most that.
+  double least_highest_js() {
+    std::vector<WorkerSlot<double>> least(parts_.size(), WorkerSlot<double>{HUGE_VAL});
+    const int32_t* hex_nodes = mesh_.hex_nodes.data();
+    for_each(js_.size(), [&](int w, size_t h) {
+      bounds_.take_drift(int32_t(h), hex_nodes);
+      if (!owned_hex(h)) return;
+      if (!bounds_.exact(int32_t(h)) && bounds_.low(int32_t(h), js_[h]) <= 0.0) compute_js(h);
+      least[w].value = std::min(least[w].value, bounds_.high(int32_t(h), js_[h]));
+    });
+    for_each(size_t(mesh_.num_nodes()), [&](int, size_t n) { bounds_.forget_drift(int32_t(n)); });
+    double m = HUGE_VAL;
+    for (const WorkerSlot<double>& l : least) m = std::min(m, l.value);
+    return m;
+  }
+
+  void compute_js(size_t h) { js_[h] = js_now(int(h)), bounds_.computed(int32_t(h), ARGS_XYZ_HEX); }
 
   double js_now(int h) const {
     return hs_hex_js_at(x_.data(), y_.data(), z_.data(), mesh_.hex_nodes.data(), h);
@@ -225,6 +263,7 @@ class ReferenceBackend final : public SmoothBackend {
     for_each(hexes.size(), [&](int, size_t i) { now[i] = js_now(hexes[i]); });
     for (size_t i = 0; i < hexes.size(); ++i) {
       const int32_t h = hexes[i];
+      bounds_.computed(h, ARGS_XYZ_HEX);
       if (hs_bits_differ(js_[h], now[i])) js_[h] = now[i], js_changed_.add(h);
     }
   }
@@ -271,6 +310,7 @@ class ReferenceBackend final : public SmoothBackend {
                              touches_bad_.data(), n);
   }
   bool owned(int32_t n) const { return in_.owned_node.empty() || in_.owned_node[n]; }
+  bool owned_hex(size_t h) const { return in_.owned_hex.empty() || in_.owned_hex[h]; }
 
   void begin_sub_pass() {
     clock_.next_sub_pass();
@@ -383,7 +423,7 @@ class ReferenceBackend final : public SmoothBackend {
     if (!in_.parallel) return;
     in_.parallel->exchange(x_, y_, z_, id);
     for (int32_t n : in_.parallel->recv_nodes(id))
-      changed_[n] = clock_.tick(), node_changes_.add(n);
+      changed_[n] = clock_.tick(), node_changes_.add(n), bounds_.lost(n);
   }
 
   // The `commits` moves waiting among the items of `nodes`: listed as changes where they fit,
@@ -402,7 +442,9 @@ class ReferenceBackend final : public SmoothBackend {
   }
 
   void commit(size_t i, int32_t n) {
-    x_[n] = next_[i].p[0], y_[n] = next_[i].p[1], z_[n] = next_[i].p[2];
+    const double* p = next_[i].p;
+    bounds_.moved(n, p[0] - x_[n], p[1] - y_[n], p[2] - z_[n]);
+    x_[n] = p[0], y_[n] = p[1], z_[n] = p[2];
     changed_[n] = clock_.tick();
   }
 
@@ -420,6 +462,8 @@ class ReferenceBackend final : public SmoothBackend {
   ActiveClock clock_;
   std::vector<double> js_;           // per hex: its Js (current_js)
   bool js_cached_ = false;           // not before the first call, nor after a restore
+  bool js_stale_ = false;            // quality_stats left hexes within their bounds only
+  JsBounds bounds_;                  // on how far each hex's Js moved since computed
   ChangeList node_changes_;          // nodes whose bits changed since the last current_js
   ChangeList js_changed_;            // hexes whose Js changed since the last mark_targets
   std::vector<int32_t> hex_listed_;  // hexes_of: the listing that took the hex
@@ -440,6 +484,7 @@ class ReferenceBackend final : public SmoothBackend {
 
 #undef ARGS
 #undef KIND_ARGS
+#undef ARGS_XYZ_HEX
 
 }  // namespace
 
