@@ -33,47 +33,58 @@ class GreedyOrder {
 
 // Each free node's free neighbours (nodes sharing a hex) that come before it in the greedy order,
 // each once, in the order its hexes' corners list them: all that its colour depends on. Built on
-// the worker threads (each node's list is its own); a stamp per node and worker drops repeats.
+// the worker threads in one walk: each range of nodes lists its own, and the lists are joined in
+// range order; a stamp per node and worker drops repeats.
 class EarlierNeighbours {
  public:
   EarlierNeighbours(const HexMesh& mesh, const MeshAdjacency& adj, const GreedyOrder& order) {
     const int32_t nn = mesh.num_nodes();
     WorkerPool pool(WorkerPool::default_workers());
     std::vector<std::vector<int32_t>> stamps(size_t(pool.workers()));
-    // fn(m) for each earlier neighbour m of n (seen[m] == n: m was listed for n).
-    auto each_earlier = [&](int w, int32_t n, auto&& fn) {
-      std::vector<int32_t>& seen = stamps[size_t(w)];
-      if (seen.empty()) seen.assign(size_t(nn), -1);
-      if (mesh.fixed[n]) return;
-      for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i) {
-        const int32_t* corners = &mesh.hex_nodes[8 * size_t(adj.nh_hexes[i])];
-        for (int a = 0; a < 8; ++a) {
-          const int32_t m = corners[a];
-          if (seen[m] == n || m == n || mesh.fixed[m] || !order.before(m, n)) continue;
-          seen[m] = n;
-          fn(m);
-        }
-      }
+    const size_t ranges = size_t(std::min<int64_t>(nn, 16 * int64_t(pool.workers()))) + 1;
+    const auto range_begin = [&](size_t r) {
+      return int32_t(int64_t(nn) * int64_t(r) / int64_t(ranges));
     };
+    std::vector<std::vector<int32_t>> listed(ranges);
     offsets_.assign(size_t(nn) + 1, 0);
-    pool.run(size_t(nn), [&](int w, size_t begin, size_t end) {
-      for (size_t n = begin; n < end; ++n)
-        each_earlier(w, int32_t(n), [&](int32_t) { ++offsets_[n + 1]; });
-    });
+    pool.run(
+        ranges,
+        [&](int w, size_t first, size_t last) {
+          std::vector<int32_t>& seen = stamps[size_t(w)];
+          if (seen.empty()) seen.assign(size_t(nn), -1);
+          for (size_t r = first; r < last; ++r)
+            for (int32_t n = range_begin(r); n < range_begin(r + 1); ++n)
+              offsets_[size_t(n) + 1] = list_earlier(mesh, adj, order, n, seen, listed[r]);
+        },
+        1);
     for (int32_t n = 0; n < nn; ++n) offsets_[n + 1] += offsets_[n];
-    for (std::vector<int32_t>& seen : stamps) seen.assign(seen.size(), -1);  // a second pass
     nodes_.resize(size_t(offsets_[nn]));
-    pool.run(size_t(nn), [&](int w, size_t begin, size_t end) {
-      for (size_t n = begin; n < end; ++n) {
-        int64_t k = offsets_[n];
-        each_earlier(w, int32_t(n), [&](int32_t m) { nodes_[k++] = m; });
-      }
-    });
+    for (size_t r = 0; r < ranges; ++r)
+      std::copy(listed[r].begin(), listed[r].end(), nodes_.begin() + offsets_[range_begin(r)]);
   }
   const int32_t* begin(int32_t n) const { return nodes_.data() + offsets_[n]; }
   const int32_t* end(int32_t n) const { return nodes_.data() + offsets_[n + 1]; }
 
  private:
+  // Appends node n's earlier neighbours to `out` (seen[m] == n: m was listed for n); returns how
+  // many.
+  static int64_t list_earlier(const HexMesh& mesh, const MeshAdjacency& adj,
+                              const GreedyOrder& order, int32_t n, std::vector<int32_t>& seen,
+                              std::vector<int32_t>& out) {
+    if (mesh.fixed[n]) return 0;
+    const size_t before = out.size();
+    for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i) {
+      const int32_t* corners = &mesh.hex_nodes[8 * size_t(adj.nh_hexes[i])];
+      for (int a = 0; a < 8; ++a) {
+        const int32_t m = corners[a];
+        if (seen[m] == n || m == n || mesh.fixed[m] || !order.before(m, n)) continue;
+        seen[m] = n;
+        out.push_back(m);
+      }
+    }
+    return int64_t(out.size() - before);
+  }
+
   std::vector<int64_t> offsets_;
   std::vector<int32_t> nodes_;
 };
