@@ -147,6 +147,16 @@ void put_nemesis(int exo, const std::string& path, const HexMesh& m, const FileO
 
 }  // namespace
 
+// Room after the netCDF header for the definitions of `entities` blocks and sets to come, made
+// once the first variables exist. Exodus defines each block, set and map in a define mode of its
+// own, and a header that outgrows its room moves every variable after it, written or not: the
+// default part at 840k hexes wrote its 56 MB some 20 times over (1.2 s). A set's definitions take
+// some 250 bytes: 1 KB each, for 8 more (maps, Nemesis) too. Where netCDF refuses, the file
+// holds the same, only written more slowly.
+void reserve_header_room(int exo, size_t entities) {
+  if (nc_redef(exo) == NC_NOERR) nc__enddef(exo, 1024 * (entities + 8), 4, 0, 4);
+}
+
 void write_exodus(const std::string& path, const HexMesh& m, const NemesisMaps* nem) {
   // This writer uses Exodus's 32-bit integer API: refuse what would wrap rather than write it.
   int64_t largest = std::max<int64_t>(m.num_nodes(), m.num_hexes());
@@ -178,6 +188,7 @@ void write_exodus(const std::string& path, const HexMesh& m, const NemesisMaps* 
     check(ex_put_init(exo, "hexsmooth", 3, m.num_nodes(), m.num_hexes(), int(blocks.size()),
                       int(node_sets.size()), int(m.sets.side_sets.size())),
           path, "ex_put_init");
+    reserve_header_room(exo, blocks.size() + node_sets.size() + m.sets.side_sets.size());
     check(ex_put_coord(exo, m.x.data(), m.y.data(), m.z.data()), path, "ex_put_coord");
     const char* coord_names[3] = {"x", "y", "z"};
     check(ex_put_coord_names(exo, const_cast<char**>(coord_names)), path, "ex_put_coord_names");
