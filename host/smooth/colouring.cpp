@@ -45,7 +45,13 @@ class EarlierNeighbours {
     const auto range_begin = [&](size_t r) {
       return int32_t(int64_t(nn) * int64_t(r) / int64_t(ranges));
     };
+    // Room reserved here for twice the node-hex incidences of each range (1.7 listed per
+    // incidence on the default part): lists grown on the worker threads would leave their freed
+    // memory in the threads' malloc arenas (160 cells: 26 MB more peak).
     std::vector<std::vector<int32_t>> listed(ranges);
+    for (size_t r = 0; r < ranges; ++r)
+      listed[r].reserve(
+          2 * size_t(adj.nh_offsets[range_begin(r + 1)] - adj.nh_offsets[range_begin(r)]) + 64);
     offsets_.assign(size_t(nn) + 1, 0);
     pool.run(
         ranges,
@@ -58,9 +64,13 @@ class EarlierNeighbours {
         },
         1);
     for (int32_t n = 0; n < nn; ++n) offsets_[n + 1] += offsets_[n];
-    nodes_.resize(size_t(offsets_[nn]));
-    for (size_t r = 0; r < ranges; ++r)
-      std::copy(listed[r].begin(), listed[r].end(), nodes_.begin() + offsets_[range_begin(r)]);
+    // Appended, not copied into a zeroed array, and each range freed as it goes: the lists are
+    // in memory about once.
+    nodes_.reserve(size_t(offsets_[nn]));
+    for (std::vector<int32_t>& l : listed) {
+      nodes_.insert(nodes_.end(), l.begin(), l.end());
+      std::vector<int32_t>().swap(l);
+    }
   }
   const int32_t* begin(int32_t n) const { return nodes_.data() + offsets_[n]; }
   const int32_t* end(int32_t n) const { return nodes_.data() + offsets_[n + 1]; }
