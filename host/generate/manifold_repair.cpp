@@ -1,6 +1,7 @@
 // Manifold repair (docs/mesh-generation.md, step 3): cells are added until the boundary of the
 // kept cells is a closed manifold; face-connected parts much smaller than the largest go.
 #include <algorithm>
+#include <vector>
 
 #include "generate/overlay_grid.hpp"
 
@@ -18,8 +19,30 @@ bool kept(const OverlayGrid& g, int i, int j, int k) {
   return g.keep[s.cell(i, j, k)];
 }
 
-// Adds the empty cell with the largest fraction among the listed ones.
-void fill_best(OverlayGrid& g, const int (*cells)[3], int count) {
+// The keep flags with a border of empty cells, so that the sweeps read a cell (-1 .. n along each
+// axis) without a bounds check: the same answers as kept(), several times faster.
+class PaddedKeep {
+ public:
+  explicit PaddedKeep(const OverlayGrid& g)
+      : px_(g.size.nx + 2),
+        pxy_(int64_t(px_) * (g.size.ny + 2)),
+        flags_(size_t(pxy_ * (g.size.nz + 2)), 0) {
+    for (int k = 0; k < g.size.nz; ++k)
+      for (int j = 0; j < g.size.ny; ++j)
+        for (int i = 0; i < g.size.nx; ++i) flags_[index(i, j, k)] = g.keep[g.size.cell(i, j, k)];
+  }
+  uint8_t operator()(int i, int j, int k) const { return flags_[index(i, j, k)]; }
+  void set(const int q[3]) { flags_[index(q[0], q[1], q[2])] = 1; }
+
+ private:
+  int64_t index(int i, int j, int k) const { return (k + 1) * pxy_ + int64_t(j + 1) * px_ + i + 1; }
+  int px_;
+  int64_t pxy_;
+  std::vector<uint8_t> flags_;
+};
+
+// Adds the empty cell with the largest fraction among the listed ones (in `padded` too).
+void fill_best(OverlayGrid& g, const int (*cells)[3], int count, PaddedKeep& padded) {
   int best = -1, fbest = -1;
   for (int c = 0; c < count; ++c) {
     const auto& q = cells[c];
@@ -31,46 +54,66 @@ void fill_best(OverlayGrid& g, const int (*cells)[3], int count) {
   }
   if (best >= 0) {
     g.keep[g.size.cell(cells[best][0], cells[best][1], cells[best][2])] = 1;
+    padded.set(cells[best]);
     ++g.manifold_fixes;
   }
 }
 
-// One sweep over grid edges and points; returns whether anything was added.
+// The cells around grid point (i, j, k) (the 2x2x2 block: cell c at offset (c&1, c>>1&1, c>>2)
+// from (i-1, j-1, k-1)), or around the edge from it along `axis` (the 4 cells at offsets 0 or -1
+// along the other two axes).
+void block_cells(int i, int j, int k, int (*cells)[3]) {
+  for (int c = 0; c < 8; ++c)
+    cells[c][0] = i - 1 + (c & 1), cells[c][1] = j - 1 + ((c >> 1) & 1),
+    cells[c][2] = k - 1 + ((c >> 2) & 1);
+}
+void edge_cells(int axis, int i, int j, int k, int (*cells)[3]) {
+  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+  for (int c = 0; c < 4; ++c) {
+    cells[c][0] = i, cells[c][1] = j, cells[c][2] = k;
+    cells[c][a1] -= 1 - (c & 1), cells[c][a2] -= 1 - (c >> 1);
+  }
+}
+
+// One sweep over grid edges and points; returns whether anything was added. The flags are read
+// at fixed offsets (the cell lists are made only for a fix): the sweeps read every point.
 bool fix_non_manifold_once(OverlayGrid& g) {
   const GridSize& s = g.size;
   const int before = g.manifold_fixes;
+  PaddedKeep keep(g);
   // Points: the kept and the empty cells around each must each be face-connected.
   for (int k = 0; k <= s.nz; ++k)
     for (int j = 0; j <= s.ny; ++j)
       for (int i = 0; i <= s.nx; ++i) {
         int block[8];
-        int cells[8][3];
         int kept_cells = 0;
         for (int c = 0; c < 8; ++c) {
-          cells[c][0] = i - 1 + (c & 1), cells[c][1] = j - 1 + ((c >> 1) & 1),
-          cells[c][2] = k - 1 + ((c >> 2) & 1);
-          block[c] = kept(g, cells[c][0], cells[c][1], cells[c][2]);
+          block[c] = keep(i - 1 + (c & 1), j - 1 + ((c >> 1) & 1), k - 1 + ((c >> 2) & 1));
           kept_cells += block[c];
         }
         if (kept_cells == 0 || kept_cells == 8) continue;  // one group: most points
-        if (groups_in_block(block, 1) > 1 || groups_in_block(block, 0) > 1) fill_best(g, cells, 8);
+        if (groups_in_block(block, 1) > 1 || groups_in_block(block, 0) > 1) {
+          int cells[8][3];
+          block_cells(i, j, k, cells);
+          fill_best(g, cells, 8, keep);
+        }
       }
   // Edges: two cells meeting only along an edge (a diagonal pair in the 4 around it).
-  for (int axis = 0; axis < 3; ++axis)
+  for (int axis = 0; axis < 3; ++axis) {
+    int off[4][3];
+    edge_cells(axis, 0, 0, 0, off);
     for (int k = 0; k <= s.nz; ++k)
       for (int j = 0; j <= s.ny; ++j)
         for (int i = 0; i <= s.nx; ++i) {
-          int cells[4][3];
           uint8_t v[4];
-          for (int c = 0; c < 4; ++c) {
-            int q[3] = {i, j, k};
-            const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
-            q[a1] -= 1 - (c & 1), q[a2] -= 1 - (c >> 1);
-            std::copy(q, q + 3, cells[c]);
-            v[c] = kept(g, q[0], q[1], q[2]);
+          for (int c = 0; c < 4; ++c) v[c] = keep(i + off[c][0], j + off[c][1], k + off[c][2]);
+          if (v[0] == v[3] && v[1] == v[2] && v[0] != v[1]) {
+            int cells[4][3];
+            edge_cells(axis, i, j, k, cells);
+            fill_best(g, cells, 4, keep);
           }
-          if (v[0] == v[3] && v[1] == v[2] && v[0] != v[1]) fill_best(g, cells, 4);
         }
+  }
   return g.manifold_fixes != before;
 }
 
