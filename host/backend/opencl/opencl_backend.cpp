@@ -1,9 +1,10 @@
 // The OpenCL backend: the schedule's passes as kernel launches (kernels/*.cl) over device buffers
 // allocated once. Positions are double-buffered: a pass reads x/y/z and writes nx/ny/nz, and a
 // commit launch ends it. Only the nodes whose inputs changed are evaluated (active sets: the
-// kernels check the stamps, ActiveClock keeps the ticks). Only per-work-group counts, minima and maxima come back between passes.
-// Each kernel has one descriptor below (run_*) that sets its whole argument list, in the order of
-// its signature, and launches it; the kernels themselves are the runtime's, created once.
+// kernels check the stamps, ActiveClock keeps the ticks). Only per-work-group counts, minima and
+// maxima come back between passes. Each kernel has one descriptor below (run_*) that sets its whole
+// argument list, in the order of its signature, and launches it; the kernels themselves are the
+// runtime's, created once.
 #include <algorithm>
 #include <cstring>
 #include <memory>
@@ -20,6 +21,12 @@ constexpr size_t kGuardBytes = 64;  // after each written buffer, checked at the
 constexpr unsigned char kGuardByte = 0xA5;
 
 class OpenClBackend final : public SmoothBackend {
+  // Nodes [begin, begin + count) of a list buffer: a kernel's work-items.
+  struct NodeList {
+    const cl::Buffer& nodes;
+    int begin, count;
+  };
+
  public:
   OpenClBackend(std::shared_ptr<ClRuntime> rt, const BackendInput& in, int work_group_size)
       : rt_(std::move(rt)),
@@ -73,29 +80,28 @@ class OpenClBackend final : public SmoothBackend {
     clock_.marks_changed();
     run_hex_quality();
     run_mark_touching(threshold);
-    const size_t groups = run_mark_targets(boundary_nodes);
-    int64_t total = 0;
-    if (!owned_node_.empty()) {  // distributed: count the owned nodes only
-      const std::vector<uint8_t> marked = read<uint8_t>(marked_, nn_);
-      for (int32_t n = 0; n < nn_; ++n) total += marked[n] && owned_node_[n];
-      return total;
-    }
-    for (int v : read<int>(group_int_, groups)) total += v;
+    run_mark_targets(boundary_nodes);
+    const std::vector<uint8_t> marked = read<uint8_t>(marked_, nn_);
+    list_targets(marked);
+    int64_t total = 0;  // a distributed run counts the owned nodes only
+    for (int32_t n = 0; n < nn_; ++n) total += marked[n] && (owned_node_.empty() || owned_node_[n]);
     return total;
   }
 
+  // Over the targets listed at the last marking: the launches cover the marked nodes of each set
+  // only (on a CPU device a launch costs by its work-groups, marked nodes or not).
   PassResult optimize_pass() override {
     clock_.enter(Pass::kOptimize);
     int base = 0;
     for (int set : ids_.ids(SubPassPlan::Pass::kColoured)) {
       clock_.next_sub_pass();
-      if (set_count_[set] > 0) {
-        run_gradient(set);
-        base += int(run_line_search(set, base));
-        commit(set);
-      } else {
-        exchange(set);
+      const NodeList targets{targets_, target_begin_[set], target_count_[set]};
+      if (targets.count > 0) {
+        run_gradient(targets);
+        base += int(run_line_search(targets, base));
+        run_commit(targets, true);  // nx holds only the targets' new positions: no swap
       }
+      exchange(set);
     }
     PassResult r;
     for (int v : read<int>(group_int_, base)) r.moved += v;
@@ -189,6 +195,20 @@ class OpenClBackend final : public SmoothBackend {
       nodes.insert(nodes.end(), set.begin(), set.end());
     }
     set_nodes_ = input(nodes);
+    targets_ = input(std::vector<int32_t>(nodes.size()));  // room for every node of every set
+    target_begin_.assign(set_count_.size(), 0), target_count_.assign(set_count_.size(), 0);
+  }
+
+  // The marked nodes of each coloured set, in set order, into targets_ (optimize_pass's items).
+  void list_targets(const std::vector<uint8_t>& marked) {
+    std::vector<int32_t> list;
+    for (int set : ids_.ids(SubPassPlan::Pass::kColoured)) {
+      target_begin_[set] = int(list.size());
+      for (int32_t n : ids_.nodes(set))
+        if (marked[n]) list.push_back(n);
+      target_count_[set] = int(list.size()) - target_begin_[set];
+    }
+    if (!list.empty()) write_buffer(q_, targets_, list.size() * sizeof(int32_t), list.data());
   }
 
   // Distributed run: per set id, then SubPassPlan::kAllNodes last, the nodes to send / receive.
@@ -258,10 +278,13 @@ class OpenClBackend final : public SmoothBackend {
     return launch(q_, k, set_count_[set], wg_);
   }
 
-  void run_commit(int set, bool copy) {  // laplace.cl
-    bind(k_.commit, x_, y_, z_, nx_, ny_, nz_, set_nodes_, set_begin_[set], set_count_[set],
-         changed_, clock_.tick(), int(copy));
-    launch(q_, k_.commit, set_count_[set], wg_);
+  void run_commit(int set, bool copy) {
+    run_commit(NodeList{set_nodes_, set_begin_[set], set_count_[set]}, copy);
+  }
+  void run_commit(const NodeList& l, bool copy) {  // laplace.cl
+    bind(k_.commit, x_, y_, z_, nx_, ny_, nz_, l.nodes, l.begin, l.count, changed_, clock_.tick(),
+         int(copy));
+    launch(q_, k_.commit, size_t(l.count), wg_);
   }
 
   void run_pack(size_t slot) {  // laplace.cl
@@ -275,21 +298,21 @@ class OpenClBackend final : public SmoothBackend {
     launch(q_, k_.unpack_nodes, recv_count_[slot], wg_);
   }
 
-  void run_gradient(int set) {  // optimize.cl
-    bind(k_.gradient, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
-         set_begin_[set], set_count_[set], marked_, alpha_, target_, plan_.eps_rel,
-         plan_.objective_mode, f0_, neg0_, dir_, has_dir_, geom_kind_, geom_count_, geom_reals_,
-         geom_ints_, kind_, sa_, sb_, changed_, seen_, last_moved_, clock_.tick(), clock_.epoch());
-    launch(q_, k_.gradient, set_count_[set], wg_);
+  void run_gradient(const NodeList& l) {  // optimize.cl
+    bind(k_.gradient, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, l.nodes, l.begin,
+         l.count, marked_, alpha_, target_, plan_.eps_rel, plan_.objective_mode, f0_, neg0_, dir_,
+         has_dir_, geom_kind_, geom_count_, geom_reals_, geom_ints_, kind_, sa_, sb_, changed_,
+         seen_, last_moved_, clock_.tick(), clock_.epoch());
+    launch(q_, k_.gradient, size_t(l.count), wg_);
   }
 
-  size_t run_line_search(int set, int group_base) {  // optimize.cl
-    bind(k_.line_search, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, set_nodes_,
-         set_begin_[set], set_count_[set], alpha_, target_, plan_.line_search_steps,
-         plan_.objective_mode, f0_, neg0_, dir_, has_dir_, nx_, ny_, nz_, group_int_,
-         LocalBytes{4 * wg_}, group_base, geom_kind_, geom_count_, geom_reals_, geom_ints_, kind_,
-         sa_, sb_, last_moved_, group_visited_, LocalBytes{4 * wg_});
-    return launch(q_, k_.line_search, set_count_[set], wg_);
+  size_t run_line_search(const NodeList& l, int group_base) {  // optimize.cl
+    bind(k_.line_search, x_, y_, z_, hex_nodes_, nh_offsets_, nh_hexes_, nh_corner_, l.nodes,
+         l.begin, l.count, alpha_, target_, plan_.line_search_steps, plan_.objective_mode, f0_,
+         neg0_, dir_, has_dir_, nx_, ny_, nz_, group_int_, LocalBytes{4 * wg_}, group_base,
+         geom_kind_, geom_count_, geom_reals_, geom_ints_, kind_, sa_, sb_, last_moved_,
+         group_visited_, LocalBytes{4 * wg_});
+    return launch(q_, k_.line_search, size_t(l.count), wg_);
   }
 
   void run_begin_optimization() {  // optimize.cl
@@ -384,6 +407,8 @@ class OpenClBackend final : public SmoothBackend {
   SubPassPlan ids_;                         // the sets, kept for their ids and sizes
   std::vector<int> set_begin_, set_count_;  // per set id, into set_nodes_
   std::vector<bool> covers_all_free_;  // the set holds every free node (the paper's Jacobi pass)
+  cl::Buffer targets_;                 // the marked nodes of each coloured set (list_targets)
+  std::vector<int> target_begin_, target_count_;  // per set id, into targets_
   cl::Buffer x_, y_, z_, nx_, ny_, nz_, sx_, sy_, sz_;
   cl::Buffer gn_offsets_, gn_nodes_, geom_reals_, geom_ints_, kind_, sa_, sb_;
   int geom_kind_ = 0, geom_count_ = 0;
