@@ -15,6 +15,7 @@
 // the rounding of Js itself (a few ulps of 1) and of the sums.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
@@ -46,17 +47,17 @@ class JsBounds {
   }
 
   // Takes the drift of hex h's nodes since the last take into its bound (every hex must take it
-  // before forget_drift) and returns the bound.
-  double take_drift(int32_t h, const int32_t* hex_nodes) {
+  // before forget_drift).
+  void take_drift(int32_t h, const int32_t* hex_nodes) {
     double d = 0.0;
     for (int a = 0; a < HS_HEX_CORNERS; ++a) {
       const double di = drift_[hex_nodes[HS_HEX_CORNERS * h + a]];
       if (!(di <= d)) d = di;  // a NaN drift makes a NaN bound: the hex is computed again
     }
     if (d != 0.0) bound_[h] += shortest_[h] > 0.0 ? kPerDrift * d / shortest_[h] : HUGE_VAL;
-    return bound_[h];
   }
   void forget_drift(int32_t n) { drift_[n] = 0.0; }
+  void forget_all_drift() { std::fill(drift_.begin(), drift_.end(), 0.0); }
 
   // Whether hex h's Js is the one at the current positions (nothing moved since).
   bool exact(int32_t h) const { return bound_[h] == 0.0; }
@@ -72,7 +73,8 @@ class JsBounds {
     for (int e = 0; e < HS_HEX_EDGES; ++e) {
       const int32_t p = corners[hs_hex_edges[e][0]], q = corners[hs_hex_edges[e][1]];
       const double dx = x[q] - x[p], dy = y[q] - y[p], dz = z[q] - z[p];
-      m2 = std::fmin(m2, dx * dx + dy * dy + dz * dz);
+      const double e2 = dx * dx + dy * dy + dz * dz;
+      if (e2 < m2) m2 = e2;  // not std::fmin: a library call per edge
     }
     return std::sqrt(m2);
   }

@@ -211,7 +211,7 @@ class ReferenceBackend final : public SmoothBackend {
     const bool all = !js_cached_ || !clock_.active() || node_changes_.all || js_stale_;
     if (all) {
       for_each(js_.size(), [&](int, size_t h) { compute_js(h); });
-      for_each(size_t(mesh_.num_nodes()), [&](int, size_t n) { bounds_.forget_drift(int32_t(n)); });
+      bounds_.forget_all_drift();
       js_changed_.set_all();
     } else {
       recompute_js(hexes_of(node_changes_.items));
@@ -234,7 +234,7 @@ class ReferenceBackend final : public SmoothBackend {
       if (!bounds_.exact(int32_t(h)) && bounds_.low(int32_t(h), js_[h]) <= 0.0) compute_js(h);
       least[w].value = std::min(least[w].value, bounds_.high(int32_t(h), js_[h]));
     });
-    for_each(size_t(mesh_.num_nodes()), [&](int, size_t n) { bounds_.forget_drift(int32_t(n)); });
+    bounds_.forget_all_drift();
     double m = HUGE_VAL;
     for (const WorkerSlot<double>& l : least) m = std::min(m, l.value);
     return m;
@@ -260,10 +260,11 @@ class ReferenceBackend final : public SmoothBackend {
 
   void recompute_js(const std::vector<int32_t>& hexes) {
     std::vector<double> now(hexes.size());
-    for_each(hexes.size(), [&](int, size_t i) { now[i] = js_now(hexes[i]); });
+    for_each(hexes.size(), [&](int, size_t i) {
+      now[i] = js_now(hexes[i]), bounds_.computed(hexes[i], ARGS_XYZ_HEX);
+    });
     for (size_t i = 0; i < hexes.size(); ++i) {
       const int32_t h = hexes[i];
-      bounds_.computed(h, ARGS_XYZ_HEX);
       if (hs_bits_differ(js_[h], now[i])) js_[h] = now[i], js_changed_.add(h);
     }
   }
