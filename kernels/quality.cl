@@ -5,7 +5,8 @@
  *   the minimum Js and the count of hexes with Js <= 0.
  * hs_mark_touching: one work-item per node: touches[n] = 1 where a hex around n has Js <=
  * threshold. hs_mark_targets: one work-item per node: marked[n] = 1 for free nodes of any hex that
- * holds a touching node (the paper's one extra layer); per work-group count of marked nodes. */
+ * holds a touching node (the paper's one extra layer). The host reads the marks back: it lists
+ * the targets and counts them. */
 #pragma OPENCL FP_CONTRACT OFF
 #include "common/active_set.h"
 #include "common/node_steps.h"
@@ -42,14 +43,10 @@ __kernel void hs_mark_touching(__global const int *nh_offsets, __global const in
 __kernel void hs_mark_targets(__global const int *hex_nodes, __global const int *nh_offsets,
                               __global const int *nh_hexes, __global const unsigned char *touches,
                               __global const unsigned char *fixed, int num_nodes,
-                              __global unsigned char *marked, __global int *group_count,
-                              __local int *scratch_int, __global const unsigned char *kind,
+                              __global unsigned char *marked, __global const unsigned char *kind,
                               int surface_opt) {
   const int n = (int)get_global_id(0);
-  int mark = 0;
-  if (n < num_nodes) {
-    mark = hs_node_is_target(fixed, kind, surface_opt, hex_nodes, nh_offsets, nh_hexes, touches, n);
-    marked[n] = (unsigned char)mark;
-  }
-  hs_group_sum(scratch_int, mark, group_count, 0);
+  if (n < num_nodes)
+    marked[n] = (unsigned char)hs_node_is_target(fixed, kind, surface_opt, hex_nodes, nh_offsets,
+                                                 nh_hexes, touches, n);
 }

@@ -145,8 +145,6 @@ void put_nemesis(int exo, const std::string& path, const HexMesh& m, const FileO
         "ex_put_processor_elem_maps");
 }
 
-}  // namespace
-
 // Room after the netCDF header for the definitions of `entities` blocks and sets to come, made
 // once the first variables exist. Exodus defines each block, set and map in a define mode of its
 // own, and a header that outgrows its room moves every variable after it, written or not: the
@@ -156,6 +154,8 @@ void put_nemesis(int exo, const std::string& path, const HexMesh& m, const FileO
 void reserve_header_room(int exo, size_t entities) {
   if (nc_redef(exo) == NC_NOERR) nc__enddef(exo, 1024 * (entities + 8), 4, 0, 4);
 }
+
+}  // namespace
 
 void write_exodus(const std::string& path, const HexMesh& m, const NemesisMaps* nem) {
   // This writer uses Exodus's 32-bit integer API: refuse what would wrap rather than write it.

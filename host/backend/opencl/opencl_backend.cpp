@@ -334,10 +334,10 @@ class OpenClBackend final : public SmoothBackend {
     launch(q_, k_.mark_touching, nn_, wg_);
   }
 
-  size_t run_mark_targets(bool boundary_nodes) {  // quality.cl
+  void run_mark_targets(bool boundary_nodes) {  // quality.cl
     bind(k_.mark_targets, hex_nodes_, nh_offsets_, nh_hexes_, touches_, fixed_, nn_, marked_,
-         group_int_, LocalBytes{4 * wg_}, kind_, int(boundary_nodes));
-    return launch(q_, k_.mark_targets, nn_, wg_);
+         kind_, int(boundary_nodes));
+    launch(q_, k_.mark_targets, nn_, wg_);
   }
 
   // ---- Passes ----
