@@ -49,11 +49,14 @@ class JsBounds {
   // Takes the drift of hex h's nodes since the last take into its bound (every hex must take it
   // before forget_drift).
   void take_drift(int32_t h, const int32_t* hex_nodes) {
+    // Without branches (a maximum of eight random drifts mispredicts): std::max is one maxsd.
     double d = 0.0;
+    bool nan = false;
     for (int a = 0; a < HS_HEX_CORNERS; ++a) {
       const double di = drift_[hex_nodes[HS_HEX_CORNERS * h + a]];
-      if (!(di <= d)) d = di;  // a NaN drift makes a NaN bound: the hex is computed again
+      d = std::max(d, di), nan |= di != di;
     }
+    if (nan) d = HUGE_VAL;  // a NaN position: the hex is computed again
     if (d != 0.0) bound_[h] += shortest_[h] > 0.0 ? kPerDrift * d / shortest_[h] : HUGE_VAL;
   }
   void forget_drift(int32_t n) { drift_[n] = 0.0; }
@@ -74,7 +77,7 @@ class JsBounds {
       const int32_t p = corners[hs_hex_edges[e][0]], q = corners[hs_hex_edges[e][1]];
       const double dx = x[q] - x[p], dy = y[q] - y[p], dz = z[q] - z[p];
       const double e2 = dx * dx + dy * dy + dz * dz;
-      if (e2 < m2) m2 = e2;  // not std::fmin: a library call per edge
+      m2 = std::min(m2, e2);  // one minsd (std::fmin is a library call, a branch mispredicts)
     }
     return std::sqrt(m2);
   }

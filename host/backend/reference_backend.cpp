@@ -174,9 +174,9 @@ class ReferenceBackend final : public SmoothBackend {
     return q;
   }
 
-  void save_positions() override { saved_x_ = x_, saved_y_ = y_, saved_z_ = z_; }
+  void save_positions() override { copy_positions(x_, y_, z_, saved_x_, saved_y_, saved_z_); }
   void restore_positions() override {
-    x_ = saved_x_, y_ = saved_y_, z_ = saved_z_;
+    copy_positions(saved_x_, saved_y_, saved_z_, x_, y_, z_);
     clock_.invalidate();  // positions went back: no earlier evaluation stands
     js_cached_ = false, marks_.valid = false;
   }
@@ -194,6 +194,15 @@ class ReferenceBackend final : public SmoothBackend {
   };
   struct Position {
     double p[3];
+  };
+  // What a sub-pass's loop writes and reads besides its steps' own arrays.
+  struct Arrays {
+    const double *x, *y, *z;
+    int32_t* seen;
+    uint8_t *last_moved, *commit_at;
+    Position* next;
+    const int32_t* items;
+    int tick;
   };
 
   // fn(worker, item) for every item of [0, count), chunked over the workers.
@@ -238,6 +247,19 @@ class ReferenceBackend final : public SmoothBackend {
     double m = HUGE_VAL;
     for (const WorkerSlot<double>& l : least) m = std::min(m, l.value);
     return m;
+  }
+
+  // to = from, in chunks on the workers: a copy before every block of Laplacian passes took a
+  // tenth of a second at 160 cells on one thread.
+  void copy_positions(const std::vector<double>& fx, const std::vector<double>& fy,
+                      const std::vector<double>& fz, std::vector<double>& tx,
+                      std::vector<double>& ty, std::vector<double>& tz) {
+    tx.resize(fx.size()), ty.resize(fy.size()), tz.resize(fz.size());
+    pool_.run(fx.size(), [&](int, size_t begin, size_t end) {
+      std::copy(fx.begin() + begin, fx.begin() + end, tx.begin() + begin);
+      std::copy(fy.begin() + begin, fy.begin() + end, ty.begin() + begin);
+      std::copy(fz.begin() + begin, fz.begin() + end, tz.begin() + begin);
+    });
   }
 
   void compute_js(size_t h) { js_[h] = js_now(int(h)), bounds_.computed(int32_t(h), ARGS_XYZ_HEX); }
@@ -320,36 +342,43 @@ class ReferenceBackend final : public SmoothBackend {
 
   // The items of a sub-pass on the workers (chunks of at least per_worker): each evaluated by
   // step(n, p, &rel2) where due(n) (active_set.h), else as its last evaluation left it; its move
-  // then waits for the commit where it changes bits.
+  // then waits for the commit where it changes bits. A chunk works on copies (of the arrays, of
+  // due and step, and of its counts): the byte stores below may alias any memory, so a value
+  // read through a reference would be loaded again after each of them. A cheap step should hold
+  // its arrays by value for the same reason.
   template <typename Due, typename Step>
   void evaluate_items(const std::vector<int32_t>& items, size_t per_worker, Due due, Step step) {
-    const double *x = x_.data(), *y = y_.data(), *z = z_.data();
-    int32_t* seen = seen_.data();
-    uint8_t *last_moved = last_moved_.data(), *commit_at = commit_at_.data();
-    const int tick = clock_.tick();
+    const Arrays arrays{x_.data(),    y_.data(),          z_.data(),
+                        seen_.data(), last_moved_.data(), commit_at_.data(),
+                        next_.data(), items.data(),       clock_.tick()};
     pool_.run(
         items.size(),
-        [&](int w, size_t begin, size_t end) {
-          Part& part = parts_[size_t(w)].value;
+        [this, arrays, &due, &step](int w, size_t begin, size_t end) {
+          const Arrays a = arrays;
+          const Due due_here = due;
+          const Step step_here = step;
+          Part counts;
           for (size_t i = begin; i < end; ++i) {
-            const int32_t n = items[i];
+            const int32_t n = a.items[i];
             double p[3] = {0, 0, 0}, rel2 = 0.0;
             int moved;
-            if (due(n)) {
-              moved = step(n, p, &rel2);
-              hs_note_evaluation(seen, last_moved, n, tick, moved);
-              ++part.r.visited;
+            if (due_here(n)) {
+              moved = step_here(n, p, &rel2);
+              hs_note_evaluation(a.seen, a.last_moved, n, a.tick, moved);
+              ++counts.r.visited;
             } else {
-              moved = hs_step_not_due(x, y, z, last_moved, n, p, &rel2);
+              moved = hs_step_not_due(a.x, a.y, a.z, a.last_moved, n, p, &rel2);
             }
-            commit_at[i] = moved && record(part, i, n, p, rel2);
+            a.commit_at[i] = moved && record(a, counts, i, n, p, rel2);
           }
+          add_to(parts_[size_t(w)].value, counts);
         },
         per_worker);
   }
 
   // One Laplacian sub-pass over `set`, smart or plain as the two kernels are (laplace.cl). The
-  // arrays are taken once, before the loop, so that the steps read locals, not members.
+  // arrays are taken once, before the loop, and held by value (evaluate_items), so that the
+  // steps read registers, not members.
   // kSmart with `smart_at` (a guarded pass): the acceptance only where hs_guarded_smart says.
   template <bool kSmart>
   void laplace_sub_pass(const std::vector<int32_t>& set, const uint8_t* smart_at) {
@@ -362,17 +391,18 @@ class ReferenceBackend final : public SmoothBackend {
                   *sb = in_.model.sb.data(), *changed = changed_.data(), *seen = seen_.data();
     const uint8_t *nh_corner = adj_.nh_corner.data(), *kind = in_.model.kind.data();
     const int mode = plan_.objective_mode, epoch = clock_.epoch();
+    const hs_geometry* geom = &geom_;
     const size_t per_worker = kSmart && !smart_at ? kCostlyStepsPerWorker : kCheapStepsPerWorker;
     evaluate_items(
         set, per_worker,
-        [&](int32_t n) {
+        [=](int32_t n) {
           return hs_laplace_due(changed, seen, epoch, nn_offsets, nn_nodes, gn_offsets, gn_nodes,
                                 hex_nodes, nh_offsets, nh_hexes, kSmart, n);
         },
-        [&](int32_t n, double p[3], double* rel2) {
+        [=](int32_t n, double p[3], double* rel2) {
           const int smart = kSmart && (!smart_at || hs_guarded_smart(smart_at, kind, n));
           return hs_laplace_step(x, y, z, hex_nodes, nh_offsets, nh_hexes, nh_corner, nn_offsets,
-                                 nn_nodes, gn_offsets, gn_nodes, edge2, &geom_, kind, sa, sb, smart,
+                                 nn_nodes, gn_offsets, gn_nodes, edge2, geom, kind, sa, sb, smart,
                                  mode, n, p, rel2);
         });
   }
@@ -401,13 +431,20 @@ class ReferenceBackend final : public SmoothBackend {
 
   // A move counts whatever it does; only one that changes bits needs committing: it waits as
   // item i of the sub-pass (Jacobi). Returns whether it does.
-  bool record(Part& part, size_t i, int32_t n, const double p[3], double rel_move2) {
-    part.r.max_rel_move2 = std::max(part.r.max_rel_move2, rel_move2);
-    ++part.r.moved;
-    if (!hs_position_changes(x_[n], y_[n], z_[n], p[0], p[1], p[2])) return false;
-    next_[i] = {{p[0], p[1], p[2]}};
-    ++part.commits;
+  static bool record(const Arrays& a, Part& counts, size_t i, int32_t n, const double p[3],
+                     double rel_move2) {
+    counts.r.max_rel_move2 = std::max(counts.r.max_rel_move2, rel_move2);
+    ++counts.r.moved;
+    if (!hs_position_changes(a.x[n], a.y[n], a.z[n], p[0], p[1], p[2])) return false;
+    a.next[i] = {{p[0], p[1], p[2]}};
+    ++counts.commits;
     return true;
+  }
+
+  static void add_to(Part& part, const Part& counts) {
+    part.r.moved += counts.r.moved, part.r.visited += counts.r.visited;
+    part.r.max_rel_move2 = std::max(part.r.max_rel_move2, counts.r.max_rel_move2);
+    part.commits += counts.commits;
   }
 
   // Ends the sub-pass of set `id` over `nodes` (Jacobi: every move at once), adding its parts to
