@@ -1,6 +1,5 @@
 #include "geometry/geometry.hpp"
 
-
 #include <cmath>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -21,6 +20,7 @@ double Geometry::phi(const double p[3], double grad[3], int* surface) const {
 
 namespace {
 
+// phi(p) at every point of the grid, x fastest.
 template <typename Phi>
 std::vector<double> point_by_point(const GridAxes& axes, Phi&& phi) {
   std::vector<double> out;
@@ -29,9 +29,7 @@ std::vector<double> point_by_point(const GridAxes& axes, Phi&& phi) {
     for (double y : axes[1])
       for (double x : axes[0]) {
         const double p[3] = {x, y, z};
-        double grad[3];
-        int surface;
-        out.push_back(phi(p, grad, &surface));
+        out.push_back(phi(p));
       }
   return out;
 }
@@ -39,12 +37,20 @@ std::vector<double> point_by_point(const GridAxes& axes, Phi&& phi) {
 }  // namespace
 
 std::vector<double> HostPhi::phi_on_grid(const GridAxes& axes, double) const {
-  return point_by_point(axes, [this](const double* p, double* g, int* s) { return phi(p, g, s); });
+  return point_by_point(axes, [this](const double* p) {
+    double grad[3];
+    int surface;
+    return phi(p, grad, &surface);
+  });
 }
 
 std::vector<double> Geometry::phi_on_grid(const GridAxes& axes, double band) const {
   if (host_phi) return host_phi->phi_on_grid(axes, band);
-  return point_by_point(axes, [this](const double* p, double* g, int* s) { return phi(p, g, s); });
+  const hs_geometry g = buffers.view();
+  return point_by_point(axes, [&g](const double* p) {
+    int surface;
+    return hs_geometry_value(&g, p, &surface);
+  });
 }
 
 double Geometry::surface_distance(int surface, const double p[3], double grad[3]) const {
@@ -350,8 +356,9 @@ class Parser {
 
  private:
   // The evaluator keeps one value per primitive until an operation folds two into one, in a
-  // fixed array of HS_GEOM_MAX_STACK (kernels/common/csg_geometry.h, which does not check): a program
-  // needing more would write past it. Tracked as the program is emitted, in evaluation order.
+  // fixed array of HS_GEOM_MAX_STACK (kernels/common/csg_geometry.h, which does not check): a
+  // program needing more would write past it. Tracked as the program is emitted, in evaluation
+  // order.
   void push_value(const std::string& where) {
     if (++stack_ > HS_GEOM_MAX_STACK)
       fail(where, "the CSG tree needs more than " + std::to_string(HS_GEOM_MAX_STACK) +

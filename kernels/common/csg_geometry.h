@@ -44,33 +44,43 @@ HS_INLINE int hs_prim_surface_count(int kind) {
 }
 
 /* A 2D "box" distance over two slab distances a, b (each <= 0 inside): exact outside the corner,
- * the larger one inside. Writes the weights of a and b in the gradient, and which one is active. */
-HS_INLINE double hs_slab2(double a, double b, double *wa, double *wb, int *which_b) {
+ * the larger one inside. Writes which one is active and, with w given, the weights of a and b in
+ * the gradient. */
+HS_INLINE double hs_slab2(double a, double b, double w[2], int *which_b) {
   if (a > 0.0 && b > 0.0) {
     const double d = hs_sqrt(a * a + b * b);
-    *wa = a / d;
-    *wb = b / d;
+    if (w) w[0] = a / d, w[1] = b / d;
     *which_b = b > a;
     return d;
   }
   if (a >= b) {
-    *wa = 1.0, *wb = 0.0, *which_b = 0;
+    if (w) w[0] = 1.0, w[1] = 0.0;
+    *which_b = 0;
     return a;
   }
-  *wa = 0.0, *wb = 1.0, *which_b = 1;
+  if (w) w[0] = 0.0, w[1] = 1.0;
+  *which_b = 1;
   return b;
 }
 
-/* phi_local, its gradient g (local) and the local face index of a primitive at local point q. */
+/* The unit direction of (x, y), (1, 0) at the origin. */
+HS_INLINE void hs_radial_unit(double x, double y, double rho, double u[2]) {
+  u[0] = rho > 0.0 ? x / rho : 1.0;
+  u[1] = rho > 0.0 ? y / rho : 0.0;
+}
+
+/* phi_local and the local face index of a primitive at local point q, with its gradient (local)
+ * in g where g is given: a caller that needs only phi (a classification, a convergence check)
+ * passes 0 and skips the gradient's divisions; phi and the face are the same bits either way. */
 HS_INLINE double hs_prim_eval(int kind, HS_GLOBAL const double *par, const double q[3], double g[3],
                               int *face) {
-  g[0] = g[1] = g[2] = 0.0;
+  if (g) g[0] = g[1] = g[2] = 0.0;
   *face = 0;
   if (kind == HS_PRIM_SPHERE) {
     const double len = hs_sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
-    if (len > 0.0)
+    if (g && len > 0.0)
       g[0] = q[0] / len, g[1] = q[1] / len, g[2] = q[2] / len;
-    else
+    else if (g)
       g[2] = 1.0;
     return len - par[0];
   }
@@ -85,28 +95,34 @@ HS_INLINE double hs_prim_eval(int kind, HS_GLOBAL const double *par, const doubl
     *face = 2 * best + (q[best] > 0.0);
     if (outside2 > 0.0) {
       const double len = hs_sqrt(outside2);
-      for (int a = 0; a < 3; ++a) g[a] = d[a] > 0.0 ? (q[a] < 0.0 ? -d[a] : d[a]) / len : 0.0;
+      if (g)
+        for (int a = 0; a < 3; ++a) g[a] = d[a] > 0.0 ? (q[a] < 0.0 ? -d[a] : d[a]) / len : 0.0;
       return len;
     }
-    g[best] = q[best] < 0.0 ? -1.0 : 1.0;
+    if (g) g[best] = q[best] < 0.0 ? -1.0 : 1.0;
     return inside;
   }
   if (kind == HS_PRIM_CYLINDER || kind == HS_PRIM_TORUS) {
     const double rho = hs_sqrt(q[0] * q[0] + q[1] * q[1]);
-    const double ux = rho > 0.0 ? q[0] / rho : 1.0, uy = rho > 0.0 ? q[1] / rho : 0.0;
+    double u[2] = {1.0, 0.0}; /* set below where g is given */
+    if (g) hs_radial_unit(q[0], q[1], rho, u);
     if (kind == HS_PRIM_TORUS) {
       const double a = rho - par[0], b = q[2];
       const double len = hs_sqrt(a * a + b * b);
-      const double wa = len > 0.0 ? a / len : 1.0, wb = len > 0.0 ? b / len : 0.0;
-      g[0] = wa * ux, g[1] = wa * uy, g[2] = wb;
+      if (g) {
+        const double wa = len > 0.0 ? a / len : 1.0, wb = len > 0.0 ? b / len : 0.0;
+        g[0] = wa * u[0], g[1] = wa * u[1], g[2] = wb;
+      }
       return len - par[1];
     }
-    double wa, wb;
+    double w[2];
     int cap;
     const double zabs = q[2] < 0.0 ? -q[2] : q[2];
-    const double phi = hs_slab2(rho - par[0], zabs - par[1], &wa, &wb, &cap);
-    const double sz = q[2] < 0.0 ? -1.0 : 1.0;
-    g[0] = wa * ux, g[1] = wa * uy, g[2] = wb * sz;
+    const double phi = hs_slab2(rho - par[0], zabs - par[1], g ? w : 0, &cap);
+    if (g) {
+      const double sz = q[2] < 0.0 ? -1.0 : 1.0;
+      g[0] = w[0] * u[0], g[1] = w[0] * u[1], g[2] = w[1] * sz;
+    }
     *face = cap ? (q[2] < 0.0 ? 1 : 2) : 0;
     return phi;
   }
@@ -114,21 +130,24 @@ HS_INLINE double hs_prim_eval(int kind, HS_GLOBAL const double *par, const doubl
     /* side: distance to the infinite cone through (r, -h) and the apex (0, +h) */
     const double r = par[0], h = par[1];
     const double slant = hs_sqrt(4.0 * h * h + r * r);
-    const double c = 2.0 * h / slant, s = r / slant;
+    const double c = 2.0 * h / slant;
     const double rho = hs_sqrt(q[0] * q[0] + q[1] * q[1]);
-    const double ux = rho > 0.0 ? q[0] / rho : 1.0, uy = rho > 0.0 ? q[1] / rho : 0.0;
     const double side = (rho - r * (h - q[2]) / (2.0 * h)) * c;
     const double base = -q[2] - h;
     if (side >= base) {
-      g[0] = c * ux, g[1] = c * uy, g[2] = s;
+      if (g) {
+        double u[2];
+        hs_radial_unit(q[0], q[1], rho, u);
+        g[0] = c * u[0], g[1] = c * u[1], g[2] = r / slant;
+      }
       return side;
     }
-    g[2] = -1.0;
+    if (g) g[2] = -1.0;
     *face = 1;
     return base;
   }
   /* half-space */
-  g[2] = 1.0;
+  if (g) g[2] = 1.0;
   return q[2];
 }
 
@@ -171,46 +190,82 @@ HS_INLINE double hs_prim_face(int kind, HS_GLOBAL const double *par, int face, c
 HS_INLINE void hs_geom_to_local(HS_GLOBAL const double *ins, const double p[3], double q[3]) {
   const double s = ins[15];
   const double d0 = p[0] - ins[12], d1 = p[1] - ins[13], d2 = p[2] - ins[14];
-  for (int r = 0; r < 3; ++r)
-    q[r] = (ins[3 + 3 * r] * d0 + ins[4 + 3 * r] * d1 + ins[5 + 3 * r] * d2) / s;
+  /* x / 1 is x to the bit: most primitives have no scale, and three divisions cost more than
+   * the rest of a box's evaluation */
+  for (int r = 0; r < 3; ++r) {
+    const double v = ins[3 + 3 * r] * d0 + ins[4 + 3 * r] * d1 + ins[5 + 3 * r] * d2;
+    q[r] = s == 1.0 ? v : v / s;
+  }
 }
 
 HS_INLINE void hs_geom_to_world(HS_GLOBAL const double *ins, const double gl[3], double g[3]) {
   for (int c = 0; c < 3; ++c) g[c] = ins[3 + c] * gl[0] + ins[6 + c] * gl[1] + ins[9 + c] * gl[2];
 }
 
-/* phi, gradient and active surface id of the whole program at world point p. */
-HS_INLINE double hs_geom_eval(HS_GLOBAL const double *prog, int count, const double p[3],
-                              double grad[3], int *surface) {
-  double phi[HS_GEOM_MAX_STACK], gx[HS_GEOM_MAX_STACK], gy[HS_GEOM_MAX_STACK],
-      gz[HS_GEOM_MAX_STACK];
+/* Where the whole program's phi comes from: one primitive's (the instruction `at`), negated
+ * where `negated` (it came through the subtracted side of an odd number of differences). */
+typedef struct {
+  int at;
+  int negated;
+} hs_geom_source;
+
+/* phi and active surface id of the whole program at world point p, and where phi came from:
+ * every primitive's phi, none's gradient (hs_geom_gradient takes the one it needs). */
+HS_INLINE double hs_geom_value(HS_GLOBAL const double *prog, int count, const double p[3],
+                               int *surface, hs_geom_source *source) {
+  double phi[HS_GEOM_MAX_STACK];
   int sid[HS_GEOM_MAX_STACK];
+  hs_geom_source from[HS_GEOM_MAX_STACK];
   int top = 0;
   for (int i = 0; i < count; ++i) {
     HS_GLOBAL const double *ins = prog + HS_GEOM_STRIDE * i;
     const int op = (int)ins[0];
     if (op == HS_GEOM_PRIMITIVE) {
-      double q[3], gl[3], g[3];
+      double q[3];
       int face;
       hs_geom_to_local(ins, p, q);
-      const double v = hs_prim_eval((int)ins[1], ins + 16, q, gl, &face);
-      hs_geom_to_world(ins, gl, g);
-      phi[top] = ins[15] * v, gx[top] = g[0], gy[top] = g[1], gz[top] = g[2];
+      phi[top] = ins[15] * hs_prim_eval((int)ins[1], ins + 16, q, 0, &face);
       sid[top] = (int)ins[2] + face;
+      from[top].at = i, from[top].negated = 0;
       ++top;
       continue;
     }
     /* binary: b on top, a below; the result replaces a */
     const int a = top - 2, b = top - 1;
-    double vb = phi[b], bx = gx[b], by = gy[b], bz = gz[b];
-    if (op == HS_GEOM_DIFFERENCE) vb = -vb, bx = -bx, by = -by, bz = -bz;
+    const int difference = op == HS_GEOM_DIFFERENCE;
+    const double vb = difference ? -phi[b] : phi[b];
     const int take_b = op == HS_GEOM_UNION ? vb < phi[a] : vb > phi[a];
-    if (take_b) phi[a] = vb, gx[a] = bx, gy[a] = by, gz[a] = bz, sid[a] = sid[b];
+    if (take_b) {
+      phi[a] = vb, sid[a] = sid[b];
+      from[a].at = from[b].at, from[a].negated = from[b].negated ^ difference;
+    }
     --top;
   }
-  grad[0] = gx[0], grad[1] = gy[0], grad[2] = gz[0];
   *surface = sid[0];
+  *source = from[0];
   return phi[0];
+}
+
+/* The gradient of the program's phi at p, from the primitive it came from (hs_geom_value): that
+ * primitive's gradient, to the world, negated as often as its phi was. */
+HS_INLINE void hs_geom_gradient(HS_GLOBAL const double *prog, hs_geom_source source,
+                                const double p[3], double grad[3]) {
+  HS_GLOBAL const double *ins = prog + HS_GEOM_STRIDE * source.at;
+  double q[3], gl[3];
+  int face;
+  hs_geom_to_local(ins, p, q);
+  hs_prim_eval((int)ins[1], ins + 16, q, gl, &face);
+  hs_geom_to_world(ins, gl, grad);
+  if (source.negated) grad[0] = -grad[0], grad[1] = -grad[1], grad[2] = -grad[2];
+}
+
+/* phi, gradient and active surface id of the whole program at world point p. */
+HS_INLINE double hs_geom_eval(HS_GLOBAL const double *prog, int count, const double p[3],
+                              double grad[3], int *surface) {
+  hs_geom_source source;
+  const double phi = hs_geom_value(prog, count, p, surface, &source);
+  hs_geom_gradient(prog, source, p, grad);
+  return phi;
 }
 
 /* Face function of one surface id (world), with its gradient; 0 with a zero gradient for an id
@@ -240,8 +295,10 @@ HS_INLINE int hs_project_phi(HS_GLOBAL const double *prog, int count, hs_project
   for (int it = 0; it < rule.steps; ++it) {
     double g[3];
     int s;
-    const double phi = hs_geom_eval(prog, count, p, g, &s);
-    if (!(phi > rule.tol || phi < -rule.tol)) return 1;
+    hs_geom_source source;
+    const double phi = hs_geom_value(prog, count, p, &s, &source);
+    if (!(phi > rule.tol || phi < -rule.tol)) return 1; /* no gradient needed */
+    hs_geom_gradient(prog, source, p, g);
     const double g2 = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
     if (!(g2 > 0.0)) return 0;
     p[0] -= phi * g[0] / g2;

@@ -65,6 +65,17 @@ HS_INLINE double hs_geometry_phi(const hs_geometry *g, const double p[3], double
   return hs_geom_eval(g->reals, g->count, p, grad, surface);
 }
 
+/* phi and the active surface without the gradient, which CSG then never computes (a
+ * classification of grid points needs only the sign). */
+HS_INLINE double hs_geometry_value(const hs_geometry *g, const double p[3], int *surface) {
+  if (g->kind == HS_GEOMETRY_CSG) {
+    hs_geom_source source;
+    return hs_geom_value(g->reals, g->count, p, surface, &source);
+  }
+  double grad[3];
+  return hs_geometry_phi(g, p, grad, surface);
+}
+
 /* A surface's smooth face function (a distance near the surface) with its gradient: CSG's
  * primitive faces, an image's interfaces. */
 HS_INLINE double hs_geometry_face_function(const hs_geometry *g, int surface, const double p[3],
