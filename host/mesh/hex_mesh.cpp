@@ -7,6 +7,8 @@
 #include <string>
 #include <unordered_map>
 
+#include "util/worker_pool.hpp"
+
 extern "C" {
 #include "common/hex_topology.h"
 }
@@ -24,11 +26,21 @@ void HexMesh::hex_coords(int32_t h, double c[24]) const {
 
 namespace {
 
-// Sorts each CSR list with `less`.
-template <typename Less>
-void sort_lists(const std::vector<int32_t>& offsets, std::vector<int32_t>& list, Less less) {
-  for (size_t i = 0; i + 1 < offsets.size(); ++i)
-    std::sort(list.begin() + offsets[i], list.begin() + offsets[i + 1], less);
+// Node n's edge neighbours, appended to `out` by global id, each once: the union over its hexes
+// of the corner's three edge neighbours. Returns how many.
+int32_t list_edge_neighbours(const HexMesh& mesh, const MeshAdjacency& adj, int32_t n,
+                             std::vector<int32_t>& scratch, std::vector<int32_t>& out) {
+  scratch.clear();
+  for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i) {
+    const int32_t* corners = &mesh.hex_nodes[8 * size_t(adj.nh_hexes[i])];
+    for (int j = 0; j < 3; ++j)
+      scratch.push_back(corners[hs_hex_corner_edges[adj.nh_corner[i]][j]]);
+  }
+  std::sort(scratch.begin(), scratch.end(),
+            [&](int32_t a, int32_t b) { return mesh.node_gid[a] < mesh.node_gid[b]; });
+  scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
+  out.insert(out.end(), scratch.begin(), scratch.end());
+  return int32_t(scratch.size());
 }
 
 }  // namespace
@@ -46,32 +58,48 @@ MeshAdjacency MeshAdjacency::build(const HexMesh& mesh) {
     for (int32_t h = 0; h < nh; ++h)
       for (int a = 0; a < 8; ++a) adj.nh_hexes[fill[mesh.hex_nodes[8 * size_t(h) + a]]++] = h;
   }
-  sort_lists(adj.nh_offsets, adj.nh_hexes,
-             [&](int32_t a, int32_t b) { return mesh.hex_gid[a] < mesh.hex_gid[b]; });
+  // Each node's lists on the worker threads: a node's own, or a range of nodes' joined in order,
+  // are the same whichever thread makes them.
+  WorkerPool pool(WorkerPool::default_workers());
   adj.nh_corner.resize(adj.nh_hexes.size());
-  for (int32_t n = 0; n < nn; ++n) {
-    for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i) {
-      const int32_t* corners = &mesh.hex_nodes[8 * size_t(adj.nh_hexes[i])];
-      const int k = static_cast<int>(std::find(corners, corners + 8, n) - corners);
-      adj.nh_corner[i] = static_cast<uint8_t>(k);
+  pool.run(size_t(nn), [&](int, size_t begin, size_t end) {
+    for (size_t n = begin; n < end; ++n) {
+      const auto first = adj.nh_hexes.begin() + adj.nh_offsets[n];
+      std::sort(first, adj.nh_hexes.begin() + adj.nh_offsets[n + 1],
+                [&](int32_t a, int32_t b) { return mesh.hex_gid[a] < mesh.hex_gid[b]; });
+      for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i) {
+        const int32_t* corners = &mesh.hex_nodes[8 * size_t(adj.nh_hexes[i])];
+        adj.nh_corner[i] = uint8_t(std::find(corners, corners + 8, int32_t(n)) - corners);
+      }
     }
-  }
+  });
 
-  // Edge neighbours: union over the hexes around the node of the corner's three edge neighbours.
+  // Room for the ranges' lists reserved here, at one neighbour per node-hex incidence (0.75 in
+  // a grid's interior): lists grown on the worker threads would leave their freed memory in the
+  // threads' malloc arenas.
+  const size_t ranges = size_t(std::min<int64_t>(nn, 16 * int64_t(pool.workers()))) + 1;
+  const auto range_begin = [&](size_t r) {
+    return int32_t(int64_t(nn) * int64_t(r) / int64_t(ranges));
+  };
+  std::vector<std::vector<int32_t>> listed(ranges);
+  for (size_t r = 0; r < ranges; ++r)
+    listed[r].reserve(size_t(adj.nh_offsets[range_begin(r + 1)] - adj.nh_offsets[range_begin(r)]) +
+                      64);
   adj.nn_offsets.assign(nn + 1, 0);
-  std::vector<int32_t> scratch;
-  for (int32_t n = 0; n < nn; ++n) {
-    scratch.clear();
-    for (int32_t i = adj.nh_offsets[n]; i < adj.nh_offsets[n + 1]; ++i) {
-      const int32_t* corners = &mesh.hex_nodes[8 * size_t(adj.nh_hexes[i])];
-      for (int j = 0; j < 3; ++j)
-        scratch.push_back(corners[hs_hex_corner_edges[adj.nh_corner[i]][j]]);
-    }
-    std::sort(scratch.begin(), scratch.end(),
-              [&](int32_t a, int32_t b) { return mesh.node_gid[a] < mesh.node_gid[b]; });
-    scratch.erase(std::unique(scratch.begin(), scratch.end()), scratch.end());
-    adj.nn_nodes.insert(adj.nn_nodes.end(), scratch.begin(), scratch.end());
-    adj.nn_offsets[n + 1] = static_cast<int32_t>(adj.nn_nodes.size());
+  pool.run(
+      ranges,
+      [&](int, size_t first, size_t last) {
+        std::vector<int32_t> scratch;
+        for (size_t r = first; r < last; ++r)
+          for (int32_t n = range_begin(r); n < range_begin(r + 1); ++n)
+            adj.nn_offsets[n + 1] = list_edge_neighbours(mesh, adj, n, scratch, listed[r]);
+      },
+      1);
+  std::partial_sum(adj.nn_offsets.begin(), adj.nn_offsets.end(), adj.nn_offsets.begin());
+  adj.nn_nodes.reserve(size_t(adj.nn_offsets[nn]));
+  for (std::vector<int32_t>& l : listed) {
+    adj.nn_nodes.insert(adj.nn_nodes.end(), l.begin(), l.end());
+    std::vector<int32_t>().swap(l);
   }
   return adj;
 }
