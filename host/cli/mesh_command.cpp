@@ -98,7 +98,7 @@ QualityBar check_bar(const RankRun& run, double min_quality) {
     bar.below = !meets_bar(run.after, min_quality);
     return bar;
   }
-  for (double js : hex_scaled_jacobians(run.merged)) bar.below += below_bar(js, min_quality);
+  for (double js : run.merged_js) bar.below += below_bar(js, min_quality);
   return bar;
 }
 
@@ -390,9 +390,8 @@ Placement mesh_on_placements(const Geometry& g, const GridSize& asked, const Mes
 std::vector<std::array<double, 3>> centres_below_bar(const RankRun& run, double min_quality) {
   std::vector<std::array<double, 3>> out;
   const HexMesh& m = run.merged;
-  const std::vector<double> js = hex_scaled_jacobians(m);
   for (int32_t h = 0; h < m.num_hexes(); ++h)
-    if (below_bar(js[size_t(h)], min_quality)) out.push_back(hex_centre(m, h));
+    if (below_bar(run.merged_js[size_t(h)], min_quality)) out.push_back(hex_centre(m, h));
   return out;
 }
 

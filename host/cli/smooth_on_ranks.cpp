@@ -88,6 +88,7 @@ RankRun smooth_on_ranks(const HexMesh& mesh, const std::vector<int32_t>& hex_par
       finish_pieces(mesh, lp, comm, output.per_rank ? output.paths[0] : "", output.needs_merged());
   if (run.report.released_nodes > 0 && output.needs_merged())
     add_released_field(released, comm, run.merged);
+  run.merged_js = hex_scaled_jacobians(run.merged);  // for the output and the bar check
   run.phases_after.push_back(
       {output.per_rank ? "write pieces" : "gather", comm.max(seconds_since(t0))});
   return run;
@@ -96,8 +97,7 @@ RankRun smooth_on_ranks(const HexMesh& mesh, const std::vector<int32_t>& hex_par
 void write_merged(const RankRun& run, const OutputChoice& output, const Communicator& comm) {
   if (comm.rank() != 0) return;
   if (!output.per_rank) {
-    const std::vector<double> js = hex_scaled_jacobians(run.merged);
-    for (const std::string& path : output.paths) write_mesh(path, run.merged, js);
+    for (const std::string& path : output.paths) write_mesh(path, run.merged, run.merged_js);
   }
   if (!output.metrics.empty()) write_metrics(output.metrics, run.merged);
 }

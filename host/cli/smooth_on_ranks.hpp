@@ -33,6 +33,7 @@ struct RankRun {
   QualitySummary before, after;                    // of the whole mesh, on rank 0
   Phases phases_before, phases_after;              // the distributed steps, slowest rank
   HexMesh merged;                                  // on rank 0 when the output needs it
+  std::vector<double> merged_js;                   // each merged hex's Js, computed once
   int64_t exchanges = 0, messages = 0, bytes = 0;  // the ghost exchange, over all ranks
 };
 
