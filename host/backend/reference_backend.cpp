@@ -147,31 +147,32 @@ class ReferenceBackend final : public SmoothBackend {
   std::vector<double> hex_quality() override { return current_js(); }
 
   // The owned hexes' (min Js, inverted). After moves too many to list (Laplacian passes), only
-  // the hexes that could be the minimum or inverted are computed (js_bounds.hpp).
+  // the hexes that could be the minimum or inverted are computed (js_bounds.hpp), in one sweep
+  // that also takes every hex's drift: those whose lower bound reaches max(0, U), U the Js now
+  // of the hex that was the lowest last time (an upper bound on the minimum, usually near it).
   QualityStats quality_stats() override {
-    std::vector<WorkerSlot<QualityStats>> per_worker(parts_.size());
-    const auto count = [&](int w, double js) {
-      QualityStats& s = per_worker[w].value;
-      s.min_js = std::min(s.min_js, js), s.inverted += js <= 0.0;
-    };
+    std::vector<WorkerSlot<Lowest>> per_worker(parts_.size());
     if (js_cached_ && node_changes_.all) {
       js_stale_ = true;  // the hexes skipped keep older values
-      const double cut = std::max(0.0, least_highest_js());
+      const double cut = std::max(0.0, js_of_last_lowest());
+      const int32_t* hex_nodes = mesh_.hex_nodes.data();
       for_each(js_.size(), [&](int w, size_t h) {
+        bounds_.take_drift(int32_t(h), hex_nodes);
         if (!owned_hex(h) || bounds_.low(int32_t(h), js_[h]) > cut) return;
         if (!bounds_.exact(int32_t(h))) compute_js(h);
-        count(w, js_[h]);
+        per_worker[w].value.count(js_[h], int64_t(h));
       });
+      bounds_.forget_all_drift();
     } else {
       const std::vector<double>& js = current_js();
       for_each(js.size(), [&](int w, size_t h) {
-        if (owned_hex(h)) count(w, js[h]);
+        if (owned_hex(h)) per_worker[w].value.count(js[h], int64_t(h));
       });
     }
-    QualityStats q;
-    for (const WorkerSlot<QualityStats>& s : per_worker)
-      q.min_js = std::min(q.min_js, s.value.min_js), q.inverted += s.value.inverted;
-    return q;
+    Lowest all;
+    for (const WorkerSlot<Lowest>& l : per_worker) all.add(l.value);
+    last_lowest_ = all.hex;
+    return all.q;
   }
 
   void save_positions() override { copy_positions(x_, y_, z_, saved_x_, saved_y_, saved_z_); }
@@ -194,6 +195,20 @@ class ReferenceBackend final : public SmoothBackend {
   };
   struct Position {
     double p[3];
+  };
+  // A worker's share of quality_stats, and its lowest hex (the first one, on a tie).
+  struct Lowest {
+    QualityStats q;
+    double js = HUGE_VAL;  // the lowest hex's
+    int64_t hex = -1;
+    void count(double v, int64_t h) {
+      if (v < js || (v == js && h < hex)) js = v, hex = h;
+      q.min_js = std::min(q.min_js, v), q.inverted += v <= 0.0;
+    }
+    void add(const Lowest& o) {
+      if (o.js < js || (o.js == js && o.hex < hex)) js = o.js, hex = o.hex;
+      q.min_js = std::min(q.min_js, o.q.min_js), q.inverted += o.q.inverted;
+    }
   };
   // What a sub-pass's loop writes and reads besides its steps' own arrays.
   struct Arrays {
@@ -231,22 +246,11 @@ class ReferenceBackend final : public SmoothBackend {
     return js_;
   }
 
-  // Every hex's bound takes its nodes' drift; an owned hex that could be inverted is computed
-  // (quality_stats would anyway). Returns the least highest Js of an owned hex (+inf without
+  // The Js now of the owned hex that was the lowest at the last quality_stats (+inf without
   // one): the mesh's minimum is at most that.
-  double least_highest_js() {
-    std::vector<WorkerSlot<double>> least(parts_.size(), WorkerSlot<double>{HUGE_VAL});
-    const int32_t* hex_nodes = mesh_.hex_nodes.data();
-    for_each(js_.size(), [&](int w, size_t h) {
-      bounds_.take_drift(int32_t(h), hex_nodes);
-      if (!owned_hex(h)) return;
-      if (!bounds_.exact(int32_t(h)) && bounds_.low(int32_t(h), js_[h]) <= 0.0) compute_js(h);
-      least[w].value = std::min(least[w].value, bounds_.high(int32_t(h), js_[h]));
-    });
-    bounds_.forget_all_drift();
-    double m = HUGE_VAL;
-    for (const WorkerSlot<double>& l : least) m = std::min(m, l.value);
-    return m;
+  double js_of_last_lowest() {
+    if (last_lowest_ < 0 || !owned_hex(size_t(last_lowest_))) return HUGE_VAL;
+    return js_now(int(last_lowest_));
   }
 
   // to = from, in chunks on the workers: a copy before every block of Laplacian passes took a
@@ -505,6 +509,7 @@ class ReferenceBackend final : public SmoothBackend {
   ChangeList node_changes_;          // nodes whose bits changed since the last current_js
   ChangeList js_changed_;            // hexes whose Js changed since the last mark_targets
   std::vector<int32_t> hex_listed_;  // hexes_of: the listing that took the hex
+  int64_t last_lowest_ = -1;         // the lowest owned hex at the last quality_stats
   int32_t listing_ = 0;
   std::vector<uint8_t> touches_bad_;  // per node, for marks_'s settings
   struct Marks {
