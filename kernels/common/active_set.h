@@ -100,13 +100,11 @@ HS_INLINE int hs_step_not_due(HS_GLOBAL const double *x, HS_GLOBAL const double 
 HS_INLINE int hs_bits_differ(double a, double b) {
   union {
     double d;
-    unsigned char c[8];
+    HS_U64 u; /* one compare, not eight of bytes */
   } ua, ub;
   ua.d = a;
   ub.d = b;
-  for (int i = 0; i < 8; ++i)
-    if (ua.c[i] != ub.c[i]) return 1;
-  return 0;
+  return ua.u != ub.u;
 }
 
 HS_INLINE int hs_position_changes(double x0, double y0, double z0, double x1, double y1,

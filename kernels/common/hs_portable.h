@@ -10,8 +10,11 @@
 #define HS_CONSTANT __constant
 #define HS_INLINE static inline
 #define hs_sqrt sqrt
+#define HS_U64 ulong
 #else
 #include <math.h>
+#include <stdint.h>
+#define HS_U64 uint64_t
 #define HS_GLOBAL
 #define HS_CONSTANT static const
 #define HS_INLINE static inline
