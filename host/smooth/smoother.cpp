@@ -143,30 +143,53 @@ std::vector<PassResult> laplace_block(SmoothBackend& backend, const Global& glob
   return block;
 }
 
+// With laplace_retry, when a kind of block is tried again after it was refused: it waits one
+// block, then two, four... while it keeps being refused, and is tried at once again after it was
+// kept. A mesh whose plain blocks stay refused (the tube) pays for a few tries, not one per block;
+// one whose refusal was passing (the default part at 170 cells) gets its plain passes back soon.
+class RetryAfter {
+ public:
+  // Whether this block tries the kind (call once per block).
+  bool due() {
+    if (wait_ == 0) return true;
+    --wait_;
+    return false;
+  }
+  void refused() { wait_ = next_, next_ *= 2; }
+  void kept() { next_ = 1; }
+
+ private:
+  int wait_ = 0;  // blocks still to skip
+  int next_ = 1;  // blocks to skip after the next refusal
+};
+
 // Guarded: blocks of passes, each kept only if the mesh-wide (inverted, min Js) does not get worse
 // (a quality sweep per block, not per pass, keeps the check's cost a fraction). A block is tried
 // as plain passes first; once one is refused the rest are smart passes, kept whatever they give
-// (they keep only the moves that help locally). With laplace_retry every block is tried as plain
+// (they keep only the moves that help locally). With laplace_retry a block is tried as plain
 // passes, then as guarded ones (smart only near the hexes at or below kGuardJs and at boundary
-// nodes), then as smart ones: a plain pass costs about a tenth of a smart one, and where a few
-// hexes refuse plain passes the rest of the mesh still needs them (the default part at 84 cells
-// spent 32 of its 38 s in 196 smart passes after one refused block). Stops once converged.
+// nodes), then as smart ones, a kind refused before waiting (RetryAfter): a plain pass costs about
+// a tenth of a smart one, and where a few hexes refuse plain passes the rest of the mesh still
+// needs them (the default part at 84 cells spent 32 of its 38 s in 196 smart passes after one
+// refused block). Stops once converged.
 void guarded_laplace(SmoothBackend& backend, const SmoothPlan& plan, const Global& global,
                      const ProgressFn& progress, LaplacePhases& phases) {
   const int passes = plan.laplace_passes;
   const double tol2 = plan.laplace_tol * plan.laplace_tol;
   QualityStats best = global.quality(backend.quality_stats());
   bool refused = false;  // a plain block was
+  RetryAfter retry[2];   // plain, guarded
   int it = 0;
   while (it < passes) {
     std::vector<PassResult> block;
     LaplaceStep kept = LaplaceStep::kSmart;
     for (LaplaceStep step : {LaplaceStep::kPlain, LaplaceStep::kGuarded, LaplaceStep::kSmart}) {
-      const bool tried = plan.laplace_retry || (step == LaplaceStep::kPlain && !refused) ||
-                         step == LaplaceStep::kSmart;
+      const bool last = step == LaplaceStep::kSmart;
+      RetryAfter* after = last ? nullptr : &retry[step == LaplaceStep::kGuarded];
+      const bool tried = plan.laplace_retry ? last || after->due()
+                                            : (step == LaplaceStep::kPlain && !refused) || last;
       if (!tried) continue;
       const auto t0 = Clock::now();
-      const bool last = step == LaplaceStep::kSmart;
       if (!last) backend.save_positions();
       block = laplace_block(backend, global, step, passes - it, tol2);
       const bool check = !last || plan.laplace_retry;  // a later block tries plain again
@@ -174,10 +197,12 @@ void guarded_laplace(SmoothBackend& backend, const SmoothPlan& plan, const Globa
       phases.of(step).seconds += seconds_since(t0);
       if (last || !worse_than(now, best)) {
         best = now, kept = step;
+        if (after) after->kept();
         break;
       }
       backend.restore_positions();  // the same passes again, of the next kind
       refused = true;
+      if (after) after->refused();
     }
     PhaseReport& phase = phases.of(kept);
     for (const PassResult& p : block) {
