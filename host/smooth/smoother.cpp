@@ -149,7 +149,7 @@ std::vector<PassResult> laplace_block(SmoothBackend& backend, const Global& glob
 // one whose refusal was passing (the default part at 170 cells) gets its plain passes back soon.
 class RetryAfter {
  public:
-  // Whether this block tries the kind (call once per block).
+  // Whether this block may try the kind (call once per block, tried or not).
   bool due() {
     if (wait_ == 0) return true;
     --wait_;
@@ -183,10 +183,12 @@ void guarded_laplace(SmoothBackend& backend, const SmoothPlan& plan, const Globa
   while (it < passes) {
     std::vector<PassResult> block;
     LaplaceStep kept = LaplaceStep::kSmart;
+    const bool due[2] = {retry[0].due(), retry[1].due()};  // every block counts for both
     for (LaplaceStep step : {LaplaceStep::kPlain, LaplaceStep::kGuarded, LaplaceStep::kSmart}) {
       const bool last = step == LaplaceStep::kSmart;
-      RetryAfter* after = last ? nullptr : &retry[step == LaplaceStep::kGuarded];
-      const bool tried = plan.laplace_retry ? last || after->due()
+      const int kind = step == LaplaceStep::kGuarded;
+      RetryAfter* after = last ? nullptr : &retry[kind];
+      const bool tried = plan.laplace_retry ? last || due[kind]
                                             : (step == LaplaceStep::kPlain && !refused) || last;
       if (!tried) continue;
       const auto t0 = Clock::now();

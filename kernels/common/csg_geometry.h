@@ -217,6 +217,8 @@ HS_INLINE double hs_geom_value(HS_GLOBAL const double *prog, int count, const do
   int sid[HS_GEOM_MAX_STACK];
   hs_geom_source from[HS_GEOM_MAX_STACK];
   int top = 0;
+  /* an empty program: phi 0 from no primitive (the first primitive overwrites these) */
+  phi[0] = 0.0, sid[0] = -1, from[0].at = -1, from[0].negated = 0;
   for (int i = 0; i < count; ++i) {
     HS_GLOBAL const double *ins = prog + HS_GEOM_STRIDE * i;
     const int op = (int)ins[0];
@@ -250,6 +252,10 @@ HS_INLINE double hs_geom_value(HS_GLOBAL const double *prog, int count, const do
  * primitive's gradient, to the world, negated as often as its phi was. */
 HS_INLINE void hs_geom_gradient(HS_GLOBAL const double *prog, hs_geom_source source,
                                 const double p[3], double grad[3]) {
+  if (source.at < 0) {
+    grad[0] = grad[1] = grad[2] = 0.0;
+    return;
+  }
   HS_GLOBAL const double *ins = prog + HS_GEOM_STRIDE * source.at;
   double q[3], gl[3];
   int face;
