@@ -196,18 +196,21 @@ class ReferenceBackend final : public SmoothBackend {
   struct Position {
     double p[3];
   };
-  // A worker's share of quality_stats, and its lowest hex (the first one, on a tie).
+  // A worker's share of quality_stats, and its lowest hex, whose Js is q.min_js (the first
+  // one, on a tie; none before a hex is counted).
   struct Lowest {
     QualityStats q;
-    double js = HUGE_VAL;  // the lowest hex's
     int64_t hex = -1;
     void count(double v, int64_t h) {
-      if (v < js || (v == js && h < hex)) js = v, hex = h;
+      if (lower(v, h)) hex = h;
       q.min_js = std::min(q.min_js, v), q.inverted += v <= 0.0;
     }
     void add(const Lowest& o) {
-      if (o.js < js || (o.js == js && o.hex < hex)) js = o.js, hex = o.hex;
+      if (o.hex >= 0 && lower(o.q.min_js, o.hex)) hex = o.hex;
       q.min_js = std::min(q.min_js, o.q.min_js), q.inverted += o.q.inverted;
+    }
+    bool lower(double v, int64_t h) const {
+      return hex < 0 || v < q.min_js || (v == q.min_js && h < hex);
     }
   };
   // What a sub-pass's loop writes and reads besides its steps' own arrays.
@@ -454,14 +457,10 @@ class ReferenceBackend final : public SmoothBackend {
   // Ends the sub-pass of set `id` over `nodes` (Jacobi: every move at once), adding its parts to
   // r; ghosts of its nodes then take their owners' new positions (and count as changed).
   void end_sub_pass(int id, const std::vector<int32_t>& nodes, PassResult& r) {
-    size_t commits = 0;
-    for (const WorkerSlot<Part>& slot : parts_) {
-      const Part& part = slot.value;
-      r.moved += part.r.moved, r.visited += part.r.visited;
-      r.max_rel_move2 = std::max(r.max_rel_move2, part.r.max_rel_move2);
-      commits += part.commits;
-    }
-    if (commits > 0) commit_moves(nodes, commits);
+    Part all{r, 0};
+    for (const WorkerSlot<Part>& slot : parts_) add_to(all, slot.value);
+    r = all.r;
+    if (all.commits > 0) commit_moves(nodes, all.commits);
     if (!in_.parallel) return;
     in_.parallel->exchange(x_, y_, z_, id);
     for (int32_t n : in_.parallel->recv_nodes(id))
