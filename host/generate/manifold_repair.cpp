@@ -82,13 +82,15 @@ bool fix_non_manifold_once(OverlayGrid& g) {
   const int before = g.manifold_fixes;
   PaddedKeep keep(g);
   // Points: the kept and the empty cells around each must each be face-connected.
+  int around[8][3];
+  block_cells(0, 0, 0, around);
   for (int k = 0; k <= s.nz; ++k)
     for (int j = 0; j <= s.ny; ++j)
       for (int i = 0; i <= s.nx; ++i) {
         int block[8];
         int kept_cells = 0;
         for (int c = 0; c < 8; ++c) {
-          block[c] = keep(i - 1 + (c & 1), j - 1 + ((c >> 1) & 1), k - 1 + ((c >> 2) & 1));
+          block[c] = keep(i + around[c][0], j + around[c][1], k + around[c][2]);
           kept_cells += block[c];
         }
         if (kept_cells == 0 || kept_cells == 8) continue;  // one group: most points
